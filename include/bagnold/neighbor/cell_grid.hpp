@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// Cell binning of owned and ghost particles into cubes no smaller than the list cutoff, so that
+// every pair within the cutoff lies in the same or an adjacent cell. Periodicity is not handled
+// here: periodic partners are present as ghost images.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "bagnold/core/vec3.hpp"
+
+namespace bagnold::neighbor {
+
+class CellGrid {
+ public:
+  // Bins positions[0, n) into cells of edge >= min_cell.
+  void build(const std::vector<Vec3>& positions, std::size_t n, double min_cell);
+
+  std::array<int, 3> dims() const { return dims_; }
+  int cell_of(const Vec3& r) const;
+  std::array<int, 3> coords_of(const Vec3& r) const;
+  int index(int cx, int cy, int cz) const { return (cz * dims_[1] + cy) * dims_[0] + cx; }
+  // Particles of cell c: members()[begin(c) .. begin(c+1)).
+  std::uint32_t begin(int c) const { return start_[c]; }
+  const std::vector<std::uint32_t>& members() const { return members_; }
+
+ private:
+  Vec3 lo_;
+  Vec3 inv_edge_;
+  std::array<int, 3> dims_{1, 1, 1};
+  std::vector<std::uint32_t> start_;    // size cells + 1
+  std::vector<std::uint32_t> members_;  // particle indices sorted by cell
+};
+
+}  // namespace bagnold::neighbor

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+// Half Verlet list with a skin, and the contact history that must outlive it.
+//
+// Glossary
+//   first    the particle of a pair with the lower global id; always owned, so each physical pair
+//            is listed exactly once on the rank that owns its lower-id particle, and is always
+//            evaluated with the same orientation (r_ij = r_first - r_second) whoever computes it.
+//   second   owned or ghost. Forces on a ghost second are folded back to its owner afterwards.
+//   u_t      tangential displacement of the pair since its contact began (A5), one per list entry.
+//   touching the pair overlapped at the last force evaluation; a pair that overlaps now and did
+//            not then is a new contact ("collision", Sec. V).
+//   book     the same history keyed by (first's slot, second's global id): what survives a rebuild,
+//            a migration or a restart.
+//
+// Rebuild: pack list -> book; reorder/migrate particles (book follows its owners); rebuild the
+// list from cells; unpack book -> list.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "bagnold/core/particles.hpp"
+#include "bagnold/neighbor/cell_grid.hpp"
+
+namespace bagnold::neighbor {
+
+struct VerletList {
+  std::vector<std::uint32_t> offset;  // n_owned + 1; pairs of first i: [offset[i], offset[i+1])
+  std::vector<std::uint32_t> second;  // local index of the partner
+  std::vector<Vec3> u_t;              // empty when the law keeps no tangential history
+  std::vector<std::uint8_t> touching;
+
+  std::size_t pairs() const { return second.size(); }
+};
+
+// History of the touching pairs, grouped by first particle (owned index).
+struct ContactBook {
+  std::vector<std::uint32_t> offset;  // n_owned + 1
+  std::vector<std::uint64_t> partner_id;
+  std::vector<Vec3> u_t;
+
+  std::size_t size() const { return partner_id.size(); }
+  // Reorders to follow particles permuted so that new slot k holds old slot order[k].
+  void permute(const std::vector<std::uint32_t>& order);
+};
+
+// All pairs (i owned, j) with id_i < id_j, |r_ij| < cutoff, not both frozen.
+void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, CellGrid& grid,
+                       VerletList& list);
+
+ContactBook pack_contacts(const Particles& p, const VerletList& list);
+void unpack_contacts(const ContactBook& book, const Particles& p, VerletList& list);
+
+// A permutation of the owned particles that sorts them by cell (better cache use in the force
+// loop); ghosts are not touched.
+std::vector<std::uint32_t> spatial_order(const Particles& p, double cell);
+void permute_owned(Particles& p, const std::vector<std::uint32_t>& order);
+
+}  // namespace bagnold::neighbor

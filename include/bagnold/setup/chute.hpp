@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+// The chute's starting state (Appendix A): particles poured onto a flat floor and settled under
+// vertical gravity, the lowest of them frozen as the rough base, then gravity tilted to theta.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "bagnold/config/scene.hpp"
+#include "bagnold/dem/state.hpp"
+
+namespace bagnold::setup {
+
+using Log = std::function<void(const std::string&)>;
+
+// Base particles per frozen layer and unit base area [1/d^2]: a random close-packed layer
+// (number density 1.22/d^3, layer spacing ~0.82 d).
+inline constexpr double kBaseLayerDensity = 1.0;
+
+// Random non-overlapping insertion of `n` spheres in [0, lx) x [0.5, ...) x [0, lz) at volume
+// fraction `phi`, deterministic for a seed.
+void insert_random(dem::State& state, std::size_t n, double phi, std::uint64_t seed);
+
+// Inserts particles.count + base particles, settles them on a floor, freezes the base and tilts
+// gravity. The returned state is at step 0 with forces to be evaluated.
+dem::State pour_chute(const config::Scene& scene, const Log& log);
+
+// Kinetic energy (translational + rotational) per flowing particle.
+double kinetic_energy_per_particle(const Particles& p);
+
+}  // namespace bagnold::setup

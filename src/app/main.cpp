@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// bagnold: command line (DESIGN.md "Command line"). Exit codes: 0 success, 2 bad input (nothing
+// written), 3 numerical failure detected (state and diagnosis saved), 1 anything else.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <mpi.h>
+#include <spdlog/spdlog.h>
+
+#include "bagnold/config/load.hpp"
+#include "failure.hpp"
+#include "run_chute.hpp"
+#include "version.hpp"
+
+namespace {
+
+struct MpiSession {
+  MpiSession(int& argc, char**& argv) { MPI_Init(&argc, &argv); }
+  ~MpiSession() { MPI_Finalize(); }
+  int rank() const { int r = 0; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
+  int size() const { int s = 0; MPI_Comm_size(MPI_COMM_WORLD, &s); return s; }
+};
+
+int fail(int code, const std::string& line) {
+  std::cerr << "bagnold: " << line << '\n';
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MpiSession mpi(argc, argv);
+  if (mpi.rank() != 0) spdlog::set_level(spdlog::level::warn);
+  spdlog::set_pattern("%v");
+
+  CLI::App app{"bagnold: DEM chute flow and event-driven hard-sphere shear"};
+  app.require_subcommand(0, 1);
+  bool show_version = false;
+  app.add_flag("--version", show_version, "print the versions of bagnold and its libraries");
+
+  std::string scene_path, out_dir, restart;
+  std::vector<std::string> overrides;
+  auto* run = app.add_subcommand("run", "run a scene");
+  run->add_option("scene", scene_path, "scene file (TOML)")->required();
+  run->add_option("--set", overrides, "override a scene key: key.path=value")->take_all();
+  run->add_option("--out", out_dir, "output directory (default: output.dir of the scene)");
+  run->add_option("--restart", restart, "continue from DIR/checkpoint.h5");
+  auto* check = app.add_subcommand("check", "validate a scene and print it resolved");
+  check->add_option("scene", scene_path, "scene file (TOML)")->required();
+  check->add_option("--set", overrides, "override a scene key: key.path=value")->take_all();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(2, e.what());
+  }
+  if (show_version) {
+    if (mpi.rank() == 0) std::cout << bagnold::app::version_text();
+    return 0;
+  }
+  if (!*run && !*check) {
+    std::cout << app.help();
+    return 2;
+  }
+
+  try {
+    const auto scene = bagnold::config::load_scene(scene_path, overrides);
+    for (const auto& warning : bagnold::config::scene_warnings(scene)) spdlog::warn("warning: {}", warning);
+    if (*check) {
+      if (mpi.rank() == 0) std::cout << bagnold::config::to_toml(scene);
+      return 0;
+    }
+    if (!restart.empty()) return fail(2, restart + ": --restart needs checkpoints, which this build does not write yet");
+    if (scene.kind == bagnold::config::SceneKind::shear_box)
+      return fail(2, scene_path + ": scene.kind: \"shear_box\" is not available in this build yet");
+    if (mpi.size() > 1)
+      return fail(2, "the chute runs on one rank in this build (domain decomposition is not in yet): use mpirun -np 1");
+    bagnold::app::run_chute(scene, out_dir.empty() ? scene.output.dir : out_dir, mpi.size());
+    return 0;
+  } catch (const bagnold::config::InputError& e) {
+    return fail(2, e.what());
+  } catch (const bagnold::app::NumericalFailure& e) {
+    return fail(3, e.what());
+  } catch (const std::exception& e) {
+    return fail(1, e.what());
+  }
+}

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#include "thermo.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include "bagnold/setup/chute.hpp"
+
+namespace bagnold::app {
+
+Thermo::Thermo(std::int64_t total_steps, std::size_t particles)
+    : total_(total_steps), particles_(particles), start_(Clock::now()), last_(start_) {}
+
+std::string Thermo::header() {
+  return fmt::format("{:>10} {:>10} {:>12} {:>10} {:>10} {:>12} {:>9}", "step", "time", "KE/particle",
+                     "U_mean", "overlap", "p-steps/s", "ETA");
+}
+
+std::string Thermo::line(std::int64_t step, double time, const Particles& p, double max_overlap) {
+  const auto now = Clock::now();
+  const double dt = std::chrono::duration<double>(now - last_).count();
+  const double rate = dt > 0 ? (step - last_step_) * static_cast<double>(particles_) / dt : 0.0;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double eta = step > 0 ? elapsed * static_cast<double>(total_ - step) / step : 0.0;
+  last_ = now;
+  last_step_ = step;
+  return fmt::format("{:>10} {:>10.3f} {:>12.5e} {:>10.4f} {:>10.2e} {:>12.3e} {:>8.0f}s", step, time,
+                     setup::kinetic_energy_per_particle(p), mean_flow_velocity(p), max_overlap, rate,
+                     eta);
+}
+
+double mean_flow_velocity(const Particles& p) {
+  double u = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (p.frozen[i]) continue;
+    u += p.velocity[i].x;
+    ++n;
+  }
+  return n ? u / n : 0.0;
+}
+
+}  // namespace bagnold::app

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// Progress lines while a DEM run goes: step, time, kinetic energy per particle, mean flow
+// velocity, largest overlap, particle-steps/s and ETA.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "bagnold/core/particles.hpp"
+
+namespace bagnold::app {
+
+class Thermo {
+ public:
+  Thermo(std::int64_t total_steps, std::size_t particles);
+  static std::string header();
+  // Line for the state after `step`; max_overlap is the largest since the last line.
+  std::string line(std::int64_t step, double time, const Particles& p, double max_overlap);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::int64_t total_;
+  std::size_t particles_;
+  Clock::time_point start_, last_;
+  std::int64_t last_step_ = 0;
+};
+
+// Mean x velocity of the flowing particles (the flow velocity down the slope).
+double mean_flow_velocity(const Particles& p);
+
+}  // namespace bagnold::app

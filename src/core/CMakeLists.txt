@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: MIT
+bagnold_module(core particles.cpp)

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "bagnold/core/particles.hpp"
+
+namespace bagnold {
+
+void Particles::add_owned(std::uint64_t gid, Vec3 r, Vec3 v, Vec3 w, bool is_frozen) {
+  clear_ghosts();
+  id.push_back(gid);
+  position.push_back(r);
+  velocity.push_back(v);
+  spin.push_back(w);
+  force.push_back({});
+  torque.push_back({});
+  frozen.push_back(is_frozen ? 1 : 0);
+  ghost_source.push_back(-1);
+  n_owned = id.size();
+}
+
+void Particles::resize_owned(std::size_t n) {
+  id.resize(n);
+  position.resize(n);
+  velocity.resize(n);
+  spin.resize(n);
+  force.resize(n);
+  torque.resize(n);
+  frozen.resize(n);
+  ghost_source.assign(n, -1);
+  n_owned = n;
+}
+
+void Particles::clear_ghosts() { resize_owned(n_owned); }
+
+void Particles::add_ghost(std::size_t source, const Vec3& shift) {
+  id.push_back(id[source]);
+  position.push_back(position[source] + shift);
+  velocity.push_back(velocity[source]);
+  spin.push_back(spin[source]);
+  force.push_back({});
+  torque.push_back({});
+  frozen.push_back(frozen[source]);
+  ghost_source.push_back(static_cast<std::int32_t>(source));
+}
+
+}  // namespace bagnold
