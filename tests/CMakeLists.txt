@@ -11,6 +11,7 @@ function(bagnold_unit_test name libs)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(cli)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

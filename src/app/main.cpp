@@ -8,7 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bagnold/config/load.hpp"
-#include "failure.hpp"
+#include "bagnold/dem/guards.hpp"
 #include "run_chute.hpp"
 #include "version.hpp"
 
@@ -72,16 +72,15 @@ int main(int argc, char** argv) {
       if (mpi.rank() == 0) std::cout << bagnold::config::to_toml(scene);
       return 0;
     }
-    if (!restart.empty()) return fail(2, restart + ": --restart needs checkpoints, which this build does not write yet");
     if (scene.kind == bagnold::config::SceneKind::shear_box)
       return fail(2, scene_path + ": scene.kind: \"shear_box\" is not available in this build yet");
     if (mpi.size() > 1)
       return fail(2, "the chute runs on one rank in this build (domain decomposition is not in yet): use mpirun -np 1");
-    bagnold::app::run_chute(scene, out_dir.empty() ? scene.output.dir : out_dir, mpi.size());
+    bagnold::app::run_chute(scene, {out_dir.empty() ? scene.output.dir : out_dir, restart, mpi.size()});
     return 0;
   } catch (const bagnold::config::InputError& e) {
     return fail(2, e.what());
-  } catch (const bagnold::app::NumericalFailure& e) {
+  } catch (const bagnold::dem::NumericalFailure& e) {
     return fail(3, e.what());
   } catch (const std::exception& e) {
     return fail(1, e.what());

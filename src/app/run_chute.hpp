@@ -3,7 +3,15 @@
 #include <string>
 #include "bagnold/config/scene.hpp"
 namespace bagnold::app {
-// Runs a chute scene into out_dir (created here). Throws NumericalFailure after writing what the
-// run has so far.
-void run_chute(const config::Scene& scene, const std::string& out_dir, int ranks);
+
+struct RunOptions {
+  std::string out_dir;
+  std::string restart;  // checkpoint to continue, "" = a new run
+  int ranks = 1;
+};
+
+// Runs a chute scene into out_dir. Every input (scene, checkpoints) is checked before anything
+// is written. Throws dem::NumericalFailure after writing what the run has so far.
+void run_chute(const config::Scene& scene, const RunOptions& options);
+
 }  // namespace bagnold::app

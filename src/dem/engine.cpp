@@ -5,6 +5,7 @@
 
 #include "bagnold/contact/registry.hpp"
 #include "bagnold/core/reorder.hpp"
+#include "bagnold/dem/guards.hpp"
 
 namespace bagnold::dem {
 
@@ -16,7 +17,8 @@ double seconds_since(Clock::time_point t0) {
 }  // namespace
 
 Engine::Engine(const config::Scene& scene, State& state)
-    : s_(state),
+    : scene_(scene),
+      s_(state),
       dt_(scene.resolved.dt),
       skin_(scene.neighbor.skin),
       cutoff_(kDiameter + scene.neighbor.skin),
@@ -69,13 +71,16 @@ bool Engine::rebuild_needed() const {
   return false;
 }
 
-void Engine::store_contacts() {
-  if (list_built_) s_.contacts = neighbor::pack_contacts(s_.particles, list_);
+void Engine::store() {
+  if (!list_built_) return;
+  s_.contacts = neighbor::pack_contacts(s_.particles, list_);
+  s_.position_at_build = position_at_build_;
 }
 
 void Engine::rebuild() {
   Particles& p = s_.particles;
-  store_contacts();
+  check_finite(scene_, s_);  // a non-finite position would make the cell grid meaningless
+  store();
   if (s_.contacts.offset.size() != p.n_owned + 1) s_.contacts.offset.assign(p.n_owned + 1, 0);
   p.clear_ghosts();
   const auto order = neighbor::spatial_order(p, cutoff_);
@@ -112,7 +117,26 @@ void Engine::forces(ContactSink* sink) {
   }
 }
 
+void Engine::resume() {
+  // Continue a stored state exactly where it stood: no reordering, no wrapping, the stored
+  // positions of the last build (so the rebuild schedule goes on unchanged). Particles may have
+  // moved up to skin/2 since that build, so pairs approach by up to a skin before the next one:
+  // ghosts and list take a double skin now. The extra pairs are not touching and contribute
+  // nothing; the touching ones come in the same order, so the forces are bit for bit the same.
+  Particles& p = s_.particles;
+  p.clear_ghosts();
+  const double wide = cutoff_ + skin_;
+  parallel::build_periodic_ghosts(p, s_.box, wide, halo_, parallel::Wrap::no);
+  neighbor::build_verlet_list(p, wide, has_tangential_, grid_, list_);
+  neighbor::unpack_contacts(s_.contacts, p, list_);
+  position_at_build_ = s_.position_at_build;
+  list_built_ = true;
+}
+
 void Engine::start() {
+  const bool resumable = s_.forces_current && s_.position_at_build.size() == s_.particles.n_owned &&
+                         s_.contacts.offset.size() == s_.particles.n_owned + 1;
+  if (resumable) return resume();
   rebuild();
   if (s_.forces_current) return;
   // Forces of the starting state for the first half kick, evaluated without advancing the

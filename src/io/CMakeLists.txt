@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: MIT
-bagnold_module(io json_file.cpp)
+bagnold_module(io checkpoint_file.cpp json_file.cpp profiles.cpp)

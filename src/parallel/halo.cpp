@@ -3,10 +3,11 @@
 
 namespace bagnold::parallel {
 
-void build_periodic_ghosts(Particles& p, const Box& box, double width, Halo& halo) {
+void build_periodic_ghosts(Particles& p, const Box& box, double width, Halo& halo, Wrap wrap) {
   p.clear_ghosts();
   halo.shift.clear();
-  for (std::size_t i = 0; i < p.n_owned; ++i) box.wrap(p.position[i]);
+  if (wrap == Wrap::yes)
+    for (std::size_t i = 0; i < p.n_owned; ++i) box.wrap(p.position[i]);
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     const Vec3 r = p.position[i];
     const int sx = r.x < width ? 1 : (r.x >= box.lx - width ? -1 : 0);

@@ -7,7 +7,9 @@
 #include <random>
 #include <spdlog/fmt/fmt.h>
 
+#include "bagnold/config/load.hpp"
 #include "bagnold/dem/engine.hpp"
+#include "bagnold/dem/guards.hpp"
 #include "bagnold/neighbor/cell_grid.hpp"
 
 namespace bagnold::setup {
@@ -81,22 +83,30 @@ dem::State pour_chute(const config::Scene& scene, const Log& log) {
   // Settle: the fall from the top of the loose column takes about sqrt(2 h / g).
   double top = 0.0;
   for (const Vec3& r : state.particles.position) top = std::max(top, r.y);
-  const auto fall_steps = static_cast<std::int64_t>(std::sqrt(2.0 * top) / scene.resolved.dt);
+  const auto fall_steps =
+      static_cast<std::int64_t>(std::sqrt(2.0 * top) / std::min(scene.resolved.dt, 0.02 * scene.resolved.t_c));
   const std::int64_t max_steps = 20 * fall_steps;
   {
-    dem::Engine engine(scene, state);
+    // The pour is preparation, not physics under study: it runs at a safe step even when the
+    // scene asks for a large one (stability studies).
+    config::Scene pour_scene = scene;
+    pour_scene.run.dt_factor = std::min(scene.run.dt_factor, 0.02);
+    config::resolve(pour_scene);
+    dem::Engine engine(pour_scene, state);
     engine.set_floor(0.0);
     const std::int64_t check = std::max<std::int64_t>(1, fall_steps / 20);
     double energy = 0.0;
     for (std::int64_t s = 1; s <= max_steps; ++s) {
       engine.step();
+      dem::check_overlap(pour_scene, state, engine.counters());
       if (s % check) continue;
+      dem::check_finite(pour_scene, state);
       energy = kinetic_energy_per_particle(state.particles);
       if (s >= fall_steps && energy < kSettledEnergy) break;
     }
     log(fmt::format("pour: {} particles settled in {} steps (kinetic energy {:.2e} m g d per particle)",
                     n_total, state.step, energy));
-    engine.store_contacts();
+    engine.store();
   }
 
   // Freeze the lowest n_base particles as the rough base.

@@ -32,8 +32,10 @@ class Engine {
   // A flat frictionless floor at y = height (the pour's support), normal spring-dashpot of the
   // scene's law; std::nullopt removes it.
   void set_floor(std::optional<double> height) { floor_ = height; }
-  // Packs the live contact history into state.contacts (before a checkpoint or a hand-over).
-  void store_contacts();
+  // Stores what the engine holds beyond the particles (contact history, positions at the last
+  // list build) into the state, before a checkpoint or a hand-over; an engine built on a state
+  // stored this way, with forces current, continues it bit for bit.
+  void store();
 
   const ContactCounters& counters() const { return counters_; }
   void reset_counters() { counters_ = {}; }
@@ -45,12 +47,14 @@ class Engine {
 
  private:
   void start();
+  void resume();
   void predict();
   void correct();
   bool rebuild_needed() const;
   void rebuild();
   void forces(ContactSink* sink);
 
+  const config::Scene& scene_;
   State& s_;
   double dt_;
   double skin_;

@@ -19,6 +19,7 @@ struct State {
   double time = 0.0;
   neighbor::ContactBook contacts;  // history of touching pairs, by owned particle
   bool forces_current = false;     // particles.force/torque belong to this state
+  std::vector<Vec3> position_at_build;  // owned positions at the last Verlet build (resume)
 };
 
 // Gravity tilted by theta: x down the slope, y normal to the base.

@@ -16,9 +16,11 @@ struct Halo {
   std::vector<Vec3> shift;  // ghost k = owned particle ghost_source[n_owned + k] + shift[k]
 };
 
-// Wraps owned particles into the box and appends every periodic image that lies within `width`
-// of the box faces in x and z.
-void build_periodic_ghosts(Particles& p, const Box& box, double width, Halo& halo);
+enum class Wrap { yes, no };
+
+// Wraps owned particles into the box (unless told not to: resuming a stored state) and appends
+// every periodic image that lies within `width` of the box faces in x and z.
+void build_periodic_ghosts(Particles& p, const Box& box, double width, Halo& halo, Wrap wrap = Wrap::yes);
 
 // Copies position (plus shift), velocity and spin from each ghost's source.
 void update_ghosts(Particles& p, const Halo& halo);

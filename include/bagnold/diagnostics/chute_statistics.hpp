@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+// Height-binned statistics of a chute flow (Sec. III-VI), accumulated on sampling steps:
+//
+//   stats.begin_sample(state);  engine.step(&stats);  stats.end_sample(state);
+//
+// The engine reports every touching pair to contact() during the step; end_sample() then reads
+// the particles (positions, velocities and spins of the same instant as the contacts). Other
+// steps run without a sink and cost nothing here. Each rank sums its own particles and contacts;
+// reduce() sums across ranks once, when results are written, through a callable the app gives
+// (an MPI_Allreduce in place; the identity on one rank), so nothing here knows MPI.
+//
+// Contract with the halo: a pair (i, j) with j a periodic image of a particle of this rank
+// (ghost_source[j] >= 0) is reported once and fills both particles' contact statistics. A pair
+// whose j is a copy of another rank's particle (ghost_source[j] < 0) must be reported on both
+// ranks: each rank fills its own particle's statistics and half of the pair sums.
+//
+// Collisions (new contacts, Sec. V) are counted on sampling steps only: a new contact at a
+// sampling step is one that began within the last dt, so collisions / (samples dt) estimates the
+// collision rate without bias in a stationary flow, and their precollisional velocities form the
+// f(w_n) histogram.
+//
+// Blocks: the app calls close_block() at the end of each of the (4) equal production intervals;
+// error bars are 2 standard deviations of the block values (bulk.hpp).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "bagnold/config/scene.hpp"
+#include "bagnold/diagnostics/bin_sums.hpp"
+#include "bagnold/diagnostics/bins.hpp"
+#include "bagnold/diagnostics/q6.hpp"
+#include "bagnold/dem/contact_sink.hpp"
+#include "bagnold/dem/state.hpp"
+
+namespace bagnold::diagnostics {
+
+// Sums a vector element-wise over all ranks, in place.
+using SumAll = std::function<void(std::vector<double>&)>;
+
+// Whole-flow values of one sample, for the flow-state test (flow_state.hpp).
+struct SeriesPoint {
+  double time = 0.0;
+  double kinetic_energy = 0.0;  // translational + rotational, per flowing particle [m g d]
+  double mass_flux = 0.0;       // sum m u_x / (lx lz): mass flow rate per unit width [m/(d t)]
+};
+
+// Everything the outputs need, identical on every rank after reduce().
+struct Reduced {
+  BinSpec bins;
+  double dt = 0.0;
+  std::array<double, 2> bulk{};  // [y_lo, y_hi] of the bulk, in d above the base
+  std::vector<BinSums> blocks;   // closed blocks
+  BinSums open;                  // samples after the last close_block()
+  std::vector<SeriesPoint> series;
+  std::vector<std::size_t> block_ends;  // series index one past each closed block
+
+  BinSums total() const;  // all samples, closed blocks and open
+};
+
+class ChuteStatistics final : public dem::ContactSink {
+ public:
+  ChuteStatistics(const config::Scene& scene, const BinSpec& bins);
+
+  void begin_sample(const dem::State& state);
+  void contact(std::size_t i, std::size_t j, const Vec3& r_ij, const contact::PairGeometry& g,
+               const contact::PairForce& f, bool is_new) override;
+  void end_sample(const dem::State& state);
+  void close_block();
+
+  std::size_t samples() const { return series_.size(); }
+  std::size_t closed_blocks() const { return blocks_.size(); }
+  const BinSpec& bins() const { return bins_; }
+
+  // This rank's running sums as one flat array, for a checkpoint; unpack() restores them into
+  // statistics built on the same bins and returns false when the array does not fit.
+  std::vector<double> pack() const;
+  bool unpack(const std::vector<double>& in);
+
+  // Sums over ranks (collective: every rank calls it with the same number of samples).
+  Reduced reduce(const SumAll& sum_all) const;
+
+ private:
+  // One owned particle's contacts during the current sample.
+  struct Scratch {
+    int contacts = 0;
+    double f1 = 0.0, f2 = 0.0;  // the two largest contact-force magnitudes
+    Vec3 f1_vec, f2_vec;
+    Harmonics6 q{};
+  };
+  void add_particle_contact(std::size_t k, const Vec3& force, const Harmonics6& y);
+
+  BinSpec bins_;
+  double dt_;
+  std::array<double, 2> bulk_;
+  BinSums open_;
+  std::vector<BinSums> blocks_;
+  std::vector<SeriesPoint> series_;  // ke and flux as this rank's sums until reduce()
+  std::vector<double> flowing_;      // this rank's flowing particles, per sample
+  std::vector<std::size_t> block_ends_;
+  const dem::State* state_ = nullptr;
+  std::vector<Scratch> scratch_;
+  bool scratch_ready_ = false;
+};
+
+}  // namespace bagnold::diagnostics

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// Cell lists of the event-driven engine: n³ cubic cells of width w ≥ σ tiling the periodic box, x
+// fastest. A cell keeps its members in a fixed block of slots (count first), so a neighbour scan
+// reads contiguous memory and moving a particle between cells is O(1).
+//
+// Neighbour windows. A partner of a particle in cell (cx, cy, cz) lies in one of nine rows of cells,
+// one per (dy, dz) ∈ {−1, 0, 1}², each a run of consecutive x cells called a window. Inside the box
+// a window is cells cx−1 … cx+1. A row across the sliding y faces belongs to the image box, displaced
+// by ±δ' (lees_edwards.hpp), so its cells do not line up with ours: with f = floor(δ'/w) the window of
+// a top-row cell in the image above is cx−2−f … cx+1−f, and that of a bottom-row cell in the image
+// below is cx−1+f … cx+2+f (four cells cover the three-cell span at any sub-cell offset; the two rules
+// are each other's mirror, so adjacency stays symmetric). Window x indices are raw: outside [0, n)
+// they name a periodic x image, resolved by split_x().
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "bagnold/core/vec3.hpp"
+
+namespace bagnold::ed {
+
+struct CellWindow {
+  int cy = 0, cz = 0;      // row and plane of the cells, inside [0, n)
+  int x_lo = 0, x_hi = 0;  // raw x indices, inclusive
+  int iy = 0, iz = 0;      // which image in y and z the row belongs to: −1, 0 or +1
+};
+
+// Index of a window in the array below: (dy + 1) * 3 + (dz + 1).
+inline std::array<CellWindow, 9> neighbour_windows(int cx, int cy, int cz, int n, bool sliding,
+                                                   int offset) {
+  std::array<CellWindow, 9> windows;
+  for (int dy = -1; dy <= 1; ++dy) {
+    CellWindow row{cy + dy, 0, cx - 1, cx + 1, 0, 0};
+    if (row.cy == n) {
+      row.cy = 0;
+      row.iy = 1;
+      if (sliding) row.x_lo = cx - 2 - offset, row.x_hi = cx + 1 - offset;
+    } else if (row.cy < 0) {
+      row.cy = n - 1;
+      row.iy = -1;
+      if (sliding) row.x_lo = cx - 1 + offset, row.x_hi = cx + 2 + offset;
+    }
+    for (int dz = -1; dz <= 1; ++dz) {
+      CellWindow w = row;
+      w.cz = cz + dz;
+      if (w.cz == n) w.cz = 0, w.iz = 1;
+      if (w.cz < 0) w.cz = n - 1, w.iz = -1;
+      windows[(dy + 1) * 3 + (dz + 1)] = w;
+    }
+  }
+  return windows;
+}
+
+// A raw x index as (cell column in [0, n), periodic image).
+struct XCell {
+  int cx, ix;
+};
+inline XCell split_x(int raw, int n) {
+  XCell c{raw, 0};
+  while (c.cx < 0) c.cx += n, --c.ix;
+  while (c.cx >= n) c.cx -= n, ++c.ix;
+  return c;
+}
+
+class CellGrid {
+ public:
+  // Cells at least min_width wide; members of a cell are at least min_distance apart, which bounds
+  // how many a cell can hold.
+  CellGrid(double length, double min_width, double min_distance, std::size_t particles);
+
+  int cells_per_side() const { return n_; }
+  double width() const { return width_; }
+  double length() const { return length_; }
+  int capacity() const { return stride_ - 1; }
+
+  int index(int cx, int cy, int cz) const { return cx + n_ * (cy + n_ * cz); }
+  std::array<int, 3> coords(int cell) const { return {cell % n_, (cell / n_) % n_, cell / (n_ * n_)}; }
+  // Cell of a position already wrapped into [0, L)³ (clamped against round-off at L).
+  int cell_of(const Vec3& r) const;
+
+  std::span<const std::int32_t> members(int cell) const {
+    const std::int32_t* b = block(cell);
+    return {b + 1, static_cast<std::size_t>(b[0])};
+  }
+  // The cell's block: b[0] members follow in b[1], b[2], …; b[1] … b[kGatherWidth] may always be
+  // read (fixed-width copies, whatever the count).
+  static constexpr int kGatherWidth = 8;
+  const std::int32_t* block(int cell) const { return &slots_[static_cast<std::size_t>(cell) * stride_]; }
+  void insert(int cell, std::int32_t particle);
+  void remove(int cell, std::int32_t particle);
+  void clear();
+
+ private:
+  int n_;
+  double width_, length_;
+  int stride_;                          // slots per cell, the first holds the count
+  std::vector<std::int32_t> slots_;     // n³ blocks of stride_
+  std::vector<std::int32_t> slot_of_;   // per particle: its slot within its cell's block
+};
+
+}  // namespace bagnold::ed

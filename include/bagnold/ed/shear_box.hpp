@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// The shear-box run of the event-driven engine (Sec. II): N rough inelastic hard spheres at volume
+// fraction φ in a cubic Lees–Edwards box under simple shear γ̇ (or at rest, γ̇ = 0, elastic only),
+// started from a random packing (packing.hpp), equilibrated, then averaged over 4 blocks of equal
+// collision count. Errors are 2 standard deviations of the 4 block values (sample deviation, n − 1),
+// the paper's convention. The TC model (engine.hpp) is on when spec.tc_duration > 0.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bagnold/config/scene.hpp"
+
+namespace bagnold::ed {
+
+struct MeanErr {
+  double mean = 0, err = 0;
+};
+
+struct ShearBoxResult {
+  std::string flow_state;       // "steady", "overlap" or "inelastic_collapse"
+  std::string order;            // "random" or "ordered": ordered when Q6 > kOrderedQ6
+  std::string failure_message;  // one line explaining a failure (empty if none)
+  std::uint64_t collisions = 0;  // in the averaging stage
+  double wall_s = 0;             // whole run, packing included
+  double collisions_per_s = 0;   // equilibration + averaging collisions over their wall time
+  double sim_time = 0;           // simulated duration of the averaging stage
+  // Names as DESIGN.md's summary.json bulk (measurements.hpp defines each), plus alpha, T_wn, C of
+  // the f(w_n) fit (wn_distribution.hpp).
+  std::vector<std::pair<std::string, MeanErr>> bulk;
+  std::vector<double> wn_edges, wn_histogram;  // f(w_n), w_n in units of √(T/m), T of Eq. 5
+};
+
+// Q6 over collision normals (bond_order.hpp): random states measured with this code give 0.017
+// (sheared, φ = 0.5, N = 500), 0.045–0.05 (sheared, φ = 0.56–0.58) and 0.07 (elastic glass at rest,
+// φ = 0.6); the paper's DE values are below 0.025. A crystal's bonds give 0.575 (fcc) and an ordered
+// sheared state of sliding close-packed layers has the same in-plane bonds. The threshold sits
+// between, nearer the random side; it has not been calibrated on an ordered state of this code.
+inline constexpr double kOrderedQ6 = 0.15;
+
+using Progress = std::function<void(const std::string& line)>;
+
+// Throws std::invalid_argument naming the shear_box key of a bad spec.
+ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t seed, const Progress& progress);
+
+}  // namespace bagnold::ed

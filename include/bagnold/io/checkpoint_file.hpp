@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// The checkpoint file: named one-dimensional arrays and string attributes in HDF5, with a format
+// version and a checksum over everything. Written atomically (temporary file, flush, rename: the
+// previous checkpoint stays in place until the new one is complete); verified on read. Knows no
+// physics: dem::State <-> CheckpointData lives with the caller.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace bagnold::io {
+
+inline constexpr std::int64_t kCheckpointFormat = 1;
+
+struct CheckpointData {
+  std::map<std::string, std::string> attributes;
+  std::map<std::string, std::vector<double>> reals;
+  std::map<std::string, std::vector<std::uint64_t>> integers;
+};
+
+// A checkpoint that cannot be used: missing, truncated, damaged, another format version.
+class BadCheckpoint : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws std::runtime_error naming the path and the cause when the file cannot be written; the
+// previous file at `path`, if any, is then left untouched.
+void write_checkpoint(const std::string& path, const CheckpointData& data);
+
+// Throws BadCheckpoint with one line naming the path and what is wrong.
+CheckpointData read_checkpoint(const std::string& path);
+
+}  // namespace bagnold::io

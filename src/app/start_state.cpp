@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+#include "start_state.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "bagnold/config/load.hpp"
+#include "bagnold/setup/chute.hpp"
+#include "state_checkpoint.hpp"
+
+namespace bagnold::app {
+
+namespace {
+
+io::CheckpointData read(const std::string& path) {
+  try {
+    return io::read_checkpoint(path);
+  } catch (const io::BadCheckpoint& e) {
+    throw config::InputError(e.what());
+  }
+}
+
+// The first line where two TOML texts differ, for the message of a mismatched restart.
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const std::size_t ei = a.find('\n', i), ej = b.find('\n', j);
+    const std::string la = a.substr(i, ei - i), lb = b.substr(j, ej - j);
+    if (la != lb) return "checkpoint has '" + la + "', the scene '" + lb + "'";
+    if (ei == std::string::npos || ej == std::string::npos) break;
+    i = ei + 1;
+    j = ej + 1;
+  }
+  return "the scenes differ";
+}
+
+std::size_t flowing(const Particles& p) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) n += !p.frozen[i];
+  return n;
+}
+
+}  // namespace
+
+StartState start_state(const config::Scene& scene, const std::string& restart) {
+  StartState start;
+  if (!restart.empty()) {
+    const io::CheckpointData data = read(restart);
+    const std::string expected = trajectory_fingerprint(scene);
+    const auto it = data.attributes.find("fingerprint");
+    if (it == data.attributes.end() || it->second != expected)
+      throw config::InputError(restart + ": written for another scene than " + scene.source + " (" +
+                               first_difference(it == data.attributes.end() ? "" : it->second, expected) +
+                               "); only run.steps, run.wall_limit, run.thermo_every and output.* may change");
+    start.state = state_from_checkpoint(data, restart);
+    start.statistics = data.reals.at("statistics");
+    start.origin = "restart " + restart;
+    return start;
+  }
+  if (!scene.run.initial.empty()) {
+    const std::string& path = scene.run.initial;
+    start.state = state_from_checkpoint(read(path), path);
+    dem::State& s = start.state;
+    if (s.box.lx != scene.box.base_x || s.box.lz != scene.box.base_z)
+      throw config::InputError(scene.source + ": run.initial: " + path + " holds a " + std::to_string(s.box.lx) +
+                               " d x " + std::to_string(s.box.lz) + " d base, the scene asks for " +
+                               std::to_string(scene.box.base_x) + " d x " + std::to_string(scene.box.base_z) + " d");
+    if (flowing(s.particles) != static_cast<std::size_t>(scene.particles.count))
+      throw config::InputError(scene.source + ": run.initial: " + path + " holds " +
+                               std::to_string(flowing(s.particles)) + " flowing particles, particles.count is " +
+                               std::to_string(scene.particles.count));
+    // A new run: clock and statistics from zero, this scene's angle and contact law.
+    s.step = 0;
+    s.time = 0.0;
+    s.gravity = dem::tilted_gravity(scene.chute.angle_deg);
+    s.forces_current = false;
+    s.position_at_build.clear();
+    start.origin = "initial " + path;
+    return start;
+  }
+  start.state = setup::pour_chute(scene, [](const std::string& line) { spdlog::info("{}", line); });
+  start.origin = "pour";
+  return start;
+}
+
+}  // namespace bagnold::app

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: MIT
+#include "bagnold/diagnostics/bulk.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace bagnold::diagnostics {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Mean and sample standard deviation of the finite values.
+std::array<double, 2> mean_std(const std::vector<double>& values) {
+  double sum = 0.0, n = 0.0;
+  for (double v : values)
+    if (std::isfinite(v)) sum += v, n += 1.0;
+  if (n == 0.0) return {kNaN, kNaN};
+  const double mean = sum / n;
+  double ss = 0.0;
+  for (double v : values)
+    if (std::isfinite(v)) ss += (v - mean) * (v - mean);
+  return {mean, n > 1.0 ? std::sqrt(ss / (n - 1.0)) : kNaN};
+}
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+std::size_t bulk_index(std::string_view name) {
+  return static_cast<std::size_t>(std::find(kBulkNames.begin(), kBulkNames.end(), name) - kBulkNames.begin());
+}
+
+std::array<std::size_t, 2> bulk_bins(const BinSpec& bins, const std::array<double, 2>& range) {
+  std::size_t first = bins.count, last = 0;
+  for (std::size_t b = 0; b < bins.count; ++b) {
+    const double y = bins.centre(b);
+    if (y < range[0] || y > range[1]) continue;
+    first = std::min(first, b);
+    last = b + 1;
+  }
+  return first < last ? std::array<std::size_t, 2>{first, last} : std::array<std::size_t, 2>{0, 0};
+}
+
+std::vector<double> bulk_values(const BinSums& sums, const BinSpec& bins, double dt,
+                                const std::array<double, 2>& range) {
+  const Profiles p = compute_profiles(sums, bins, dt);
+  const auto [first, last] = bulk_bins(bins, range);
+
+  // Per-bin ratios, in kBulkNames order from T_star on.
+  constexpr std::size_t kPerBinFirst = 10;
+  std::vector<std::vector<double>> per_bin(kBulkNames.size() - kPerBinFirst);
+  std::vector<double> phi;
+  BinSums pooled(1);
+  for (std::size_t b = first; b < last; ++b) {
+    if (!(p.number[b] > 0.0)) continue;
+    phi.push_back(p.phi[b]);
+    for (std::size_t f = field::particles; f < field::contact_stress; ++f) pooled.at(0, f) += sums.at(b, f);
+    const double g = p.gammadot[b], g2 = g * g, t = p.temperature[b];
+    const Tensor& s = p.sigma[b];
+    const double values[] = {
+        t / g2,                              // T*, Sec. IV
+        p.dissipation[b] / std::pow(t, 1.5),  // D*, Fig. 12
+        -s[0] / g2, -s[4] / g2, -s[8] / g2,   // B_xx, B_yy, B_zz (Eq. 12)
+        -s[3] / g2,                           // B_xy from sigma_yx
+        -s[3] / s[4],                         // Eq. 2
+        p.spin[b][2] / g,                     // Fig. 16
+        p.collision_frequency[b] / g,         // Eq. 6
+        2.0 * p.collision_frequency[b] / g,
+        p.anisotropy[b][0], p.anisotropy[b][1], p.anisotropy[b][2],
+        p.anisotropy[b][3], p.anisotropy[b][4], p.anisotropy[b][5]};
+    for (std::size_t k = 0; k < per_bin.size(); ++k) per_bin[k].push_back(values[k]);
+  }
+
+  std::vector<double> out(kBulkNames.size(), kNaN);
+  const auto [phi_mean, phi_spread] = mean_std(phi);
+  out[0] = phi_mean;
+  out[1] = phi_spread;
+  // The pooled particle statistics through the per-bin formulas, as one bin.
+  pooled.samples() = 1.0;
+  const Profiles q = compute_profiles(pooled, BinSpec{0.0, 1.0, 1, 1.0, 1.0}, dt);
+  out[2] = q.coordination[0];
+  for (std::size_t k = 0; k < 4; ++k) out[3 + k] = q.z[0][k];
+  out[7] = q.force_ratio[0];
+  out[8] = q.force_cosine[0];
+  out[9] = q.q6[0];
+  for (std::size_t k = 0; k < per_bin.size(); ++k) out[kPerBinFirst + k] = mean_std(per_bin[k])[0];
+  return out;
+}
+
+double block_error(const std::vector<double>& values) { return 2.0 * mean_std(values)[1]; }
+
+std::vector<BulkStatistic> bulk_statistics(const Reduced& r) {
+  const std::vector<double> mean = bulk_values(r.total(), r.bins, r.dt, r.bulk);
+  std::vector<std::vector<double>> per_block(kBulkNames.size());
+  for (const BinSums& block : r.blocks) {
+    const std::vector<double> v = bulk_values(block, r.bins, r.dt, r.bulk);
+    for (std::size_t k = 0; k < v.size(); ++k) per_block[k].push_back(v[k]);
+  }
+  std::vector<BulkStatistic> out(kBulkNames.size());
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = {mean[k], block_error(per_block[k])};
+  return out;
+}
+
+nlohmann::json bulk_json(const Reduced& r) {
+  const std::vector<BulkStatistic> stats = bulk_statistics(r);
+  auto entry = [&](std::string_view name) {
+    const BulkStatistic& s = stats[bulk_index(name)];
+    return nlohmann::json{{"mean", number(s.mean)}, {"err", number(s.err)}};
+  };
+  nlohmann::json bulk = nlohmann::json::object();
+  for (std::string_view name : kBulkNames) {
+    if (name.starts_with("Z") || name.starts_with("aniso_")) continue;
+    bulk[std::string(name)] = entry(name);
+  }
+  bulk["Z"] = {entry("Z0"), entry("Z1"), entry("Z2"), entry("Z3plus")};
+  nlohmann::json anisotropy = nlohmann::json::object();
+  for (std::string_view name : kBulkNames)
+    if (name.starts_with("aniso_")) anisotropy[std::string(name.substr(6))] = entry(name);
+  bulk["anisotropy"] = anisotropy;
+  return bulk;
+}
+
+nlohmann::json sampling_json(const Reduced& r) {
+  const auto [first, last] = bulk_bins(r.bins, r.bulk);
+  return {{"bulk_range", {r.bulk[0], r.bulk[1]}}, {"bins_in_bulk", last - first},
+          {"bin_width", r.bins.width},           {"y_base", r.bins.y_base},
+          {"samples", r.total().samples()},      {"blocks", r.blocks.size()}};
+}
+
+bool converged(const Reduced& r, double rel) {
+  if (r.blocks.size() < 4) return false;
+  const std::vector<BulkStatistic> stats = bulk_statistics(r);
+  for (std::string_view name : {"phi", "coordination", "T_star", "B_xx", "B_yy", "B_zz", "B_xy",
+                                "tan_theta_measured", "nu_star"}) {
+    const BulkStatistic& s = stats[bulk_index(name)];
+    if (!(s.err <= rel * std::abs(s.mean))) return false;
+  }
+  return true;
+}
+
+}  // namespace bagnold::diagnostics

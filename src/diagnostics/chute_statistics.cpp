@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: MIT
+#include "bagnold/diagnostics/chute_statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace bagnold::diagnostics {
+
+ChuteStatistics::ChuteStatistics(const config::Scene& scene, const BinSpec& bins)
+    : bins_(bins), dt_(scene.resolved.dt), bulk_(scene.diagnostics.bulk), open_(bins.count) {
+  if (bins.count == 0 || !(bins.width > 0.0)) throw std::invalid_argument("diagnostics: no height bins");
+}
+
+void ChuteStatistics::begin_sample(const dem::State& state) {
+  state_ = &state;
+  scratch_ready_ = false;
+}
+
+void ChuteStatistics::add_particle_contact(std::size_t k, const Vec3& force, const Harmonics6& y) {
+  Scratch& s = scratch_[k];
+  ++s.contacts;
+  for (std::size_t m = 0; m < y.size(); ++m) s.q[m] += y[m];
+  const double magnitude = norm(force);
+  if (magnitude > s.f1) {
+    s.f2 = s.f1;
+    s.f2_vec = s.f1_vec;
+    s.f1 = magnitude;
+    s.f1_vec = force;
+  } else if (magnitude > s.f2) {
+    s.f2 = magnitude;
+    s.f2_vec = force;
+  }
+}
+
+void ChuteStatistics::contact(std::size_t i, std::size_t j, const Vec3& r_ij,
+                              const contact::PairGeometry& g, const contact::PairForce& f,
+                              bool is_new) {
+  const Particles& p = state_->particles;
+  if (!scratch_ready_) {
+    scratch_.assign(p.n_owned, Scratch{});
+    scratch_ready_ = true;
+  }
+  const bool j_owned = j < p.n_owned;
+  const bool j_local = j_owned || p.ghost_source[j] >= 0;
+  const std::size_t j_source = j_owned ? j : static_cast<std::size_t>(p.ghost_source[j]);
+  const double weight = j_local ? 1.0 : 0.5;
+
+  const Vec3 force = f.f_n * g.n + f.f_t;  // on i (A3)
+  const double y_i = p.position[i].y - bins_.y_base;
+  const double y_j = y_i - r_ij.y;
+
+  // Contact stress, sum r_ij F_ij over the part of the branch in each bin (the Irving-Kirkwood
+  // line between the centres).
+  const double rf[9] = {r_ij.x * force.x, r_ij.x * force.y, r_ij.x * force.z,
+                        r_ij.y * force.x, r_ij.y * force.y, r_ij.y * force.z,
+                        r_ij.z * force.x, r_ij.z * force.y, r_ij.z * force.z};
+  for_each_segment_bin(bins_, y_j, y_i, [&](std::size_t b, double fraction) {
+    for (std::size_t k = 0; k < 9; ++k) open_.at(b, field::contact_stress + k) += weight * fraction * rf[k];
+  });
+
+  const std::size_t b = bin_of(bins_, 0.5 * (y_i + y_j));  // the contact point
+  if (b < bins_.count) {
+    open_.at(b, field::dissipation + 0) += weight * f.power_normal;
+    open_.at(b, field::dissipation + 1) += weight * f.power_tangential;
+    open_.at(b, field::dissipation + 2) += weight * f.power_slip;
+    if (is_new) {
+      open_.at(b, field::collisions) += weight;
+      const double w_n = std::max(0.0, -g.v_n);  // approach speed before contact (Sec. V)
+      const auto slot = std::min(kRawBins, static_cast<std::size_t>(w_n / kRawWidth));
+      open_.at(b, field::wn + slot) += weight;
+    }
+  }
+
+  const Harmonics6 y = harmonics6(g.n);  // Eq. 4; the same for -n (l even)
+  if (!p.frozen[i]) add_particle_contact(i, force, y);
+  if (j_local && !p.frozen[j_source]) add_particle_contact(j_source, -1.0 * force, y);
+}
+
+void ChuteStatistics::end_sample(const dem::State& state) {
+  const Particles& p = state.particles;
+  if (!scratch_ready_) scratch_.assign(p.n_owned, Scratch{});
+  SeriesPoint point;
+  point.time = state.time;
+  double flowing = 0.0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (p.frozen[i]) continue;
+    const Vec3 u = p.velocity[i], w = p.spin[i];
+    const double y = p.position[i].y - bins_.y_base;
+    flowing += 1.0;
+    point.kinetic_energy += 0.5 * kMass * norm2(u) + 0.5 * kInertia * norm2(w);
+    point.mass_flux += kMass * u.x;
+
+    const double uu[6] = {u.x * u.x, u.y * u.y, u.z * u.z, u.x * u.y, u.x * u.z, u.y * u.z};
+    const double ww[6] = {w.x * w.x, w.y * w.y, w.z * w.z, w.x * w.y, w.x * w.z, w.y * w.z};
+    for_each_sphere_bin(bins_, y, [&](std::size_t b, double fraction) {
+      const double mw = kMass * fraction;
+      open_.at(b, field::mass) += mw;
+      for (int k = 0; k < 3; ++k) {
+        open_.at(b, field::momentum + k) += mw * u[k];
+        open_.at(b, field::spin + k) += mw * w[k];
+      }
+      for (int k = 0; k < 6; ++k) {
+        open_.at(b, field::velocity2 + k) += mw * uu[k];
+        open_.at(b, field::spin2 + k) += mw * ww[k];
+      }
+    });
+
+    const std::size_t b = bin_of(bins_, y);
+    if (b == bins_.count) continue;
+    const Scratch& s = scratch_[i];
+    open_.at(b, field::particles) += 1.0;
+    open_.at(b, field::contacts) += s.contacts;
+    open_.at(b, field::z + std::min(s.contacts, 3)) += 1.0;
+    if (s.contacts >= 2) {
+      open_.at(b, field::multi) += 1.0;
+      open_.at(b, field::force_ratio) += s.f1 > 0.0 ? s.f2 / s.f1 : 0.0;  // Sec. III.A, Fig. 5
+      if (s.f2 > 0.0) open_.at(b, field::force_cosine) += dot(s.f1_vec, s.f2_vec) / (s.f1 * s.f2);  // Fig. 8
+    }
+    if (s.contacts >= 1) {
+      open_.at(b, field::q6_particles) += 1.0;
+      for (std::size_t m = 0; m < s.q.size(); ++m) open_.at(b, field::q6 + m) += s.q[m] / s.contacts;
+    }
+  }
+  point.mass_flux /= bins_.lx * bins_.lz;
+  open_.samples() += 1.0;
+  series_.push_back(point);
+  flowing_.push_back(flowing);
+  state_ = nullptr;
+  scratch_ready_ = false;
+}
+
+void ChuteStatistics::close_block() {
+  blocks_.push_back(open_);
+  open_ = BinSums(bins_.count);
+  block_ends_.push_back(series_.size());
+}
+
+std::vector<double> ChuteStatistics::pack() const {
+  // [blocks, series length, block ends..., each block's sums..., open sums, (t, ke, flux, n)...]
+  std::vector<double> out{static_cast<double>(blocks_.size()), static_cast<double>(series_.size())};
+  for (std::size_t e : block_ends_) out.push_back(static_cast<double>(e));
+  for (const BinSums& b : blocks_) out.insert(out.end(), b.values().begin(), b.values().end());
+  out.insert(out.end(), open_.values().begin(), open_.values().end());
+  for (std::size_t k = 0; k < series_.size(); ++k) {
+    out.insert(out.end(), {series_[k].time, series_[k].kinetic_energy, series_[k].mass_flux, flowing_[k]});
+  }
+  return out;
+}
+
+bool ChuteStatistics::unpack(const std::vector<double>& in) {
+  const std::size_t per_block = open_.values().size();
+  if (in.size() < 2) return false;
+  const auto n_blocks = static_cast<std::size_t>(in[0]);
+  const auto n_series = static_cast<std::size_t>(in[1]);
+  if (in.size() != 2 + n_blocks + per_block * (n_blocks + 1) + 4 * n_series) return false;
+  auto it = in.begin() + 2;
+  block_ends_.assign(it, it + static_cast<std::ptrdiff_t>(n_blocks));
+  it += static_cast<std::ptrdiff_t>(n_blocks);
+  blocks_.assign(n_blocks, BinSums(bins_.count));
+  for (BinSums& b : blocks_) {
+    std::copy(it, it + static_cast<std::ptrdiff_t>(per_block), b.values().begin());
+    it += static_cast<std::ptrdiff_t>(per_block);
+  }
+  std::copy(it, it + static_cast<std::ptrdiff_t>(per_block), open_.values().begin());
+  it += static_cast<std::ptrdiff_t>(per_block);
+  series_.resize(n_series);
+  flowing_.resize(n_series);
+  for (std::size_t k = 0; k < n_series; ++k, it += 4) {
+    series_[k] = {it[0], it[1], it[2]};
+    flowing_[k] = it[3];
+  }
+  return true;
+}
+
+Reduced ChuteStatistics::reduce(const SumAll& sum_all) const {
+  const std::size_t per_block = open_.values().size();
+  const std::size_t n = series_.size();
+  std::vector<double> flat;
+  flat.reserve(per_block * (blocks_.size() + 1) + 3 * n);
+  for (const BinSums& s : blocks_) flat.insert(flat.end(), s.values().begin(), s.values().end());
+  flat.insert(flat.end(), open_.values().begin(), open_.values().end());
+  for (std::size_t k = 0; k < n; ++k) {
+    flat.push_back(series_[k].kinetic_energy);
+    flat.push_back(series_[k].mass_flux);
+    flat.push_back(flowing_[k]);
+  }
+  sum_all(flat);
+
+  Reduced r;
+  r.bins = bins_;
+  r.dt = dt_;
+  r.bulk = bulk_;
+  r.block_ends = block_ends_;
+  auto next = flat.begin();
+  // Every rank takes the same samples: the count is this rank's, not the sum.
+  auto take = [&](BinSums& s, const BinSums& local) {
+    s = BinSums(bins_.count);
+    std::copy(next, next + static_cast<std::ptrdiff_t>(per_block), s.values().begin());
+    s.samples() = local.samples();
+    next += static_cast<std::ptrdiff_t>(per_block);
+  };
+  r.blocks.resize(blocks_.size());
+  for (std::size_t k = 0; k < blocks_.size(); ++k) take(r.blocks[k], blocks_[k]);
+  take(r.open, open_);
+  r.series.resize(n);
+  for (std::size_t k = 0; k < n; ++k, next += 3) {
+    const double flowing = next[2];
+    r.series[k] = {series_[k].time, flowing > 0.0 ? next[0] / flowing : 0.0, next[1]};
+  }
+  return r;
+}
+
+BinSums Reduced::total() const {
+  BinSums sum = open;
+  for (const BinSums& s : blocks) sum += s;
+  return sum;
+}
+
+}  // namespace bagnold::diagnostics

@@ -1,0 +1,422 @@
+// SPDX-License-Identifier: MIT
+#include "bagnold/ed/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace bagnold::ed {
+
+namespace {
+
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+double& component(Vec3& v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+
+double wrap(double x, double length) {
+  x -= length * std::floor(x / length);
+  return x >= length ? x - length : x;
+}
+
+// 1/ν_E with Enskog's per-particle collision rate ν_E = 24 φ g0 √(T/πm)/σ, g0 = (1 − φ/2)/(1 − φ)³
+// (Carnahan–Starling contact value): the time scale of the collapse test before any collision.
+double enskog_mean_free_time(double phi, double temperature, double sigma) {
+  const double g0 = (1.0 - 0.5 * phi) / std::pow(1.0 - phi, 3);
+  const double rate = 24.0 * phi * g0 * std::sqrt(temperature / (std::numbers::pi * kMass)) / sigma;
+  return rate > 0.0 ? 1.0 / rate : kNever;
+}
+
+}  // namespace
+
+Engine::Engine(const EngineParams& params, std::vector<Vec3> positions, std::vector<Vec3> velocities,
+               std::vector<Vec3> spins)
+    : params_(params),
+      grid_(params.length, params.final_diameter * (1.0 + 1e-9), params.diameter, positions.size()),
+      le_(params.length, grid_.cells_per_side(), params.shear_rate),
+      tree_(positions.size()) {
+  const std::size_t n = positions.size();
+  if (velocities.size() != n || spins.size() != n)
+    throw std::invalid_argument("ed::Engine: positions, velocities and spins differ in length");
+  if (params.growth_rate < 0.0 || params.final_diameter < params.diameter)
+    throw std::invalid_argument("ed::Engine: spheres may only grow");
+  const double length = params.length;
+  kin_.resize(n);
+  coords_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 r = positions[i];
+    Vec3 v = velocities[i];
+    const double images_up = std::floor(r.y / length);
+    v.x -= images_up * le_.image_velocity();  // δ = 0 at t = 0: a plain wrap in x
+    r = {wrap(r.x, length), wrap(r.y, length), wrap(r.z, length)};
+    kin_[i] = {r, 0.0, v, 0, -1};
+  }
+  spin_ = std::move(spins);
+  const std::size_t most = images_.size() * static_cast<std::size_t>(grid_.capacity()) + CellGrid::kGatherWidth;
+  candidates_.resize(most);
+  candidate_image_.resize(most);
+  event_.resize(n);
+  last_collision_.assign(n, -kNever);
+  burst_.assign(n, 0);
+  id_.resize(n);
+  std::iota(id_.begin(), id_.end(), 0);
+  double sum_u2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum_u2 += norm2(peculiar_velocity(i));
+  mean_free_time_ = enskog_mean_free_time(volume_fraction(), n ? kMass * sum_u2 / (3.0 * n) : 0.0, diameter());
+  rebuild();
+}
+
+double Engine::volume_fraction() const {
+  const double sigma = diameter();
+  return static_cast<double>(size()) * std::numbers::pi / 6.0 * sigma * sigma * sigma /
+         std::pow(params_.length, 3);
+}
+
+Vec3 Engine::peculiar_velocity(std::size_t i) const {
+  Vec3 u = kin_[i].v;
+  u.x -= params_.shear_rate * (position(i).y - 0.5 * params_.length);
+  return u;
+}
+
+void Engine::advance(std::int32_t i) {
+  Kinematics& k = kin_[i];
+  k.r += (t_ - k.t) * k.v;
+  k.t = t_;
+}
+
+void Engine::rebuild() {
+  grid_.clear();
+  for (std::size_t i = 0; i < size(); ++i) {
+    advance(static_cast<std::int32_t>(i));
+    kin_[i].cell = grid_.cell_of(kin_[i].r);
+    coords_[i] = grid_.coords(kin_[i].cell);
+    grid_.insert(kin_[i].cell, static_cast<std::int32_t>(i));
+  }
+  for (std::size_t i = 0; i < size(); ++i) {
+    predict(static_cast<std::int32_t>(i));
+    schedule(static_cast<std::int32_t>(i));
+  }
+}
+
+void Engine::gather(const CellWindow& w, int x_lo, int x_hi) {
+  constexpr int width = CellGrid::kGatherWidth;
+  const int n = grid_.cells_per_side();
+  const double length = params_.length;
+  const double image_shift = w.iy != 0 ? w.iy * le_.shift(t_) : 0.0;
+  for (int raw = x_lo; raw <= x_hi; ++raw) {
+    const XCell column = split_x(raw, n);
+    const int image = n_images_++;
+    images_[image] = {{image_shift + column.ix * length, w.iy * length, w.iz * length},
+                      w.iy * le_.image_velocity()};
+    const std::int32_t* block = grid_.block(grid_.index(column.cx, w.cy, w.cz));
+    const int count = block[0];
+    std::int32_t* members = &candidates_[n_candidates_];
+    std::int32_t* images = &candidate_image_[n_candidates_];
+    std::memcpy(members, block + 1, width * sizeof(std::int32_t));
+    std::fill_n(images, width, image);
+    if (count > width) [[unlikely]] {
+      std::memcpy(members + width, block + 1 + width, (count - width) * sizeof(std::int32_t));
+      std::fill_n(images + width, count - width, image);
+    }
+    n_candidates_ += count;
+  }
+}
+
+bool Engine::test_candidates(std::int32_t i) {
+  return params_.growth_rate > 0.0 ? test_candidates_with<true>(i) : test_candidates_with<false>(i);
+}
+
+template <bool Growing>
+bool Engine::test_candidates_with(std::int32_t i) {
+  const double sigma = diameter();
+  const Vec3 r_i = position(i);
+  const Vec3 v_i = kin_[i].v;
+  double best = event_[i].collision_time - t_;
+  std::int32_t partner = -1;
+  for (int m = 0; m < n_candidates_; ++m) {
+    const std::int32_t j = candidates_[m];
+    const Image& image = images_[candidate_image_[m]];
+    const Kinematics& b = kin_[j];
+    const Vec3 dr = r_i - image.offset - b.r - (t_ - b.t) * b.v;
+    Vec3 dv = v_i - b.v;
+    dv.x -= image.dvx;
+    double tau = Growing ? time_to_contact(dr, dv, sigma, params_.growth_rate) : time_to_contact(dr, dv, sigma);
+    tau = j == i ? std::numeric_limits<double>::infinity() : tau;
+    const bool earlier = tau < best;
+    best = earlier ? tau : best;
+    partner = earlier ? j : partner;
+  }
+  if (partner < 0) return false;
+  Event& e = event_[i];
+  e.collision_time = t_ + best;
+  e.partner = partner;
+  e.partner_count = kin_[partner].count;
+  return true;
+}
+
+void Engine::predict_crossing(std::int32_t i) {
+  const Kinematics& k = kin_[i];
+  const auto& c = coords_[i];
+  const int n = grid_.cells_per_side();
+  const double w = grid_.width();
+  double best = kNever;
+  int face = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double v = k.v[axis];
+    if (v > 0.0) {
+      const double bound = c[axis] == n - 1 ? params_.length : (c[axis] + 1) * w;
+      const double tau = (bound - k.r[axis]) / v;
+      if (tau < best) best = tau, face = 2 * axis + 1;
+    } else if (v < 0.0) {
+      const double tau = (c[axis] * w - k.r[axis]) / v;
+      if (tau < best) best = tau, face = 2 * axis;
+    }
+  }
+  event_[i].crossing_time = std::max(t_, k.t + best);
+  event_[i].crossing = face;
+}
+
+void Engine::predict(std::int32_t i) {
+  Event& e = event_[i];
+  e.collision_time = kNever;
+  e.partner = -1;
+  const auto& c = coords_[i];
+  begin_scan();
+  for (const CellWindow& w :
+       neighbour_windows(c[0], c[1], c[2], grid_.cells_per_side(), le_.sliding(), le_.window_offset()))
+    gather(w, w.x_lo, w.x_hi);
+  test_candidates(i);
+  predict_crossing(i);
+}
+
+bool Engine::collapsing(std::int32_t i) {
+  if (t_ - last_collision_[i] < params_.collapse_window * mean_free_time_)
+    ++burst_[i];
+  else
+    burst_[i] = 0;
+  return burst_[i] >= params_.collapse_collisions;
+}
+
+RunStatus Engine::collide(std::int32_t i, std::int32_t j, CollisionObserver* observer) {
+  advance(i);
+  advance(j);
+  Kinematics& a = kin_[i];
+  Kinematics& b = kin_[j];
+  Vec3 dr = a.r - b.r;
+  Vec3 dv = a.v - b.v;
+  le_.minimum_image(dr, dv, t_);
+  const double distance = norm(dr);
+  const double sigma = diameter();
+  const double error = std::abs(distance / sigma - 1.0);
+  stats_.largest_contact_error = std::max(stats_.largest_contact_error, error);
+  if (error > params_.overlap_tolerance) {
+    std::ostringstream msg;
+    msg << "particles " << id_[i] << " and " << id_[j] << " collide at t = " << t_ << " at distance "
+        << distance << " (diameter " << sigma << "): overlap beyond round-off after " << stats_.collisions
+        << " collisions";
+    failure_ = msg.str();
+    return RunStatus::overlap;
+  }
+  const bool collapse_i = collapsing(i);
+  if (collapse_i || collapsing(j)) {
+    std::ostringstream msg;
+    msg << "inelastic collapse at t = " << t_ << ": particle " << id_[collapse_i ? i : j] << " collided "
+        << params_.collapse_collisions << " times in a row within " << params_.collapse_window
+        << " mean free times of each other (after " << stats_.collisions << " collisions)";
+    failure_ = msg.str();
+    return RunStatus::inelastic_collapse;
+  }
+  const double tc = params_.tc_duration;
+  const bool elastic = tc > 0.0 && (t_ - last_collision_[i] < tc || t_ - last_collision_[j] < tc);
+  last_collision_[i] = last_collision_[j] = t_;
+
+  const Vec3 normal = (1.0 / distance) * dr;
+  const CollisionOutcome out = collide_rough_spheres(normal, dv, spin_[i] + spin_[j], sigma,
+                                                     elastic ? 1.0 : params_.e_n, params_.e_t,
+                                                     params_.growth_rate);
+  a.v += (1.0 / kMass) * out.impulse;
+  b.v -= (1.0 / kMass) * out.impulse;
+  spin_[i] += out.spin_change;
+  spin_[j] += out.spin_change;
+  ++a.count;
+  ++b.count;
+  ++stats_.collisions;
+  if (observer) observer->on_collision({i, j, t_, dr, out});
+
+  if (stats_.collisions % size() == 0)  // measured from now on: N t / (2 collisions)
+    mean_free_time_ = static_cast<double>(size()) * t_ / (2.0 * static_cast<double>(stats_.collisions));
+
+  predict(i);
+  schedule(i);
+  predict(j);
+  schedule(j);
+  return RunStatus::ok;
+}
+
+void Engine::cross(std::int32_t i, CollisionObserver* observer) {
+  advance(i);
+  Kinematics& k = kin_[i];
+  const int axis = event_[i].crossing / 2;
+  const bool up = (event_[i].crossing & 1) != 0;
+  auto c = coords_[i];
+  const int n = grid_.cells_per_side();
+  const double w = grid_.width();
+  const double length = params_.length;
+  const bool through_sliding_face = axis == 1 && (up ? c[1] == n - 1 : c[1] == 0);
+  if (through_sliding_face) {
+    const int direction = up ? 1 : -1;
+    BoundaryCrossing record{i, direction, t_, le_.shift(t_), k.r, k.v, {}, {}};
+    k.r.y = up ? 0.0 : length;
+    k.r.x = wrap(k.r.x - direction * record.shift, length);
+    k.v.x -= direction * le_.image_velocity();
+    c[0] = std::min(static_cast<int>(k.r.x / w), n - 1);
+    c[1] = up ? 0 : n - 1;
+    record.position_after = k.r;
+    record.velocity_after = k.v;
+    if (observer) observer->on_boundary_crossing(record);
+  } else {
+    double& x = component(k.r, axis);
+    if (up) {
+      ++c[axis];
+      x = c[axis] * w;
+      if (c[axis] == n) c[axis] = 0, x = 0.0;
+    } else {
+      x = c[axis] * w;
+      if (--c[axis] < 0) c[axis] = n - 1, x = length;
+    }
+  }
+  const int cell = grid_.index(c[0], c[1], c[2]);
+  grid_.remove(k.cell, i);
+  grid_.insert(cell, i);
+  k.cell = cell;
+  coords_[i] = c;
+  ++stats_.crossings;
+
+  if (through_sliding_face) {
+    predict(i);
+  } else {
+    const auto windows = neighbour_windows(c[0], c[1], c[2], n, le_.sliding(), le_.window_offset());
+    const int lead = up ? 1 : -1;
+    begin_scan();
+    for (int index = 0; index < 9; ++index) {
+      const CellWindow& win = windows[index];
+      if (axis == 0)
+        gather(win, up ? win.x_hi : win.x_lo, up ? win.x_hi : win.x_lo);
+      else if ((axis == 1 ? index / 3 : index % 3) - 1 == lead)
+        gather(win, win.x_lo, win.x_hi);
+    }
+    test_candidates(i);
+    predict_crossing(i);
+  }
+  schedule(i);
+}
+
+void Engine::pass_window_event() {
+  le_.pass_event();
+  ++stats_.window_events;
+  const int n = grid_.cells_per_side();
+  const int f = le_.window_offset();
+  const bool forward = params_.shear_rate > 0.0;
+  for (int cz = 0; cz < n; ++cz)
+    for (int cx = 0; cx < n; ++cx) {
+      const auto windows = neighbour_windows(cx, n - 1, cz, n, true, f);
+      const int raw = forward ? cx - 2 - f : cx + 1 - f;  // the column that slid in
+      begin_scan();
+      for (int index = 6; index < 9; ++index) gather(windows[index], raw, raw);
+      for (const std::int32_t i : grid_.members(grid_.index(cx, n - 1, cz)))
+        if (test_candidates(i)) schedule(i);
+    }
+}
+
+RunStatus Engine::run(std::uint64_t until_collisions, double until_time, CollisionObserver* observer) {
+  while (stats_.collisions < until_collisions) {
+    const double t_event = tree_.top_key();
+    const double t_window = le_.next_event_time();
+    const double t_next = std::min(t_event, t_window);
+    if (t_next > until_time || t_next == kNever) {
+      if (until_time < kNever) t_ = std::max(t_, until_time);
+      return RunStatus::ok;
+    }
+    if (t_next < t_) ++stats_.time_reversals;
+    t_ = std::max(t_, t_next);
+    if (t_window <= t_event) {
+      pass_window_event();
+      continue;
+    }
+    const std::int32_t i = static_cast<std::int32_t>(tree_.top());
+    const Event& e = event_[i];
+    if (e.collision_time <= e.crossing_time) {
+      const std::int32_t j = e.partner;
+      if (kin_[j].count != e.partner_count) {
+        ++stats_.stale_events;
+        predict(i);
+        schedule(i);
+        continue;
+      }
+      const RunStatus status = collide(i, j, observer);
+      if (status != RunStatus::ok) return status;
+    } else {
+      cross(i, observer);
+    }
+  }
+  return RunStatus::ok;
+}
+
+std::string Engine::find_overlap() {
+  const double sigma = diameter();
+  const double closest = sigma * (1.0 - params_.overlap_tolerance);
+  for (std::size_t i = 0; i < size(); ++i) {
+    const auto& c = coords_[i];
+    begin_scan();
+    for (const CellWindow& w :
+         neighbour_windows(c[0], c[1], c[2], grid_.cells_per_side(), le_.sliding(), le_.window_offset()))
+      gather(w, w.x_lo, w.x_hi);
+    const Vec3 r_i = position(i);
+    for (int m = 0; m < n_candidates_; ++m) {
+      const auto j = static_cast<std::size_t>(candidates_[m]);
+      const double distance = norm(r_i - images_[candidate_image_[m]].offset - position(j));
+      if (j != i && distance < closest) {
+        std::ostringstream msg;
+        msg << "particles " << id_[i] << " and " << id_[j] << " overlap at t = " << t_ << ": distance "
+            << distance << ", diameter " << sigma;
+        return msg.str();
+      }
+    }
+  }
+  return {};
+}
+
+void Engine::rescale_fluctuations(double factor) {
+  for (std::size_t i = 0; i < size(); ++i) {
+    advance(static_cast<std::int32_t>(i));
+    const Vec3 u = peculiar_velocity(i);
+    kin_[i].v += (factor - 1.0) * u;
+    spin_[i] *= factor;
+  }
+  rebuild();
+}
+
+void Engine::sort_by_cell() {
+  for (std::size_t i = 0; i < size(); ++i) advance(static_cast<std::int32_t>(i));
+  std::vector<std::int32_t> order(size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::int32_t a, std::int32_t b) { return kin_[a].cell < kin_[b].cell; });
+  auto permute = [&](auto& values) {
+    auto copy = values;
+    for (std::size_t k = 0; k < order.size(); ++k) values[k] = copy[order[k]];
+  };
+  permute(kin_);
+  permute(coords_);
+  permute(spin_);
+  permute(last_collision_);
+  permute(burst_);
+  permute(id_);
+  rebuild();
+}
+
+}  // namespace bagnold::ed

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+#include "bagnold/ed/measurements.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "bagnold/core/particles.hpp"
+
+namespace bagnold::ed {
+
+void ShearBoxRecorder::begin_block(double time) {
+  blocks_.emplace_back(wn_unit_);
+  blocks_.back().t_begin = time;
+}
+
+void ShearBoxRecorder::end_block(double time) {
+  if (blocks_.empty()) throw std::logic_error("ShearBoxRecorder: end_block without begin_block");
+  blocks_.back().t_end = time;
+}
+
+void ShearBoxRecorder::on_collision(const CollisionRecord& record) {
+  Block& b = blocks_.back();
+  ++b.collisions;
+  const Vec3& r = record.separation;
+  const Vec3& j = record.outcome.impulse;
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) b.virial[3 * a + c] += r[a] * j[c];  // σ_c = Σ r_ij ⊗ J/(V Δt)
+  b.dissipated += record.outcome.dissipated;
+  b.bonds.add((1.0 / std::sqrt(norm2(r))) * r);
+  b.wn.add(record.outcome.normal_speed);
+}
+
+void ShearBoxRecorder::sample(const Engine& engine) {
+  Block& b = blocks_.back();
+  const std::size_t n = engine.size();
+  std::array<double, 9> uu{};
+  Vec3 w_sum, w2_sum;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 u = engine.peculiar_velocity(i);
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) uu[3 * a + c] += kMass * u[a] * u[c];
+    const Vec3 w = engine.spin(i);
+    w_sum += w;
+    w2_sum += Vec3{w.x * w.x, w.y * w.y, w.z * w.z};
+  }
+  const double inv = 1.0 / static_cast<double>(n);
+  for (int k = 0; k < 9; ++k) b.kinetic[k] += uu[k] * inv;
+  const Vec3 omega = inv * w_sum;
+  b.spin_mean += omega;
+  b.spin_variance += Vec3{w2_sum.x * inv - omega.x * omega.x, w2_sum.y * inv - omega.y * omega.y,
+                          w2_sum.z * inv - omega.z * omega.z};
+  ++b.samples;
+}
+
+double block_temperature(const Block& b) {
+  const double s = 1.0 / static_cast<double>(b.samples);
+  const double translational = (b.kinetic[0] + b.kinetic[4] + b.kinetic[8]) * s;  // m⟨u'²⟩
+  const double rotational = kInertia * (b.spin_variance.x + b.spin_variance.y + b.spin_variance.z) * s;
+  return (translational + rotational) / 6.0;  // Eq. 5
+}
+
+std::vector<std::pair<std::string, double>> block_values(const Block& b, const BoxDescription& box) {
+  if (b.samples == 0 || b.t_end <= b.t_begin)
+    throw std::logic_error("ed block without snapshots or duration");
+  const double n = static_cast<double>(box.particles);
+  const double volume = std::pow(box.length, 3);
+  const double duration = b.t_end - b.t_begin;
+  const double s = 1.0 / static_cast<double>(b.samples);
+  const double gamma = box.shear_rate;
+  const bool sheared = gamma != 0.0;
+
+  std::array<double, 9> sigma{};
+  for (int k = 0; k < 9; ++k) sigma[k] = n / volume * b.kinetic[k] * s + b.virial[k] / (volume * duration);
+  const double t_eq5 = block_temperature(b);
+  const double translational = (b.kinetic[0] + b.kinetic[4] + b.kinetic[8]) * s;
+  const double nu = static_cast<double>(b.collisions) / (n * duration);  // Eq. 6 convention
+  const double dissipation = b.dissipated / (volume * duration);
+  const Vec3 omega = s * b.spin_mean;
+  const Vec3 spin_var = s * b.spin_variance;
+  const WnFit fit = b.wn.fit(t_eq5);
+  // σ_ij = B_ij (m/d³) d² γ̇² with m = d = 1 (Eq. 12).
+  const double bagnold = sheared ? kDiameter / (kMass * gamma * gamma) : 0.0;
+
+  std::vector<std::pair<std::string, double>> v;
+  v.emplace_back("phi", n * std::numbers::pi / 6.0 * std::pow(kDiameter, 3) / volume);
+  if (sheared) {
+    v.emplace_back("T_star", t_eq5 / (kMass * gamma * gamma * kDiameter * kDiameter));
+    v.emplace_back("B_xx", sigma[0] * bagnold);
+    v.emplace_back("B_yy", sigma[4] * bagnold);
+    v.emplace_back("B_zz", sigma[8] * bagnold);
+    v.emplace_back("B_xy", sigma[1] * bagnold);
+    v.emplace_back("nu_star", nu / gamma);
+    v.emplace_back("omega_ratio", omega.z / gamma);  // Fig. 16, expected −1/2
+  }
+  v.emplace_back("q6", b.bonds.q6());
+  v.emplace_back("pressure", (sigma[0] + sigma[4] + sigma[8]) / 3.0);
+  v.emplace_back("temperature", translational / 3.0);
+  v.emplace_back("collision_rate", 2.0 * nu);
+  // D* = D d⁴/(m (T/m)^(3/2)) (Figs. 12, 14)
+  v.emplace_back("D_star", dissipation * std::pow(kDiameter, 4) / (kMass * std::pow(t_eq5 / kMass, 1.5)));
+  // Fig. 15: ⟨(u_x − U)²⟩/T, ⟨u_y²⟩/T, ⟨u_z²⟩/T, I⟨ω_i²⟩/T (fluctuations about Ω), and their rotational mean
+  v.emplace_back("anisotropy_xx", b.kinetic[0] * s / t_eq5);
+  v.emplace_back("anisotropy_yy", b.kinetic[4] * s / t_eq5);
+  v.emplace_back("anisotropy_zz", b.kinetic[8] * s / t_eq5);
+  v.emplace_back("anisotropy_rot_x", kInertia * spin_var.x / t_eq5);
+  v.emplace_back("anisotropy_rot_y", kInertia * spin_var.y / t_eq5);
+  v.emplace_back("anisotropy_rot_z", kInertia * spin_var.z / t_eq5);
+  v.emplace_back("anisotropy_rot", kInertia * (spin_var.x + spin_var.y + spin_var.z) / (3.0 * t_eq5));
+  v.emplace_back("alpha", fit.alpha);  // Eq. 8
+  v.emplace_back("T_wn", fit.t_wn);    // Eq. 9, in units of T
+  v.emplace_back("C", fit.c);          // Eq. 7 least squares
+  return v;
+}
+
+}  // namespace bagnold::ed

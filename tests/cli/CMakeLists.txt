@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: MIT
+add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py $<TARGET_FILE:bagnold>
+                          ${PROJECT_SOURCE_DIR}/input)
+set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600)

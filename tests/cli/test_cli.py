@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""The command line as a user meets it: exit codes, one-line errors, nothing written on bad input,
+a numerical blow-up detected and named, and the output contract of a small run.
+Usage: test_cli.py BAGNOLD_BINARY INPUT_DIR"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+BINARY, INPUT = sys.argv[1], sys.argv[2]
+SMALL = ["--set", "particles.count=150", "--set", "box.base_x=5", "--set", "box.base_z=5",
+         "--set", "run.thermo_every=100"]
+
+
+def bagnold(*args, cwd=None):
+    return subprocess.run([BINARY, *args], capture_output=True, text=True, timeout=300, cwd=cwd)
+
+
+class BadInput(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.out = os.path.join(self.tmp.name, "out")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def scene(self, text):
+        path = os.path.join(self.tmp.name, "scene.toml")
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def assert_refused(self, result, *fragments):
+        self.assertEqual(result.returncode, 2, result.stderr)
+        lines = result.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, result.stderr)
+        for fragment in fragments:
+            self.assertIn(fragment, lines[0])
+        self.assertFalse(os.path.exists(self.out), "bad input must write nothing")
+
+    def test_misspelled_key_names_file_line_key_and_suggestion(self):
+        path = self.scene("[contact]\nk_n = 2e5\nkn = 5\n")
+        self.assert_refused(bagnold("run", path, "--out", self.out), "scene.toml:3", "contact.kn",
+                            "contact.k_n")
+
+    def test_both_restitution_and_damping(self):
+        path = self.scene("[contact]\ne_n = 0.8\ngamma_n = 50.0\n")
+        self.assert_refused(bagnold("run", path, "--out", self.out), "e_n", "gamma_n")
+
+    def test_out_of_range_values(self):
+        for key, value in [("contact.k_n", "-1"), ("contact.e_n", "1.5"), ("chute.angle_deg", "95"),
+                           ("run.dt_factor", "0.6"), ("particles.count", "-3")]:
+            with self.subTest(key=key):
+                path = self.scene("")
+                self.assert_refused(bagnold("run", path, "--out", self.out, "--set", f"{key}={value}"), key)
+
+    def test_missing_file(self):
+        self.assert_refused(bagnold("run", os.path.join(self.tmp.name, "nope.toml"), "--out", self.out),
+                            "nope.toml")
+
+    def test_wrong_type(self):
+        path = self.scene('[particles]\ncount = "many"\n')
+        self.assert_refused(bagnold("run", path, "--out", self.out), "scene.toml:2", "particles.count")
+
+
+class Runs(unittest.TestCase):
+    def test_check_prints_resolved_scene(self):
+        r = bagnold("check", os.path.join(INPUT, "default.toml"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for key in ("t_c = 0.00497", "dt = 9.95", "gamma_n = 89.6", "e_n = 0.8", "count = 2000", "base_x = 10"):
+            self.assertIn(key, r.stdout)
+
+    def test_version_names_every_library(self):
+        r = bagnold("--version")
+        self.assertEqual(r.returncode, 0)
+        for lib in ("bagnold", "MPI", "HDF5", "METIS", "Eigen", "toml++", "CLI11", "spdlog", "compiler"):
+            self.assertIn(lib, r.stdout)
+
+    def test_small_run_writes_summary(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            r = bagnold("run", os.path.join(INPUT, "default.toml"), "--out", tmp, *SMALL,
+                        "--set", "run.steps=500")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("KE/particle", r.stdout)
+            s = json.load(open(os.path.join(tmp, "summary.json")))
+            self.assertEqual(s["steps"], 500)
+            self.assertEqual(s["particles"], 150)
+            self.assertEqual(s["base_particles"], 50)
+            self.assertGreater(s["particle_steps_per_s"], 1e5)
+            self.assertGreater(s["wall_s"], 0)
+            self.assertEqual(s["scene"]["contact"]["k_n"], 2e5)
+
+    def test_blow_up_exits_3_and_names_particle_step_and_parameter(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            r = bagnold("run", os.path.join(INPUT, "default.toml"), "--out", tmp, *SMALL,
+                        "--set", "run.dt_factor=0.5", "--set", "run.steps=2000")
+            self.assertEqual(r.returncode, 3, r.stderr)
+            line = r.stderr.strip().splitlines()[-1]
+            self.assertRegex(line, r"step \d+: particles \d+ and \d+ overlap")
+            self.assertIn("run.dt_factor", line)
+            s = json.load(open(os.path.join(tmp, "summary.json")))
+            self.assertIn("overlap", s["failure"])
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)

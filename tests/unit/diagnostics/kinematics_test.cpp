@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+// A synthetic flow with prescribed U(y) = gammadot y, Omega_z = -gammadot/2 and Gaussian velocity
+// and spin spreads, u'_x correlated with u'_y, gives them back: phi, U, gammadot,
+// Omega_z/gammadot, T (Eq. 5), the anisotropy ratios (Fig. 15) and the kinetic stress
+// (sigma_yx/sigma_yy = c, so tan_theta_measured = -c).
+//
+// Within a bin the mean flow itself varies, so the fluctuation about the bin mean has
+// <u'_x^2> = s_u^2 + gammadot^2 Var(y), where y is distributed as a bin-wide uniform plus a
+// sphere's volume profile: Var(y) = w^2/12 + (d/2)^2/5.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "bagnold/diagnostics/bulk.hpp"
+#include "feed.hpp"
+#include "../support/test_scene.hpp"
+
+namespace bagnold::diagnostics {
+namespace {
+
+constexpr double kGammadot = 0.5, kSpreadU = 0.3, kSpreadW = 0.6;
+constexpr double kCorrelation = -0.4;  // u'_x = s_u (a + c b) with u'_y = s_u b: <u'_x u'_y> = c s_u^2
+constexpr double kLx = 10.0, kLz = 5.0, kHeight = 40.0;
+constexpr std::size_t kCount = 2000;  // number density 1 per d^3
+
+void fill_sample(dem::State& s, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> ux(0.0, kLx), uy(0.0, kHeight), uz(0.0, kLz);
+  std::normal_distribution<double> du(0.0, kSpreadU), dw(0.0, kSpreadW);
+  Particles& p = s.particles;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    p.position[i] = {ux(rng), uy(rng), uz(rng)};
+    const double uy = du(rng);
+    p.velocity[i] = {kGammadot * p.position[i].y + du(rng) + kCorrelation * uy, uy, du(rng)};
+    p.spin[i] = {dw(rng), dw(rng), -0.5 * kGammadot + dw(rng)};
+  }
+}
+
+TEST(Kinematics, PrescribedShearFlowComesBack) {
+  config::Scene scene = test::linear_scene(2e5, 0.8);
+  scene.diagnostics.bulk = {3.0, 37.0};
+  dem::State s = test::state_with(std::vector<Vec3>(kCount), kLx, kLz);
+  ChuteStatistics stats(scene, BinSpec{0.0, 1.0, 40, kLx, kLz});
+  std::mt19937_64 rng(7);
+  for (int block = 0; block < 4; ++block) {
+    for (int k = 0; k < 25; ++k) {
+      fill_sample(s, rng);
+      stats.begin_sample(s);
+      stats.end_sample(s);
+    }
+    stats.close_block();
+  }
+  const Reduced r = stats.reduce([](std::vector<double>&) {});
+  const auto v = bulk_values(r.total(), r.bins, r.dt, r.bulk);
+
+  const double var_y = 1.0 / 12.0 + 0.25 / 5.0;
+  const double ux2 =
+      kSpreadU * kSpreadU * (1.0 + kCorrelation * kCorrelation) + kGammadot * kGammadot * var_y;
+  const double uy2 = kSpreadU * kSpreadU, w2 = kInertia * kSpreadW * kSpreadW;
+  const double temperature = (ux2 + 2.0 * uy2 + 3.0 * w2) / 6.0;  // Eq. 5
+
+  EXPECT_NEAR(v[bulk_index("phi")], M_PI / 6.0, 0.01 * M_PI / 6.0);
+  EXPECT_NEAR(v[bulk_index("omega_ratio")], -0.5, 0.01);
+  EXPECT_NEAR(v[bulk_index("T_star")], temperature / (kGammadot * kGammadot), 0.02 * temperature / 0.25);
+  EXPECT_NEAR(v[bulk_index("aniso_u_x")], ux2 / temperature, 0.02 * ux2 / temperature);
+  EXPECT_NEAR(v[bulk_index("aniso_u_y")], uy2 / temperature, 0.02 * uy2 / temperature);
+  EXPECT_NEAR(v[bulk_index("aniso_omega_z")], w2 / temperature, 0.02 * w2 / temperature);
+  // No contacts: sigma_yy = -rho <u'_y^2>, so B_yy = n s_u^2 / gammadot^2 with n = 1.
+  EXPECT_NEAR(v[bulk_index("B_yy")], uy2 / (kGammadot * kGammadot), 0.02 * uy2 / 0.25);
+  // B_xy = -sigma_xy/gammadot^2 = rho <u'_x u'_y>/gammadot^2 (pressure-tensor sign, as the ED engine).
+  EXPECT_NEAR(v[bulk_index("B_xy")], kCorrelation * uy2 / (kGammadot * kGammadot), 0.03 * 0.4 * uy2 / 0.25);
+  EXPECT_NEAR(v[bulk_index("tan_theta_measured")], -kCorrelation, 0.03 * 0.4);
+  EXPECT_NEAR(v[bulk_index("coordination")], 0.0, 1e-12);
+
+  const Profiles p = compute_profiles(r.total(), r.bins, r.dt);
+  for (std::size_t b = 3; b < 37; ++b) {
+    EXPECT_NEAR(p.velocity[b][0], kGammadot * p.y[b], 0.01) << "bin " << b;
+    EXPECT_NEAR(p.gammadot[b], kGammadot, 0.03 * kGammadot) << "bin " << b;
+  }
+
+  // Block errors: finite, of the size of the sampling noise; converged() follows them.
+  const auto stats4 = bulk_statistics(r);
+  EXPECT_GT(stats4[bulk_index("T_star")].err, 0.0);
+  EXPECT_LT(stats4[bulk_index("T_star")].err, 0.03 * stats4[bulk_index("T_star")].mean);
+  EXPECT_TRUE(converged(r, 0.1));
+  EXPECT_FALSE(converged(r, 1e-6));
+}
+
+}  // namespace
+}  // namespace bagnold::diagnostics
+
+namespace bagnold::diagnostics {
+namespace {
+
+// Sec. V: 30 collisions at w_n = 0.5275 in a bin with T = 0.25 and 12 particles, over 10 samples
+// of dt = 0.01: f(w_n/sqrt T) is all in [1.0, 1.1) (density 10), nu = 30 / (12 x 10 x 0.01).
+TEST(Collisions, FrequencyAndScaledHistogram) {
+  BinSums sums(1);
+  sums.samples() = 10.0;
+  sums.at(0, field::mass) = 12.0 * 10.0;
+  sums.at(0, field::velocity2 + xx) = sums.at(0, field::velocity2 + yy) = sums.at(0, field::velocity2 + zz) =
+      120.0 * 0.25 * 2.0;  // 6T = 3 x 0.5 = 1.5 per particle, no spin
+  sums.at(0, field::collisions) = 30.0;
+  sums.at(0, field::wn + static_cast<std::size_t>(0.5275 / kRawWidth)) = 30.0;
+  const BinSpec bins{0.0, 1.0, 1, 20.0, 10.0};
+  const Profiles p = compute_profiles(sums, bins, 0.01);
+  EXPECT_NEAR(p.temperature[0], 0.25, 1e-12);
+  EXPECT_NEAR(p.collision_frequency[0], 30.0 / (12.0 * 10.0 * 0.01), 1e-12);
+  const std::vector<double> f = scaled_wn_density(sums, p, 0, 1);
+  EXPECT_NEAR(f[10], 1.0 / (kScaledMax / kScaledBins), 1e-9);
+  EXPECT_NEAR(f[9] + f[11], 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace bagnold::diagnostics

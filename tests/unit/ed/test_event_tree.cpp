@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// The tournament tree against a brute-force minimum.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "bagnold/ed/event_tree.hpp"
+
+using bagnold::ed::EventTree;
+
+TEST(EventTree, RootIsTheMinimumAfterRandomUpdates) {
+  for (const std::size_t n : {1u, 2u, 3u, 7u, 64u, 1000u}) {
+    EventTree tree(n);
+    std::vector<double> keys(n, std::numeric_limits<double>::infinity());
+    std::mt19937_64 rng(n);
+    std::uniform_real_distribution<double> uniform(0.0, 100.0);
+    std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+    for (int step = 0; step < 20000; ++step) {
+      const std::size_t i = pick(rng);
+      keys[i] = step % 7 == 0 ? keys[i] : uniform(rng);  // also re-set a key to its own value
+      tree.update(i, keys[i]);
+      const auto best = std::min_element(keys.begin(), keys.end());
+      ASSERT_EQ(tree.top_key(), *best);
+      ASSERT_EQ(keys[tree.top()], *best);
+    }
+  }
+}
