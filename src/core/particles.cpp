@@ -11,6 +11,8 @@ void Particles::add_owned(std::uint64_t gid, Vec3 r, Vec3 v, Vec3 w, bool is_fro
   spin.push_back(w);
   force.push_back({});
   torque.push_back({});
+  kick.push_back({});
+  spin_kick.push_back({});
   frozen.push_back(is_frozen ? 1 : 0);
   ghost_source.push_back(-1);
   n_owned = id.size();
@@ -23,6 +25,8 @@ void Particles::resize_owned(std::size_t n) {
   spin.resize(n);
   force.resize(n);
   torque.resize(n);
+  kick.resize(n);
+  spin_kick.resize(n);
   frozen.resize(n);
   ghost_source.assign(n, -1);
   n_owned = n;
@@ -37,6 +41,8 @@ void Particles::add_ghost(std::size_t source, const Vec3& shift) {
   spin.push_back(spin[source]);
   force.push_back({});
   torque.push_back({});
+  kick.push_back(kick[source]);
+  spin_kick.push_back(spin_kick[source]);
   frozen.push_back(frozen[source]);
   ghost_source.push_back(static_cast<std::int32_t>(source));
 }

@@ -4,7 +4,6 @@
 #include <chrono>
 
 #include "bagnold/contact/registry.hpp"
-#include "bagnold/core/reorder.hpp"
 #include "bagnold/dem/guards.hpp"
 
 namespace bagnold::dem {
@@ -34,31 +33,34 @@ Engine::Engine(const config::Scene& scene, State& state)
 }
 
 void Engine::predict() {
-  // x(t+dt) = x + dt v + dt^2/2 a (velocity Verlet); the forces at t+dt see the predicted
-  // v(t+dt) = v + dt a, so that the dashpots act on the velocity of the same instant as the
-  // overlap (a half-step velocity would make the restitution first order in dt).
-  Particles& p = s_.particles;
-  constexpr double inv_m = 1.0 / kMass, inv_i = 1.0 / kInertia;
-  const double half_dt2 = 0.5 * dt_ * dt_;
-  force_before_.assign(p.force.begin(), p.force.begin() + p.n_owned);
-  if (has_tangential_) torque_before_.assign(p.torque.begin(), p.torque.begin() + p.n_owned);
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (p.frozen[i]) continue;
-    p.position[i] += dt_ * p.velocity[i] + (half_dt2 * inv_m) * p.force[i];
-    p.velocity[i] += (dt_ * inv_m) * p.force[i];
-    if (has_tangential_) p.spin[i] += (dt_ * inv_i) * p.torque[i];
-  }
-}
-
-void Engine::correct() {
-  // v(t+dt) = v + dt/2 (a(t) + a(t+dt)) = predicted + dt/2 (a(t+dt) - a(t)).
+  // x(t+dt) = x + dt (v + kick), kick = dt/2 a(t) (velocity Verlet). The forces at t+dt see the
+  // predicted v(t+dt) = v + dt a, so that the dashpots act on the velocity of the same instant as
+  // the overlap (with the half-step velocity the restitution is only first order in dt); the
+  // tangential spring follows the displacement v + kick that the particles actually made.
   Particles& p = s_.particles;
   constexpr double inv_m = 1.0 / kMass, inv_i = 1.0 / kInertia;
   const double half_dt = 0.5 * dt_;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     if (p.frozen[i]) continue;
-    p.velocity[i] += (half_dt * inv_m) * (p.force[i] - force_before_[i]);
-    if (has_tangential_) p.spin[i] += (half_dt * inv_i) * (p.torque[i] - torque_before_[i]);
+    p.kick[i] = (half_dt * inv_m) * p.force[i];
+    p.position[i] += dt_ * (p.velocity[i] + p.kick[i]);
+    p.velocity[i] += 2.0 * p.kick[i];
+    if (has_tangential_) {
+      p.spin_kick[i] = (half_dt * inv_i) * p.torque[i];
+      p.spin[i] += 2.0 * p.spin_kick[i];
+    }
+  }
+}
+
+void Engine::correct() {
+  // v(t+dt) = v + dt/2 (a(t) + a(t+dt)) = predicted - kick + dt/2 a(t+dt).
+  Particles& p = s_.particles;
+  constexpr double inv_m = 1.0 / kMass, inv_i = 1.0 / kInertia;
+  const double half_dt = 0.5 * dt_;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (p.frozen[i]) continue;
+    p.velocity[i] += (half_dt * inv_m) * p.force[i] - p.kick[i];
+    if (has_tangential_) p.spin[i] += (half_dt * inv_i) * p.torque[i] - p.spin_kick[i];
   }
 }
 
@@ -86,8 +88,6 @@ void Engine::rebuild() {
   const auto order = neighbor::spatial_order(p, cutoff_);
   neighbor::permute_owned(p, order);
   s_.contacts.permute(order);
-  if (!force_before_.empty()) reorder(force_before_, order);  // empty before the first step
-  if (!torque_before_.empty()) reorder(torque_before_, order);
   parallel::build_periodic_ghosts(p, s_.box, cutoff_, halo_);
   neighbor::build_verlet_list(p, cutoff_, has_tangential_, grid_, list_);
   neighbor::unpack_contacts(s_.contacts, p, list_);

@@ -109,6 +109,8 @@ void permute_owned(Particles& p, const std::vector<std::uint32_t>& order) {
   reorder(p.spin, order);
   reorder(p.force, order);
   reorder(p.torque, order);
+  reorder(p.kick, order);
+  reorder(p.spin_kick, order);
   reorder(p.frozen, order);
 }
 

@@ -29,6 +29,8 @@ void update_ghosts(Particles& p, const Halo& halo) {
     p.position[g] = p.position[s] + halo.shift[g - p.n_owned];
     p.velocity[g] = p.velocity[s];
     p.spin[g] = p.spin[s];
+    p.kick[g] = p.kick[s];
+    p.spin_kick[g] = p.spin_kick[s];
   }
 }
 

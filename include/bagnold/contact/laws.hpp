@@ -44,8 +44,8 @@ struct Law {
   TangentialParams tangential;
 
   // u_t is the tangential displacement since the contact began (A5); it is rotated into the
-  // current contact plane, advanced by v_t dt and, under the Coulomb cap, shortened so that
-  // |F_t| <= mu F_n. Returns the force on i.
+  // current contact plane, advanced by the slip of the last step and, under the Coulomb cap,
+  // shortened so that |F_t| <= mu F_n. Returns the force on i.
   PairForce evaluate(const PairGeometry& g, Vec3& u_t, double dt) const {
     PairForce out;
     const double s = Elasticity::scale(g.overlap);
@@ -60,7 +60,7 @@ struct Law {
         const double p2 = norm2(u_t);
         if (p2 > 0.0) u_t *= std::sqrt(u2 / p2);
       }
-      u_t += dt * g.v_t;
+      u_t += g.slip;
       const double damping_t = tangential.gamma_t * kEffectiveMass;
       const double k_t = s * tangential.k_t;
       out.f_t = -(k_t * u_t + (s * damping_t) * g.v_t);  // A5 / A9, restoring

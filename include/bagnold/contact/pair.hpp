@@ -14,6 +14,7 @@ struct PairGeometry {
   double overlap;   // delta = d - |r_ij|
   double v_n;       // (v_i - v_j) . n                                       (A1)
   Vec3 v_t;         // tangential relative velocity of the contact point    (A2)
+  Vec3 slip;        // tangential displacement of the contact points over the last step
 };
 
 struct PairForce {

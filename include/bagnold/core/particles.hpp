@@ -25,6 +25,11 @@ struct Particles {
   std::vector<Vec3> spin;    // angular velocity omega
   std::vector<Vec3> force;
   std::vector<Vec3> torque;
+  // Half kicks of the step in progress, dt/2 F/m and dt/2 T/I from the forces at its start: the
+  // forces at t+dt see the predicted velocity v + dt a, and v - kick is the velocity that moved
+  // the particle during the step (what the tangential spring must follow).
+  std::vector<Vec3> kick;
+  std::vector<Vec3> spin_kick;
   std::vector<std::uint8_t> frozen;  // 1 = base particle, never moves
   std::vector<std::int32_t> ghost_source;  // ghosts: index they image; owned: -1
   std::size_t n_owned = 0;

@@ -65,7 +65,6 @@ class Engine {
   bool list_built_ = false;
   std::uint64_t rebuilds_ = 0;
   std::vector<Vec3> position_at_build_;
-  std::vector<Vec3> force_before_, torque_before_;  // a(t) while a(t+dt) is computed
   neighbor::CellGrid grid_;
   neighbor::VerletList list_;
   parallel::Halo halo_;

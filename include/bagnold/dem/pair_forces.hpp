@@ -57,6 +57,14 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
         // +1/2 r_ij x (w_i + w_j) = -1/2 (w_i + w_j) x r_ij (as in Silbert et al. 2001).
         g.v_t = v_rel - g.v_n * g.n + (0.5 * g.distance) * cross(g.n, wi + p.spin[j]);
       }
+      if constexpr (Law::has_tangential) {
+        // The velocities above are predicted for t + dt; the contact points moved with these
+        // less the half kicks (engine.hpp), and that displacement is what loads the spring.
+        const Vec3 dk = p.kick[i] - p.kick[j];
+        const Vec3 moved_t = g.v_t - (dk - dot(dk, g.n) * g.n) -
+                             (0.5 * g.distance) * cross(g.n, p.spin_kick[i] + p.spin_kick[j]);
+        g.slip = dt * moved_t;
+      }
       const contact::PairForce f = law.evaluate(g, u_t, dt);
       const Vec3 f_total = f.f_n * g.n + f.f_t;  // A3
       fi += f_total;

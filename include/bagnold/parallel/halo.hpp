@@ -22,7 +22,7 @@ enum class Wrap { yes, no };
 // every periodic image that lies within `width` of the box faces in x and z.
 void build_periodic_ghosts(Particles& p, const Box& box, double width, Halo& halo, Wrap wrap = Wrap::yes);
 
-// Copies position (plus shift), velocity and spin from each ghost's source.
+// Copies position (plus shift), velocity, spin and the half kicks from each ghost's source.
 void update_ghosts(Particles& p, const Halo& halo);
 
 // Adds the force and torque collected on each ghost to its source.

@@ -87,7 +87,7 @@ TEST(Q6, FccCrystalThroughTheSink) {
       r.y -= l * std::round(r.y / l);
       r.z -= l * std::round(r.z / l);
       if (norm(r) > 0.995) continue;
-      contact::PairGeometry g{(1.0 / norm(r)) * r, norm(r), 1.0 - norm(r), 0.0, {}};
+      contact::PairGeometry g{(1.0 / norm(r)) * r, norm(r), 1.0 - norm(r), 0.0, {}, {}};
       contact::PairForce f;
       f.f_n = 1.0;
       stats.contact(i, j, r, g, f, false);

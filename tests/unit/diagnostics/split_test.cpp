@@ -25,7 +25,7 @@ struct Pair {
 void report(ChuteStatistics& stats, const Particles& p, std::size_t i, std::size_t j, const Pair& c,
             double sign) {
   const Vec3 r = p.position[i] - p.position[j];
-  contact::PairGeometry g{(1.0 / norm(r)) * r, norm(r), 1.0 - norm(r), c.v_n, {}};
+  contact::PairGeometry g{(1.0 / norm(r)) * r, norm(r), 1.0 - norm(r), c.v_n, {}, {}};
   contact::PairForce f;
   f.f_n = c.f_n;
   f.f_t = sign * c.f_t;
