@@ -10,6 +10,7 @@
 #include "bagnold/config/load.hpp"
 #include "bagnold/dem/guards.hpp"
 #include "run_chute.hpp"
+#include "run_shear_box.hpp"
 #include "version.hpp"
 
 namespace {
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (scene.kind == bagnold::config::SceneKind::shear_box)
-      return fail(2, scene_path + ": scene.kind: \"shear_box\" is not available in this build yet");
+      return bagnold::app::run_shear_box(scene, out_dir.empty() ? scene.output.dir : out_dir, mpi.size());
     if (mpi.size() > 1)
       return fail(2, "the chute runs on one rank in this build (domain decomposition is not in yet): use mpirun -np 1");
     bagnold::app::run_chute(scene, {out_dir.empty() ? scene.output.dir : out_dir, restart, mpi.size()});

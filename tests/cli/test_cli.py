@@ -105,5 +105,38 @@ class Runs(unittest.TestCase):
             self.assertIn("overlap", s["failure"])
 
 
+class ShearBox(unittest.TestCase):
+    ARGS = ["--set", "shear_box.count=200", "--set", "shear_box.collisions_per_particle=300",
+            "--set", "shear_box.equilibrate_collisions_per_particle=300"]
+
+    def test_summary_and_profiles_follow_the_contract(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            r = bagnold("run", os.path.join(INPUT, "shear_box.toml"), "--out", tmp, *self.ARGS)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(tmp, "summary.json")) as f:
+                s = json.load(f)
+            self.assertEqual(s["engine"], "event_driven")
+            self.assertEqual(s["flow_state"], "steady")
+            self.assertIn(s["order"], ("random", "ordered"))
+            self.assertGreater(s["collisions"], 200 * 300 // 2)
+            self.assertGreater(s["collisions_per_s"], 1e4)
+            for key in ("phi", "T_star", "B_xx", "B_yy", "B_zz", "B_xy", "nu_star", "pressure", "temperature",
+                        "collision_rate", "q6", "anisotropy"):
+                self.assertIn(key, s["bulk"])
+            # nu_star counts a collision once, collision_rate once per partner (PARAMETERS.md, Table III).
+            self.assertAlmostEqual(s["bulk"]["collision_rate"]["mean"], 2 * s["bulk"]["nu_star"]["mean"], places=6)
+            self.assertTrue(os.path.exists(os.path.join(tmp, "profiles.h5")))
+
+    def test_inelastic_collapse_exits_3_with_verdict(self):
+        # Smooth, nearly perfectly inelastic spheres: collisions pile up in a vanishing time.
+        with tempfile.TemporaryDirectory() as tmp:
+            r = bagnold("run", os.path.join(INPUT, "shear_box.toml"), "--out", tmp, *self.ARGS,
+                        "--set", "shear_box.e_n=0.01", "--set", "shear_box.e_t=-1.0", "--set", "shear_box.phi=0.55")
+            self.assertEqual(r.returncode, 3, r.stderr)
+            with open(os.path.join(tmp, "summary.json")) as f:
+                s = json.load(f)
+            self.assertEqual(s["flow_state"], "inelastic_collapse")
+
+
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)
