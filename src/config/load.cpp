@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 
 #include "schema.hpp"
@@ -117,7 +118,14 @@ Scene parse_scene(const std::string& text, const std::string& path, const std::v
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  return parse_scene(read_file(path), path, overrides);
+  Scene scene = parse_scene(read_file(path), path, overrides);
+  // A relative run.initial names a file beside the scene (input/default.toml ships its steady
+  // state that way); one that is not there is taken from the working directory.
+  if (!scene.run.initial.empty() && std::filesystem::path(scene.run.initial).is_relative()) {
+    const auto beside = std::filesystem::path(path).parent_path() / scene.run.initial;
+    if (std::filesystem::exists(beside)) scene.run.initial = beside.string();
+  }
+  return scene;
 }
 
 }  // namespace bagnold::config

@@ -41,7 +41,10 @@ void Engine::predict() {
   constexpr double inv_m = 1.0 / kMass, inv_i = 1.0 / kInertia;
   const double half_dt = 0.5 * dt_;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (p.frozen[i]) continue;
+    if (p.frozen[i]) {
+      p.kick[i] = p.spin_kick[i] = {};  // a particle frozen after moving (the pour) must not slip
+      continue;
+    }
     p.kick[i] = (half_dt * inv_m) * p.force[i];
     p.position[i] += dt_ * (p.velocity[i] + p.kick[i]);
     p.velocity[i] += 2.0 * p.kick[i];

@@ -73,7 +73,8 @@ std::string read_string_attribute(hid_t object, const std::string& name, const s
   Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
   if (!attr.ok()) throw BadCheckpoint(path + ": not a bagnold checkpoint (no attribute " + name + ")");
   Handle type(H5Aget_type(attr.get()), H5Tclose);
-  const std::size_t size = H5Tget_size(type.get());
+  // One more byte than stored: a string written without its terminator keeps its last character.
+  const std::size_t size = H5Tget_size(type.get()) + 1;
   std::string value(size, '\0');
   Handle memory(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(memory.get(), size);

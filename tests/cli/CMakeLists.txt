@@ -2,3 +2,6 @@
 add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py $<TARGET_FILE:bagnold>
                           ${PROJECT_SOURCE_DIR}/input)
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py $<TARGET_FILE:bagnold>
+                              ${PROJECT_SOURCE_DIR}/input)
+set_tests_properties(restart PROPERTIES LABELS cli TIMEOUT 600)

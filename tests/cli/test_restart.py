@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Checkpoints as a cluster user meets them: a run killed with SIGKILL and restarted from its last
+checkpoint ends bit for bit where an uninterrupted run ends; SIGTERM and run.wall_limit checkpoint
+and exit 0 with the command that continues; damaged or foreign checkpoints are refused (exit 2,
+one line) without touching the output directory.
+Usage: test_restart.py BAGNOLD_BINARY INPUT_DIR"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import h5py
+import numpy as np
+
+BINARY, INPUT = sys.argv[1], sys.argv[2]
+SCENE = os.path.join(INPUT, "default.toml")
+SMALL = ["--set", "particles.count=150", "--set", "box.base_x=5", "--set", "box.base_z=5",
+         "--set", "run.thermo_every=200", "--set", "run.sample_every=20", "--set", "run.initial=\"\""]
+
+
+def bagnold(*args, **kw):
+    return subprocess.run([BINARY, "run", SCENE, *SMALL, *args], capture_output=True, text=True,
+                          timeout=600, **kw)
+
+
+def final_state(directory):
+    with h5py.File(os.path.join(directory, "checkpoint.h5")) as f:
+        return {k: f["reals"][k][()] for k in ("position", "velocity", "spin")}, int(f["integers"]["step"][0])
+
+
+def wait_for(path, proc, seconds=300):
+    start = time.time()
+    while not os.path.exists(path):
+        if proc.poll() is not None or time.time() - start > seconds:
+            raise AssertionError(f"{path} never appeared")
+        time.sleep(0.05)
+
+
+class Restart(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def test_sigkill_then_restart_is_bit_for_bit(self):
+        whole, cut = os.path.join(self.tmp, "whole"), os.path.join(self.tmp, "cut")
+        args = ["--set", "run.steps=4000", "--set", "output.checkpoint_every=1000"]
+        r = bagnold(*args, "--out", whole)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        proc = subprocess.Popen([BINARY, "run", SCENE, *SMALL, *args, "--out", cut],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        wait_for(os.path.join(cut, "checkpoint.h5"), proc)
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        _, step = final_state(cut)
+        self.assertLess(step, 4000, "killed before the end")
+        r = bagnold(*args, "--out", cut, "--restart", os.path.join(cut, "checkpoint.h5"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        a, step_a = final_state(whole)
+        b, step_b = final_state(cut)
+        self.assertEqual(step_a, step_b)
+        for key in a:
+            self.assertTrue(np.array_equal(a[key], b[key]), key)
+        with open(os.path.join(whole, "summary.json")) as fa, open(os.path.join(cut, "summary.json")) as fb:
+            sa, sb = json.load(fa), json.load(fb)
+        self.assertEqual(sa["bulk"], sb["bulk"])
+
+    def test_sigterm_checkpoints_and_says_how_to_continue(self):
+        out = os.path.join(self.tmp, "term")
+        proc = subprocess.Popen([BINARY, "run", SCENE, *SMALL, "--set", "run.steps=2000000", "--out", out],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        # The summary is written only at the end; the thermo header means the loop has begun.
+        while True:
+            line = proc.stdout.readline()
+            self.assertTrue(line, "run ended early")
+            if "KE/particle" in line:
+                break
+        time.sleep(1.0)
+        proc.send_signal(signal.SIGTERM)
+        stdout, _ = proc.communicate(timeout=120)
+        self.assertEqual(proc.returncode, 0)
+        self.assertIn("SIGTERM", stdout)
+        self.assertIn("--restart", stdout)
+        _, step = final_state(out)
+        self.assertGreater(step, 0)
+        self.assertLess(step, 2000000)
+
+    def test_wall_limit_checkpoints_and_exits_0(self):
+        out = os.path.join(self.tmp, "wall")
+        r = bagnold("--set", "run.steps=5000000", "--set", "run.wall_limit=\"00:00:04\"", "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("run.wall_limit", r.stdout)
+        self.assertTrue(os.path.exists(os.path.join(out, "checkpoint.h5")))
+
+
+class Refusals(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp()
+        cls.good = os.path.join(cls.tmp, "good")
+        r = bagnold("--set", "run.steps=200", "--out", cls.good)
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def refused(self, checkpoint, *args, fragment):
+        out = os.path.join(self.tmp, "out")
+        os.makedirs(out, exist_ok=True)
+        before = sorted(os.listdir(out))
+        r = bagnold("--set", "run.steps=400", "--out", out, "--restart", checkpoint, *args)
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        lines = r.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, r.stderr)
+        self.assertIn(fragment, lines[0])
+        self.assertEqual(sorted(os.listdir(out)), before, "a refused start writes nothing")
+
+    def damaged_copy(self, name, change):
+        path = os.path.join(self.tmp, name)
+        shutil.copy(os.path.join(self.good, "checkpoint.h5"), path)
+        change(path)
+        return path
+
+    def test_truncated(self):
+        path = self.damaged_copy("truncated.h5", lambda p: os.truncate(p, os.path.getsize(p) // 2))
+        self.refused(path, fragment="truncated.h5")
+
+    def test_bit_flipped_data(self):
+        def flip(p):
+            with h5py.File(p, "r+") as f:
+                data = f["reals"]["position"]
+                values = data[()]
+                values[7] = np.nextafter(values[7], 1e300)
+                data[...] = values
+        self.refused(self.damaged_copy("flipped.h5", flip), fragment="checksum")
+
+    def test_other_format_version(self):
+        def version(p):
+            with h5py.File(p, "r+") as f:
+                del f.attrs["format_version"]
+                f.attrs.create("format_version", np.bytes_("99"))
+        self.refused(self.damaged_copy("version.h5", version), fragment="version 99")
+
+    def test_other_scene(self):
+        self.refused(os.path.join(self.good, "checkpoint.h5"), "--set", "contact.k_n=3e5",
+                     fragment="another scene")
+
+    def test_missing(self):
+        self.refused(os.path.join(self.tmp, "nope.h5"), fragment="nope.h5")
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
