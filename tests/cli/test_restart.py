@@ -157,5 +157,48 @@ class Refusals(unittest.TestCase):
         self.refused(os.path.join(self.tmp, "nope.h5"), fragment="nope.h5")
 
 
+class FullDisk(unittest.TestCase):
+    """An output directory that fills up: the failing write is named and the last good
+    checkpoint stays usable. Needs root to mount a small tmpfs; skipped (and says so) otherwise."""
+
+    def setUp(self):
+        self.mount = tempfile.mkdtemp()
+        r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=4m", "tmpfs", self.mount],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            os.rmdir(self.mount)
+            self.skipTest("cannot mount a tmpfs here: " + r.stderr.strip())
+
+    def tearDown(self):
+        subprocess.run(["umount", self.mount], check=True)
+        os.rmdir(self.mount)
+
+    def test_full_disk_keeps_the_last_good_checkpoint(self):
+        out = os.path.join(self.mount, "out")
+        proc = subprocess.Popen([BINARY, "run", SCENE, *SMALL, "--set", "run.steps=400000",
+                                 "--set", "output.checkpoint_every=2000", "--out", out],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        wait_for(os.path.join(out, "checkpoint.h5"), proc)
+        _, good_step = final_state(out)
+        with open(os.path.join(self.mount, "filler"), "wb") as f:  # fill what is left
+            try:
+                while True:
+                    f.write(b"\0" * 65536)
+                    f.flush()
+            except OSError:
+                pass
+        _, stderr = proc.communicate(timeout=300)
+        self.assertEqual(proc.returncode, 1, stderr)
+        line = stderr.strip().splitlines()[-1]
+        self.assertIn("checkpoint", line)
+        self.assertIn("previous one is kept", line)
+        os.remove(os.path.join(self.mount, "filler"))
+        _, step = final_state(out)  # still a complete, verified checkpoint
+        self.assertGreaterEqual(step, good_step)
+        r = bagnold("--set", "run.steps=400000", "--set", "output.checkpoint_every=2000", "--out", out,
+                    "--restart", os.path.join(out, "checkpoint.h5"), "--set", "run.wall_limit=\"00:00:02\"")
+        self.assertEqual(r.returncode, 0, r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)
