@@ -1,3 +1,6 @@
 # SPDX-License-Identifier: MIT
 bagnold_module(ed bond_order.cpp cell_grid.cpp engine.cpp measurements.cpp packing.cpp
                shear_box.cpp wn_distribution.cpp)
+# The pair-test loop (engine.cpp) vectorises only if sqrt need not set errno and a division may be
+# evaluated for lanes whose result is then discarded; neither changes any result.
+target_compile_options(bagnold_ed PRIVATE -fno-math-errno -fno-trapping-math)

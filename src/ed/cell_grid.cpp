@@ -11,9 +11,14 @@ namespace bagnold::ed {
 
 namespace {
 
-// Upper bound on the number of points at mutual distance ≥ s inside a cube of side w: their balls of
-// radius s/2 are disjoint and lie inside the cube of side w + s.
+// Upper bound on the number of points at mutual distance ≥ s inside a cube of side w. Cut into k³
+// sub-cubes whose diagonal √3 w/k is below s, the cube holds at most one point per sub-cube (8 for the
+// usual w ≈ σ, so that a cell fills one cache line); otherwise balls of radius s/2 around the points
+// are disjoint and lie inside the cube of side w + s. The margin covers contacts closer than s by
+// round-off.
 int max_members(double w, double s) {
+  for (int k = 2; k <= 3; ++k)
+    if (std::sqrt(3.0) * w / k < s * (1.0 - 1e-6)) return k * k * k;
   const double bound = std::pow(w + s, 3) / (std::numbers::pi / 6.0 * s * s * s);
   return static_cast<int>(std::min(bound, 1e6)) + 1;
 }
@@ -27,10 +32,26 @@ CellGrid::CellGrid(double length, double min_width, double min_distance, std::si
                                 " holds fewer than 4 cells of width " + std::to_string(min_width) +
                                 " per side; use more particles or a lower volume fraction");
   width_ = length / n_;
-  const int members = max_members(width_, min_distance);
-  stride_ = (members + 1 + 15) / 16 * 16;
-  slots_.assign(static_cast<std::size_t>(n_) * n_ * n_ * stride_ + kGatherWidth, 0);
+  capacity_ = max_members(width_, min_distance);
+  stride_ = std::max(capacity_ + 1, 1 + kCopyWidth + 15) / 16 * 16;
+  constexpr std::size_t line = 64 / sizeof(std::int32_t);  // blocks start on cache lines
+  slots_.assign(static_cast<std::size_t>(n_) * n_ * n_ * stride_ + line, 0);
+  first_ = (line - reinterpret_cast<std::uintptr_t>(slots_.data()) / sizeof(std::int32_t) % line) % line;
   slot_of_.assign(particles, -1);
+  int k = 0;
+  std::array<int, 6> on_face{};
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int offset = (dx + n_ * (dy + n_ * dz)) * stride_;
+        stencil_[k++] = offset;
+        const std::array<int, 3> d{dx, dy, dz};
+        for (int axis = 0; axis < 3; ++axis)
+          if (d[axis] != 0) {
+            const int face = 2 * axis + (d[axis] > 0 ? 1 : 0);
+            face_stencils_[face][on_face[face]++] = offset;
+          }
+      }
 }
 
 int CellGrid::cell_of(const Vec3& r) const {
@@ -39,15 +60,15 @@ int CellGrid::cell_of(const Vec3& r) const {
 }
 
 void CellGrid::insert(int cell, std::int32_t particle) {
-  std::int32_t* block = &slots_[static_cast<std::size_t>(cell) * stride_];
-  if (block[0] == stride_ - 1)
+  std::int32_t* block = &slots_[first_ + static_cast<std::size_t>(cell) * stride_];
+  if (block[0] == capacity_)
     throw std::logic_error("ed cell " + std::to_string(cell) + " is over its geometric capacity");
   block[1 + block[0]] = particle;
   slot_of_[particle] = block[0]++;
 }
 
 void CellGrid::remove(int cell, std::int32_t particle) {
-  std::int32_t* block = &slots_[static_cast<std::size_t>(cell) * stride_];
+  std::int32_t* block = &slots_[first_ + static_cast<std::size_t>(cell) * stride_];
   const std::int32_t slot = slot_of_[particle];
   const std::int32_t last = block[block[0]];
   block[1 + slot] = last;
@@ -57,7 +78,7 @@ void CellGrid::remove(int cell, std::int32_t particle) {
 }
 
 void CellGrid::clear() {
-  for (std::size_t c = 0; c + kGatherWidth < slots_.size(); c += stride_) slots_[c] = 0;
+  std::fill(slots_.begin(), slots_.end(), 0);
   std::fill(slot_of_.begin(), slot_of_.end(), -1);
 }
 

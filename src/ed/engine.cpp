@@ -56,9 +56,9 @@ Engine::Engine(const EngineParams& params, std::vector<Vec3> positions, std::vec
     kin_[i] = {r, 0.0, v, 0, -1};
   }
   spin_ = std::move(spins);
-  const std::size_t most = images_.size() * static_cast<std::size_t>(grid_.capacity()) + CellGrid::kGatherWidth;
-  candidates_.resize(most);
-  candidate_image_.resize(most);
+  const std::size_t most = images_.size() * static_cast<std::size_t>(grid_.capacity()) + CellGrid::kCopyWidth;
+  candidates_.reserve(most);
+  contact_time_.resize(most);
   event_.resize(n);
   last_collision_.assign(n, -kNever);
   burst_.assign(n, 0);
@@ -102,27 +102,93 @@ void Engine::rebuild() {
   }
 }
 
-void Engine::gather(const CellWindow& w, int x_lo, int x_hi) {
-  constexpr int width = CellGrid::kGatherWidth;
+void Engine::collect(const CellWindow& w, int x_lo, int x_hi) {
+  constexpr int width = CellGrid::kCopyWidth;
+  // Everything read in the loop is local first: the stores into the candidate list could otherwise
+  // alias it and force reloads.
   const int n = grid_.cells_per_side();
+  const int stride = grid_.stride();
   const double length = params_.length;
   const double image_shift = w.iy != 0 ? w.iy * le_.shift(t_) : 0.0;
-  for (int raw = x_lo; raw <= x_hi; ++raw) {
+  const Image row_image{image_shift, w.iy * length, w.iz * length, w.iy * le_.image_velocity()};
+  const std::int32_t* row = grid_.block(grid_.index(0, w.cy, w.cz));
+  std::int32_t* members = candidates_.index.data();
+  std::int32_t* images = candidates_.image.data();
+  Image* image_table = images_.data();
+  int count = candidates_.count;
+  int image = n_images_;
+  for (int raw = x_lo; raw <= x_hi; ++raw, ++image) {
     const XCell column = split_x(raw, n);
-    const int image = n_images_++;
-    images_[image] = {{image_shift + column.ix * length, w.iy * length, w.iz * length},
-                      w.iy * le_.image_velocity()};
-    const std::int32_t* block = grid_.block(grid_.index(column.cx, w.cy, w.cz));
-    const int count = block[0];
-    std::int32_t* members = &candidates_[n_candidates_];
-    std::int32_t* images = &candidate_image_[n_candidates_];
-    std::memcpy(members, block + 1, width * sizeof(std::int32_t));
-    std::fill_n(images, width, image);
-    if (count > width) [[unlikely]] {
-      std::memcpy(members + width, block + 1 + width, (count - width) * sizeof(std::int32_t));
-      std::fill_n(images + width, count - width, image);
+    image_table[image] = row_image;
+    image_table[image].dx += column.ix * length;
+    const std::int32_t* block = row + column.cx * stride;
+    const int size = block[0];
+    // Fixed-width copies: a cell rarely holds more than kCopyWidth, and the tail is overwritten.
+    std::memcpy(members + count, block + 1, width * sizeof(std::int32_t));
+    std::fill_n(images + count, width, image);
+    if (size > width) [[unlikely]] {
+      std::memcpy(members + count + width, block + 1 + width, (size - width) * sizeof(std::int32_t));
+      std::fill_n(images + count + width, size - width, image);
     }
-    n_candidates_ += count;
+    count += size;
+  }
+  candidates_.count = count;
+  n_images_ = image;
+}
+
+void Engine::collect_block(int cell, std::span<const int> offsets) {
+  constexpr int width = CellGrid::kCopyWidth;
+  const std::int32_t* centre = grid_.block(cell);
+  std::int32_t* members = candidates_.index.data();
+  int count = 0;
+  for (const int offset : offsets) {
+    const std::int32_t* block = centre + offset;
+    const int size = block[0];
+    std::memcpy(members + count, block + 1, width * sizeof(std::int32_t));
+    if (size > width) [[unlikely]]
+      std::memcpy(members + count + width, block + 1 + width, (size - width) * sizeof(std::int32_t));
+    count += size;
+  }
+  candidates_.count = count;
+  candidates_.in_box = true;
+}
+
+void Engine::bring_candidates_to_now() {
+  if (candidates_.in_box)
+    bring_candidates_to_now_with<true>();
+  else
+    bring_candidates_to_now_with<false>();
+  candidates_.current = true;
+}
+
+template <bool InBox>
+void Engine::bring_candidates_to_now_with() {
+  const double now = t_;
+  const Kinematics* kin = kin_.data();
+  Candidates& c = candidates_;
+  // Local pointers: the stores below could otherwise alias them and force reloads.
+  double *x = c.x.data(), *y = c.y.data(), *z = c.z.data(), *vx = c.vx.data(), *vy = c.vy.data(),
+         *vz = c.vz.data();
+  const std::int32_t* index = c.index.data();
+  const std::int32_t* image = c.image.data();
+  const Image* images = images_.data();
+  const int count = c.count;
+  for (int m = 0; m < count; ++m) {
+    const Kinematics& b = kin[index[m]];
+    const double age = now - b.t;
+    x[m] = b.r.x + age * b.v.x;
+    y[m] = b.r.y + age * b.v.y;
+    z[m] = b.r.z + age * b.v.z;
+    vx[m] = b.v.x;
+    vy[m] = b.v.y;
+    vz[m] = b.v.z;
+    if constexpr (!InBox) {
+      const Image& im = images[image[m]];
+      x[m] += im.dx;
+      y[m] += im.dy;
+      z[m] += im.dz;
+      vx[m] += im.dvx;
+    }
   }
 }
 
@@ -133,24 +199,36 @@ bool Engine::test_candidates(std::int32_t i) {
 template <bool Growing>
 bool Engine::test_candidates_with(std::int32_t i) {
   const double sigma = diameter();
+  const double growth = params_.growth_rate;
   const Vec3 r_i = position(i);
   const Vec3 v_i = kin_[i].v;
-  double best = event_[i].collision_time - t_;
-  std::int32_t partner = -1;
-  for (int m = 0; m < n_candidates_; ++m) {
-    const std::int32_t j = candidates_[m];
-    const Image& image = images_[candidate_image_[m]];
-    const Kinematics& b = kin_[j];
-    const Vec3 dr = r_i - image.offset - b.r - (t_ - b.t) * b.v;
-    Vec3 dv = v_i - b.v;
-    dv.x -= image.dvx;
-    double tau = Growing ? time_to_contact(dr, dv, sigma, params_.growth_rate) : time_to_contact(dr, dv, sigma);
-    tau = j == i ? std::numeric_limits<double>::infinity() : tau;
-    const bool earlier = tau < best;
-    best = earlier ? tau : best;
-    partner = earlier ? j : partner;
+  if (!candidates_.current) bring_candidates_to_now();
+  const Candidates& c = candidates_;
+  const int count = c.count;
+  const double *x = c.x.data(), *y = c.y.data(), *z = c.z.data(), *vx = c.vx.data(), *vy = c.vy.data(),
+               *vz = c.vz.data();
+  const std::int32_t* index = c.index.data();
+  double* contact_time = contact_time_.data();
+  // First every contact time, in a loop without branches over contiguous arrays that the compiler
+  // vectorises, then the earliest. At fixed σ, i meets itself never (dv = 0 exactly, so b = 0);
+  // growing spheres would meet themselves at once, hence the explicit test there.
+  for (int m = 0; m < count; ++m) {
+    const Vec3 dr{r_i.x - x[m], r_i.y - y[m], r_i.z - z[m]};
+    const Vec3 dv{v_i.x - vx[m], v_i.y - vy[m], v_i.z - vz[m]};
+    if constexpr (Growing)
+      contact_time[m] = index[m] == i ? kNever : time_to_contact(dr, dv, sigma, growth);
+    else
+      contact_time[m] = time_to_contact(dr, dv, sigma);
   }
-  if (partner < 0) return false;
+  double best = event_[i].collision_time - t_;
+  int found = -1;
+  for (int m = 0; m < count; ++m) {
+    const bool earlier = contact_time[m] < best;
+    best = earlier ? contact_time[m] : best;
+    found = earlier ? m : found;
+  }
+  if (found < 0) return false;
+  const std::int32_t partner = index[found];
   Event& e = event_[i];
   e.collision_time = t_ + best;
   e.partner = partner;
@@ -186,9 +264,13 @@ void Engine::predict(std::int32_t i) {
   e.partner = -1;
   const auto& c = coords_[i];
   begin_scan();
-  for (const CellWindow& w :
-       neighbour_windows(c[0], c[1], c[2], grid_.cells_per_side(), le_.sliding(), le_.window_offset()))
-    gather(w, w.x_lo, w.x_hi);
+  if (grid_.interior(c[0], c[1], c[2])) {
+    collect_block(kin_[i].cell, grid_.stencil());
+  } else {
+    for (const CellWindow& w :
+         neighbour_windows(c[0], c[1], c[2], grid_.cells_per_side(), le_.sliding(), le_.window_offset()))
+      collect(w, w.x_lo, w.x_hi);
+  }
   test_candidates(i);
   predict_crossing(i);
 }
@@ -299,15 +381,19 @@ void Engine::cross(std::int32_t i, CollisionObserver* observer) {
   if (through_sliding_face) {
     predict(i);
   } else {
-    const auto windows = neighbour_windows(c[0], c[1], c[2], n, le_.sliding(), le_.window_offset());
-    const int lead = up ? 1 : -1;
     begin_scan();
-    for (int index = 0; index < 9; ++index) {
-      const CellWindow& win = windows[index];
-      if (axis == 0)
-        gather(win, up ? win.x_hi : win.x_lo, up ? win.x_hi : win.x_lo);
-      else if ((axis == 1 ? index / 3 : index % 3) - 1 == lead)
-        gather(win, win.x_lo, win.x_hi);
+    if (grid_.interior(c[0], c[1], c[2])) {
+      collect_block(cell, grid_.face_stencil(event_[i].crossing));
+    } else {
+      const auto windows = neighbour_windows(c[0], c[1], c[2], n, le_.sliding(), le_.window_offset());
+      const int lead = up ? 1 : -1;
+      for (int index = 0; index < 9; ++index) {
+        const CellWindow& win = windows[index];
+        if (axis == 0)
+          collect(win, up ? win.x_hi : win.x_lo, up ? win.x_hi : win.x_lo);
+        else if ((axis == 1 ? index / 3 : index % 3) - 1 == lead)
+          collect(win, win.x_lo, win.x_hi);
+      }
     }
     test_candidates(i);
     predict_crossing(i);
@@ -326,7 +412,7 @@ void Engine::pass_window_event() {
       const auto windows = neighbour_windows(cx, n - 1, cz, n, true, f);
       const int raw = forward ? cx - 2 - f : cx + 1 - f;  // the column that slid in
       begin_scan();
-      for (int index = 6; index < 9; ++index) gather(windows[index], raw, raw);
+      for (int index = 6; index < 9; ++index) collect(windows[index], raw, raw);
       for (const std::int32_t i : grid_.members(grid_.index(cx, n - 1, cz)))
         if (test_candidates(i)) schedule(i);
     }
@@ -374,11 +460,13 @@ std::string Engine::find_overlap() {
     begin_scan();
     for (const CellWindow& w :
          neighbour_windows(c[0], c[1], c[2], grid_.cells_per_side(), le_.sliding(), le_.window_offset()))
-      gather(w, w.x_lo, w.x_hi);
+      collect(w, w.x_lo, w.x_hi);
     const Vec3 r_i = position(i);
-    for (int m = 0; m < n_candidates_; ++m) {
-      const auto j = static_cast<std::size_t>(candidates_[m]);
-      const double distance = norm(r_i - images_[candidate_image_[m]].offset - position(j));
+    bring_candidates_to_now();
+    const Candidates& cand = candidates_;
+    for (int m = 0; m < cand.count; ++m) {
+      const auto j = static_cast<std::size_t>(cand.index[m]);
+      const double distance = norm(r_i - Vec3{cand.x[m], cand.y[m], cand.z[m]});
       if (j != i && distance < closest) {
         std::ostringstream msg;
         msg << "particles " << id_[i] << " and " << id_[j] << " overlap at t = " << t_ << ": distance "

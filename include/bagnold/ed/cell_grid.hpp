@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Cell lists of the event-driven engine: n³ cubic cells of width w ≥ σ tiling the periodic box, x
-// fastest. A cell keeps its members in a fixed block of slots (count first), so a neighbour scan
-// reads contiguous memory and moving a particle between cells is O(1).
+// fastest. A cell keeps its members in a fixed block of slots (count first), one cache line for
+// w < 2σ/√3, so a neighbour scan reads one line per cell and moving a particle between cells is O(1).
 //
 // Neighbour windows. A partner of a particle in cell (cx, cy, cz) lies in one of nine rows of cells,
 // one per (dy, dz) ∈ {−1, 0, 1}², each a run of consecutive x cells called a window. Inside the box
@@ -58,11 +58,10 @@ inline std::array<CellWindow, 9> neighbour_windows(int cx, int cy, int cz, int n
 struct XCell {
   int cx, ix;
 };
+// Raw indices lie in [−n − 1, 2n]: windows reach cx − 2 − f and cx + 2 + f with f < n (see above).
 inline XCell split_x(int raw, int n) {
-  XCell c{raw, 0};
-  while (c.cx < 0) c.cx += n, --c.ix;
-  while (c.cx >= n) c.cx -= n, ++c.ix;
-  return c;
+  const int ix = (raw >= n) + (raw >= 2 * n) - (raw < 0) - (raw < -n);
+  return {raw - ix * n, ix};
 }
 
 class CellGrid {
@@ -74,7 +73,7 @@ class CellGrid {
   int cells_per_side() const { return n_; }
   double width() const { return width_; }
   double length() const { return length_; }
-  int capacity() const { return stride_ - 1; }
+  int capacity() const { return capacity_; }
 
   int index(int cx, int cy, int cz) const { return cx + n_ * (cy + n_ * cz); }
   std::array<int, 3> coords(int cell) const { return {cell % n_, (cell / n_) % n_, cell / (n_ * n_)}; }
@@ -85,10 +84,22 @@ class CellGrid {
     const std::int32_t* b = block(cell);
     return {b + 1, static_cast<std::size_t>(b[0])};
   }
-  // The cell's block: b[0] members follow in b[1], b[2], …; b[1] … b[kGatherWidth] may always be
-  // read (fixed-width copies, whatever the count).
-  static constexpr int kGatherWidth = 8;
-  const std::int32_t* block(int cell) const { return &slots_[static_cast<std::size_t>(cell) * stride_]; }
+  // The cell's block: b[0] members follow in b[1], b[2], …; b[1] … b[kCopyWidth] may always be read
+  // (fixed-width copies, whatever the count).
+  static constexpr int kCopyWidth = 8;
+  int stride() const { return stride_; }  // block(c + 1) = block(c) + stride()
+  // A cell off every face of the box has the 27 neighbours of its 3 × 3 × 3 block, in the box and at
+  // fixed distances in memory: block(c) + stencil()[k].
+  bool interior(int cx, int cy, int cz) const {
+    return cx > 0 && cy > 0 && cz > 0 && cx < n_ - 1 && cy < n_ - 1 && cz < n_ - 1;
+  }
+  const std::array<int, 27>& stencil() const { return stencil_; }
+  // Its 9 neighbours on one side (face = 2 × axis + 1 towards +, 2 × axis towards −): those that
+  // become neighbours when a particle enters it through the opposite face.
+  const std::array<int, 9>& face_stencil(int face) const { return face_stencils_[face]; }
+  const std::int32_t* block(int cell) const {
+    return &slots_[first_ + static_cast<std::size_t>(cell) * stride_];
+  }
   void insert(int cell, std::int32_t particle);
   void remove(int cell, std::int32_t particle);
   void clear();
@@ -96,8 +107,12 @@ class CellGrid {
  private:
   int n_;
   double width_, length_;
+  int capacity_;                        // most members a cell can hold (geometry)
   int stride_;                          // slots per cell, the first holds the count
-  std::vector<std::int32_t> slots_;     // n³ blocks of stride_
+  std::vector<std::int32_t> slots_;     // n³ blocks of stride_, from first_
+  std::size_t first_ = 0;               // the first block starts on a cache line
+  std::array<int, 27> stencil_;
+  std::array<std::array<int, 9>, 6> face_stencils_;
   std::vector<std::int32_t> slot_of_;   // per particle: its slot within its cell's block
 };
 

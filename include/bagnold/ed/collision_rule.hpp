@@ -33,16 +33,20 @@ inline double time_to_contact(const Vec3& dr, const Vec3& dv, double sigma, doub
   return c / (std::sqrt(disc) - b);  // the earlier root, in the form that does not cancel
 }
 
-// The same for spheres of fixed diameter, written without data-dependent branches for the common
-// case (the pair test is the engine's inner loop and its outcome is unpredictable).
+// The same for spheres of fixed diameter, without a branch: the pair test is the engine's inner
+// loop, its outcome is unpredictable, and it must vectorise. The touching case (c ≤ 0) is the one
+// above with g = 0, its noise test squared: −b > 1e-12 |dr| |dv|.
 inline double time_to_contact(const Vec3& dr, const Vec3& dv, double sigma) {
+  constexpr double never = std::numeric_limits<double>::infinity();
+  const double a = norm2(dv);
   const double b = dot(dr, dv);
-  const double c = norm2(dr) - sigma * sigma;
-  if (c <= 0.0) [[unlikely]]
-    return time_to_contact(dr, dv, sigma, 0.0);
-  const double disc = b * b - norm2(dv) * c;
+  const double r2 = norm2(dr);
+  const double c = r2 - sigma * sigma;
+  const double disc = b * b - a * c;
   const double tau = c / (std::sqrt(std::max(disc, 0.0)) - b);
-  return (b < 0.0) & (disc >= 0.0) ? tau : std::numeric_limits<double>::infinity();
+  const double apart = (b < 0.0) & (disc >= 0.0) ? tau : never;
+  const double touching = (b < 0.0) & (b * b > 1e-24 * r2 * a) ? 0.0 : never;
+  return c > 0.0 ? apart : touching;
 }
 
 struct CollisionOutcome {

@@ -26,6 +26,12 @@
 //   whichever of them was predicted last saw the other in its present state, in a neighbour cell.
 //   Cost per event: O(1) particles and O(log N) in the tree; window events cost O(N^(2/3)) at a rate
 //   of γ̇ n, i.e. O(1) per collision.
+//   A scan (the bulk of the work: ~2.4 full scans of ~26 candidates per collision at φ = 0.5) runs in
+//   three passes, so that each is a simple loop: collect member indices, one cache line per cell
+//   (cells off every face of the box take a fixed 27-cell stencil, the rest the windows with their
+//   images); copy each candidate, moved to now and into its image, into contiguous arrays (loads
+//   independent of each other); compute every contact time in one branch-free loop that the
+//   compiler vectorises, and take the earliest.
 //
 // Failure: a collision found at a distance that is not σ (beyond overlap_tolerance, relative) stops
 // the run as an overlap; a particle colliding collapse_collisions times in a row, each within
@@ -37,6 +43,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -149,10 +156,18 @@ class Engine {
 
   void advance(std::int32_t i);
   void predict(std::int32_t i);  // afresh: collision and crossing
-  // A scan gathers the members of the cells to search into one flat list of candidates, each with
-  // the periodic image its cell was reached through, then tests them all in one branch-free loop.
-  void begin_scan() { n_images_ = 0, n_candidates_ = 0; }
-  void gather(const CellWindow& w, int x_lo, int x_hi);
+  // A scan gathers the members of the cells to search into one flat list, each with the periodic
+  // image its cell was reached through (collect: one cache line per cell), then copies them, moved
+  // to the present time and into that image, into contiguous arrays (one independent load per
+  // candidate), then tests them all in one loop that vectorises. Scans of one list by several
+  // particles (window events) copy once.
+  void begin_scan() { n_images_ = 0, candidates_.count = 0, candidates_.current = candidates_.in_box = false; }
+  void collect(const CellWindow& w, int x_lo, int x_hi);
+  // Cells around an interior cell (CellGrid::stencil and face_stencil): no images, fixed offsets.
+  void collect_block(int cell, std::span<const int> offsets);
+  void bring_candidates_to_now();
+  template <bool InBox>
+  void bring_candidates_to_now_with();
   bool test_candidates(std::int32_t i);  // true if i found an earlier collision
   template <bool Growing>
   bool test_candidates_with(std::int32_t i);
@@ -176,12 +191,24 @@ class Engine {
   LeesEdwards le_;
   EventTree tree_;
   struct Image {
-    Vec3 offset;  // added to a candidate's position
-    double dvx;   // added to its x velocity
+    double dx, dy, dz, dvx;  // added to a candidate's position and x velocity
   };
   std::array<Image, 36> images_;  // at most 9 windows of 4 cells
-  std::vector<std::int32_t> candidates_, candidate_image_;
-  int n_images_ = 0, n_candidates_ = 0;
+  int n_images_ = 0;
+  struct Candidates {  // structure of arrays, for the vector loop
+    std::vector<std::int32_t> index;
+    std::vector<std::int32_t> image;
+    std::vector<double> x, y, z, vx, vy, vz;  // at the present time, in the image
+    int count = 0;
+    bool current = false;  // x … vz filled in
+    bool in_box = false;   // no candidate reached through an image: image unused
+    void reserve(std::size_t most) {
+      for (auto* a : {&x, &y, &z, &vx, &vy, &vz}) a->resize(most);
+      index.resize(most);
+      image.resize(most);
+    }
+  } candidates_;
+  std::vector<double> contact_time_;  // per candidate, from now
   double t_ = 0.0;
   double mean_free_time_;  // Enskog's estimate until N collisions, then measured
   EngineStats stats_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "bagnold/ed/collision_rule.hpp"
 #include "bagnold/ed/engine.hpp"
@@ -81,6 +82,28 @@ TEST(ContactTime, HeadOnGrazingMissAndGrowth) {
   // At rest, diameter 0.5 growing at 0.1: the gap 2 − 0.5 closes at t = 15.
   EXPECT_NEAR(time_to_contact({2.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.5, 0.1), 15.0, 1e-12);
   EXPECT_NEAR(time_to_contact({3.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}, 1.0, 0.0), 2.0, 1e-15);
+}
+
+// The branch-free fixed-diameter form (the engine's vector loop) against the general one at g = 0,
+// over pairs far apart, near contact and touching by round-off, approaching and receding; and a
+// particle tested against itself (dr = dv = 0) never meets it.
+TEST(ContactTime, BranchFreeFormAgreesWithTheGeneralOne) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 200000; ++k) {
+    const Vec3 dir = Vec3{u(rng), u(rng), u(rng)};
+    const double scale = k % 3 == 0 ? 1.0 + 1e-15 * u(rng) : (k % 3 == 1 ? 1.0 + 0.1 * std::abs(u(rng)) : 3.0);
+    const Vec3 dr = (scale / norm(dir)) * dir;
+    const Vec3 dv = Vec3{u(rng), u(rng), u(rng)};
+    const double general = time_to_contact(dr, dv, 1.0, 0.0);
+    const double branch_free = time_to_contact(dr, dv, 1.0);
+    if (std::isinf(general))
+      ASSERT_TRUE(std::isinf(branch_free)) << k;
+    else
+      ASSERT_NEAR(branch_free, general, 1e-12 * (1.0 + general)) << k;
+  }
+  EXPECT_TRUE(std::isinf(time_to_contact({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 1.0)));
+  EXPECT_TRUE(std::isinf(time_to_contact({1e-17, 0.0, 0.0}, {0.0, 0.0, 0.0}, 1.0)));
 }
 
 TEST(Engine, TwoParticleCollisionFollowsTheRuleAtTheAnalyticTime) {

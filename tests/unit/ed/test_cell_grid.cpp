@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+// Cell lists: the geometric capacity, raw x indices of sliding windows, and the fixed stencils of
+// interior cells (all neighbours, those beyond one face) against the general neighbour windows.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <tuple>
+
+#include "bagnold/ed/cell_grid.hpp"
+
+using namespace bagnold;
+using namespace bagnold::ed;
+
+// Random sequential addition at mutual distance ≥ s inside one cell fills it far beyond a random
+// packing's density; it must never exceed the capacity, and the 8 corners of a cube of side s fit.
+TEST(CellGrid, CapacityBoundsEveryPointSetOfACell) {
+  for (const double length : {4.0, 4.9, 5.0, 6.3, 10.0, 16.12}) {
+    const CellGrid grid(length, 1.0, 1.0, 10);
+    const double w = grid.width();
+    EXPECT_GE(grid.capacity(), 8) << length;
+    if (w < 2.0 / std::sqrt(3.0)) {
+      EXPECT_EQ(grid.capacity(), 8) << length;
+    }
+    std::mt19937_64 rng(static_cast<std::uint64_t>(length * 100));
+    std::uniform_real_distribution<double> u(0.0, w);
+    int most = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+      std::vector<Vec3> points;
+      for (int attempt = 0; attempt < 4000; ++attempt) {
+        const Vec3 p{u(rng), u(rng), u(rng)};
+        if (std::all_of(points.begin(), points.end(), [&](const Vec3& q) { return norm2(p - q) >= 1.0; }))
+          points.push_back(p);
+      }
+      most = std::max(most, static_cast<int>(points.size()));
+    }
+    EXPECT_LE(most, grid.capacity()) << length;
+  }
+}
+
+TEST(CellGrid, SplitXCoversEveryRawIndexOfAWindow) {
+  for (const int n : {4, 5, 9}) {
+    for (int raw = -n - 1; raw <= 2 * n; ++raw) {
+      int cx = raw, ix = 0;
+      while (cx < 0) cx += n, --ix;
+      while (cx >= n) cx -= n, ++ix;
+      const XCell c = split_x(raw, n);
+      EXPECT_EQ(c.cx, cx) << raw;
+      EXPECT_EQ(c.ix, ix) << raw;
+    }
+    for (int cx = 0; cx < n; ++cx)
+      for (int f = 0; f < n; ++f)
+        for (const CellWindow& w : neighbour_windows(cx, 0, 0, n, true, f)) {
+          EXPECT_GE(w.x_lo, -n - 1);
+          EXPECT_LE(w.x_hi, 2 * n);
+        }
+  }
+}
+
+TEST(CellGrid, InteriorStencilIsTheNeighbourWindows) {
+  const CellGrid grid(7.5, 1.0, 1.0, 10);
+  const int n = grid.cells_per_side();
+  for (int cz = 0; cz < n; ++cz)
+    for (int cy = 0; cy < n; ++cy)
+      for (int cx = 0; cx < n; ++cx) {
+        if (!grid.interior(cx, cy, cz)) continue;
+        std::multiset<const std::int32_t*> from_windows, from_stencil;
+        for (const CellWindow& w : neighbour_windows(cx, cy, cz, n, true, 3)) {
+          EXPECT_EQ(std::tie(w.iy, w.iz), std::make_tuple(0, 0));
+          for (int raw = w.x_lo; raw <= w.x_hi; ++raw) {
+            const XCell c = split_x(raw, n);
+            EXPECT_EQ(c.ix, 0);
+            from_windows.insert(grid.block(grid.index(c.cx, w.cy, w.cz)));
+          }
+        }
+        const std::int32_t* centre = grid.block(grid.index(cx, cy, cz));
+        for (const int offset : grid.stencil()) from_stencil.insert(centre + offset);
+        ASSERT_EQ(from_windows, from_stencil);
+        // Entering through a face: the cells the engine's crossing rescans (the far column of every
+        // window for x, the far row or plane of windows for y and z).
+        const auto windows = neighbour_windows(cx, cy, cz, n, true, 3);
+        for (int face = 0; face < 6; ++face) {
+          const int axis = face / 2, lead = face % 2 == 1 ? 1 : -1;
+          std::multiset<const std::int32_t*> from_face_windows, from_face_stencil;
+          for (int index = 0; index < 9; ++index) {
+            const CellWindow& w = windows[index];
+            const bool far = axis == 0 || (axis == 1 ? index / 3 : index % 3) - 1 == lead;
+            for (int raw = w.x_lo; raw <= w.x_hi && far; ++raw)
+              if (axis != 0 || raw == (lead > 0 ? w.x_hi : w.x_lo))
+                from_face_windows.insert(grid.block(grid.index(split_x(raw, n).cx, w.cy, w.cz)));
+          }
+          for (const int offset : grid.face_stencil(face)) from_face_stencil.insert(centre + offset);
+          ASSERT_EQ(from_face_windows, from_face_stencil) << face;
+        }
+      }
+}
