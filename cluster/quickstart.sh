@@ -7,8 +7,8 @@ cluster/install_deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
 source cluster/mpi_env.sh
-# The chute runs on one rank until the domain decomposition lands (see README, "Status").
-ranks=1
+# One rank per core: the chute is shared among ranks by columns (DESIGN.md, parallel).
+ranks=$(nproc)
 mpirun -np "$ranks" build/release/bagnold run input/default.toml "$@"
 echo
 echo "summary (out/default/summary.json):"

@@ -22,8 +22,10 @@ struct MpiSession {
   int size() const { int s = 0; MPI_Comm_size(MPI_COMM_WORLD, &s); return s; }
 };
 
-int fail(int code, const std::string& line) {
-  std::cerr << "bagnold: " << line << '\n';
+// Input and numerical errors are found by every rank alike (each reads the same scene and
+// checkpoint; numerical checks agree across ranks): rank 0 reports them.
+int fail(const MpiSession& mpi, int code, const std::string& line) {
+  if (mpi.rank() == 0) std::cerr << "bagnold: " << line << '\n';
   return code;
 }
 
@@ -31,7 +33,7 @@ int fail(int code, const std::string& line) {
 
 int main(int argc, char** argv) {
   MpiSession mpi(argc, argv);
-  if (mpi.rank() != 0) spdlog::set_level(spdlog::level::warn);
+  if (mpi.rank() != 0) spdlog::set_level(spdlog::level::err);
   spdlog::set_pattern("%v");
 
   CLI::App app{"bagnold: DEM chute flow and event-driven hard-sphere shear"};
@@ -55,7 +57,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(2, e.what());
+    return fail(mpi, 2, e.what());
   }
   if (show_version) {
     if (mpi.rank() == 0) std::cout << bagnold::app::version_text();
@@ -73,17 +75,22 @@ int main(int argc, char** argv) {
       if (mpi.rank() == 0) std::cout << bagnold::config::to_toml(scene);
       return 0;
     }
-    if (scene.kind == bagnold::config::SceneKind::shear_box)
+    if (scene.kind == bagnold::config::SceneKind::shear_box) {
+      // The event-driven engine is serial: rank 0 runs the box, the other ranks have nothing to do.
+      if (mpi.rank() != 0) return 0;
       return bagnold::app::run_shear_box(scene, out_dir.empty() ? scene.output.dir : out_dir, mpi.size());
-    if (mpi.size() > 1)
-      return fail(2, "the chute runs on one rank in this build (domain decomposition is not in yet): use mpirun -np 1");
+    }
     bagnold::app::run_chute(scene, {out_dir.empty() ? scene.output.dir : out_dir, restart, mpi.size()});
     return 0;
   } catch (const bagnold::config::InputError& e) {
-    return fail(2, e.what());
+    return fail(mpi, 2, e.what());
   } catch (const bagnold::dem::NumericalFailure& e) {
-    return fail(3, e.what());
+    return fail(mpi, 3, e.what());
   } catch (const std::exception& e) {
-    return fail(1, e.what());
+    // Possibly this rank's alone (a file rank 0 could not write): the others cannot be told
+    // and would wait for it, so the whole job ends.
+    std::cerr << "bagnold: " << e.what() << '\n';
+    if (mpi.size() > 1) MPI_Abort(MPI_COMM_WORLD, 1);
+    return 1;
   }
 }

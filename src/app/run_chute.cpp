@@ -2,9 +2,9 @@
 // A chute run: start state -> [equilibrate] -> production sampled every sample_every steps in
 // equal blocks -> summary.json, profiles.h5, checkpoint.h5. Checkpoints at output.checkpoint_every
 // and whenever the run is told to stop (signal, wall limit) so that --restart continues it.
+// Every rank runs this with its own particles; rank 0 writes the files, and every decision to
+// stop (failure, convergence, a signal) is taken by all ranks together.
 #include "run_chute.hpp"
-
-#include <mpi.h>
 
 #include <chrono>
 #include <filesystem>
@@ -21,6 +21,8 @@
 #include "bagnold/diagnostics/flow_state.hpp"
 #include "bagnold/diagnostics/profile_file.hpp"
 #include "bagnold/io/json_file.hpp"
+#include "bagnold/parallel/communicator.hpp"
+#include "bagnold/setup/chute.hpp"
 #include "scene_json.hpp"
 #include "start_state.hpp"
 #include "state_checkpoint.hpp"
@@ -35,20 +37,23 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::size_t flowing_count(const Particles& p) {
-  std::size_t n = 0;
+std::uint64_t flowing_count(const Particles& p) {
+  std::uint64_t n = 0;
   for (std::size_t i = 0; i < p.n_owned; ++i) n += !p.frozen[i];
   return n;
 }
 
-void sum_all(std::vector<double>& v) {
-  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-}
-
-bool any_rank(bool flag) {
-  int local = flag ? 1 : 0, global = 0;
-  MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  return global != 0;
+// Runs a numerical check on every rank; if it fails on any, all throw the first rank's message.
+template <class Check>
+void check_on_all(const parallel::Communicator& comm, Check&& check) {
+  std::string failure;
+  try {
+    check();
+  } catch (const dem::NumericalFailure& e) {
+    failure = e.what();
+  }
+  failure = comm.first_message(failure);
+  if (!failure.empty()) throw dem::NumericalFailure(failure);
 }
 
 }  // namespace
@@ -57,19 +62,33 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   const auto wall_start = Clock::now();
   spdlog::info("chute: {} flowing particles, base {} d x {} d, theta = {} deg, {}", scene.particles.count,
                scene.box.base_x, scene.box.base_z, scene.chute.angle_deg, contact::law_name(scene));
+  parallel::Communicator comm = parallel::Communicator::world();
+  const auto grid = scene.parallel.grid;
+  if (scene.parallel.partitioner == config::Partitioner::grid && grid[0] * grid[1] > 0 &&
+      grid[0] * grid[1] != comm.size())
+    throw config::InputError(scene.source + ": parallel.grid = [" + std::to_string(grid[0]) + ", " +
+                             std::to_string(grid[1]) + "] needs " + std::to_string(grid[0] * grid[1]) +
+                             " ranks, the run has " + std::to_string(comm.size()));
   StartState start = start_state(scene, options.restart);  // checks every input: nothing written yet
+  keep_rank_share(start, comm);
   dem::State& state = start.state;
   const std::string& out = options.out_dir;
-  std::filesystem::create_directories(out);
-  spdlog::info("start: {} at step {}", start.origin, state.step);
+  if (comm.rank() == 0) std::filesystem::create_directories(out);
+  spdlog::info("start: {} at step {} on {} rank{}", start.origin, state.step, comm.size(), comm.size() > 1 ? "s" : "");
 
-  dem::Engine engine(scene, state);
-  diagnostics::ChuteStatistics stats(scene, diagnostics::chute_bins(scene, diagnostics::base_top(state.particles)));
-  if (!start.statistics.empty() && !stats.unpack(start.statistics))
+  dem::Engine engine(scene, state, comm);
+  if (start.layout.ownership) engine.adopt_ownership(*start.layout.ownership);
+  // Every rank bins from the same origin: the top of the whole base.
+  diagnostics::ChuteStatistics stats(scene, diagnostics::chute_bins(scene, comm.max(diagnostics::base_top(state.particles))));
+  const std::size_t statistics_block = diagnostics::BinSums(stats.bins().count).values().size();
+  if (!start.statistics.empty() &&
+      !stats.unpack(statistics_share(start.statistics, statistics_block, comm.rank())))
     throw config::InputError(options.restart + ": its statistics do not fit this scene's bins");
+  const diagnostics::SumAll sum_all = [&comm](std::vector<double>& v) { comm.sum(v); };
 
   const std::int64_t total = scene.run.equilibrate_steps + scene.run.steps;
-  const std::size_t moving = flowing_count(state.particles);
+  const std::uint64_t moving = comm.sum(flowing_count(state.particles));
+  const std::uint64_t all_particles = comm.sum(static_cast<std::uint64_t>(state.particles.n_owned));
   const std::int64_t check_every = std::min<std::int64_t>(100, scene.run.thermo_every);
   // Production blocks for the error bars: 4 (the paper); 16 when the run may stop early on
   // converged statistics, checked at each block end from the 4th on.
@@ -81,7 +100,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   summary["engine"] = "dem";
   summary["ranks"] = options.ranks;
   summary["particles"] = moving;
-  summary["base_particles"] = state.particles.n_owned - moving;
+  summary["base_particles"] = all_particles - moving;
   summary["start"] = start.origin;
   summary["flow_state"] = "unknown";
   summary["particle_steps_per_s"] = 0.0;
@@ -105,17 +124,29 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
       const auto verdict = diagnostics::flow_state_test(reduced);
       summary["flow_state"] = verdict.verdict;
       summary["flow_state_test"] = diagnostics::flow_state_json(verdict);
+      // Collective (MPI-IO): every rank passes the same reduced profiles.
       io::write_profiles(out + "/profiles.h5", diagnostics::profile_file(reduced, config::to_toml(scene)));
     }
-    io::write_json_atomic(out + "/summary.json", summary);
+    if (comm.rank() == 0) io::write_json_atomic(out + "/summary.json", summary);
   };
   auto write_checkpoint = [&] {
     engine.store();
-    io::write_checkpoint(out + "/checkpoint.h5", to_checkpoint(scene, state, stats.pack()));
+    const io::CheckpointData data = gather_checkpoint(scene, state, stats.pack(), statistics_block,
+                                                      engine.has_ownership() ? &engine.ownership() : nullptr, comm);
+    if (comm.rank() == 0) io::write_checkpoint(out + "/checkpoint.h5", data);
+  };
+  Thermo thermo(total, moving);
+  // Progress line values over all ranks.
+  auto progress = [&] {
+    const Particles& p = state.particles;
+    const auto local = static_cast<double>(flowing_count(p));
+    const double n = std::max(1.0, static_cast<double>(moving));
+    const double ke = comm.sum(setup::kinetic_energy_per_particle(p) * local) / n;
+    const double u = comm.sum(mean_flow_velocity(p) * local) / n;
+    return thermo.line(state.step, state.time, ke, u, comm.max(engine.counters().max_overlap));
   };
 
   const StopRequest stop_request(scene.run.wall_limit);
-  Thermo thermo(total, moving);
   spdlog::info("{}", Thermo::header());
   while (state.step < total) {
     const std::int64_t production_step = state.step + 1 - scene.run.equilibrate_steps;
@@ -128,8 +159,8 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
       } else {
         engine.step();
       }
-      dem::check_overlap(scene, state, engine.counters());
-      if (state.step % check_every == 0) dem::check_finite(scene, state);
+      check_on_all(comm, [&] { dem::check_overlap(scene, state, engine.counters()); });
+      if (state.step % check_every == 0) check_on_all(comm, [&] { dem::check_finite(scene, state); });
     } catch (const dem::NumericalFailure& e) {
       // The diagnosis and the state before the blow-up can no longer be told apart from what
       // follows; what the run has so far is the summary up to here.
@@ -139,19 +170,20 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     }
     if (production_step > 0 && production_step % block_steps == 0 && stats.samples() > 0) {
       stats.close_block();
-      if (stop_rel > 0 && stats.closed_blocks() >= 4 && diagnostics::converged(stats.reduce(sum_all), stop_rel)) {
+      if (stop_rel > 0 && stats.closed_blocks() >= 4 &&
+          comm.any(diagnostics::converged(stats.reduce(sum_all), stop_rel))) {
         spdlog::info("statistics converged to {} relative error after {} production steps", stop_rel, production_step);
         summary["stopped_converged"] = true;
         break;
       }
     }
     if (state.step % scene.run.thermo_every == 0 || state.step == total) {
-      spdlog::info("{}", thermo.line(state.step, state.time, state.particles, engine.counters().max_overlap));
+      spdlog::info("{}", progress());
       engine.reset_counters();
     }
     if (scene.output.checkpoint_every > 0 && state.step % scene.output.checkpoint_every == 0) write_checkpoint();
     if (state.step % check_every == 0) {
-      const std::string reason = stop_request.poll(any_rank);
+      const std::string reason = stop_request.poll([&comm](bool flag) { return comm.any(flag); });
       if (!reason.empty()) {
         write_checkpoint();
         write_summary();

@@ -28,7 +28,7 @@ std::string anisotropy_key(const std::string& name) {
 }  // namespace
 
 int run_shear_box(const config::Scene& scene, const std::string& out_dir, int ranks) {
-  if (ranks > 1) spdlog::warn("warning: the event-driven engine is serial; {} ranks run the same box", ranks);
+  if (ranks > 1) spdlog::warn("warning: the event-driven engine is serial; rank 0 runs the box, {} ranks idle", ranks - 1);
   const auto& spec = scene.shear_box;
   spdlog::info("shear box: {} rough inelastic hard spheres, phi = {}, e_n = {}, e_t = {}, shear rate {}",
                spec.count, spec.phi, spec.e_n, spec.e_t, spec.shear_rate);

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bagnold/config/load.hpp"
+#include "bagnold/core/reorder.hpp"
 #include "bagnold/setup/chute.hpp"
 #include "state_checkpoint.hpp"
 
@@ -52,6 +53,11 @@ StartState start_state(const config::Scene& scene, const std::string& restart) {
                                first_difference(it == data.attributes.end() ? "" : it->second, expected) +
                                "); only run.steps, run.wall_limit, run.thermo_every and output.* may change");
     start.state = state_from_checkpoint(data, restart);
+    try {
+      start.layout = layout_from_checkpoint(data, start.state.particles.n_owned, restart);
+    } catch (const io::BadCheckpoint& e) {
+      throw config::InputError(e.what());
+    }
     start.statistics = data.reals.at("statistics");
     start.origin = "restart " + restart;
     return start;
@@ -80,6 +86,30 @@ StartState start_state(const config::Scene& scene, const std::string& restart) {
   start.state = setup::pour_chute(scene, [](const std::string& line) { spdlog::info("{}", line); });
   start.origin = "pour";
   return start;
+}
+
+void keep_rank_share(StartState& start, const parallel::Communicator& comm) {
+  dem::State& s = start.state;
+  const std::size_t n = s.particles.n_owned;
+  const auto ranks = static_cast<std::size_t>(comm.size()), rank = static_cast<std::size_t>(comm.rank());
+  std::size_t begin = n * rank / ranks, end = n * (rank + 1) / ranks;
+  if (start.layout.rank_counts.size() == ranks) {
+    begin = 0;
+    for (std::size_t r = 0; r < rank; ++r) begin += start.layout.rank_counts[r];
+    end = begin + start.layout.rank_counts[rank];
+  } else {
+    start.layout.ownership.reset();
+    s.position_at_build.clear();
+  }
+  if (begin == 0 && end == n) return;
+  std::vector<std::uint32_t> share(end - begin);
+  for (std::size_t k = 0; k < share.size(); ++k) share[k] = static_cast<std::uint32_t>(begin + k);
+  if (s.position_at_build.size() == n) reorder(s.position_at_build, share);
+  if (s.contacts.offset.size() == n + 1) s.contacts.permute(share);
+  else s.contacts = {};
+  neighbor::permute_owned(s.particles, share);
+  s.particles.n_owned = share.size();
+  s.particles.ghost_source.assign(share.size(), -1);
 }
 
 }  // namespace bagnold::app

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "state_checkpoint.hpp"
 
+#include <algorithm>
+
 #include "bagnold/config/load.hpp"
 
 namespace bagnold::app {
@@ -40,8 +42,11 @@ std::string trajectory_fingerprint(const config::Scene& scene) {
   return config::to_toml(s);
 }
 
-io::CheckpointData to_checkpoint(const config::Scene& scene, const dem::State& state,
-                                 const std::vector<double>& statistics) {
+namespace {
+
+// This rank's part of the checkpoint, as the file holds it for one rank.
+io::CheckpointData local_checkpoint(const config::Scene& scene, const dem::State& state,
+                                    const std::vector<double>& statistics) {
   const Particles& p = state.particles;
   const std::size_t n = p.n_owned;
   io::CheckpointData d;
@@ -65,6 +70,98 @@ io::CheckpointData to_checkpoint(const config::Scene& scene, const dem::State& s
   d.integers["forces_current"] = {state.forces_current ? 1u : 0u};
   d.reals["statistics"] = statistics;
   return d;
+}
+
+// Which entries of ChuteStatistics::pack() are sums over a rank's particles and contacts:
+// [blocks, samples, block ends..., (block sums..., sample count) per block and the open block,
+// (time, ke, flux, flowing) per sample]; the counts and times are the same on every rank.
+std::vector<bool> summed_entries(const std::vector<double>& packed, std::size_t block) {
+  std::vector<bool> summed(packed.size(), false);
+  if (packed.size() < 2) return summed;
+  const auto blocks = static_cast<std::size_t>(packed[0]);
+  std::size_t at = 2 + blocks;
+  for (std::size_t b = 0; b <= blocks && at + block <= packed.size(); ++b, at += block)
+    std::fill(summed.begin() + static_cast<std::ptrdiff_t>(at), summed.begin() + static_cast<std::ptrdiff_t>(at + block - 1), true);
+  for (; at + 4 <= packed.size(); at += 4) summed[at + 1] = summed[at + 2] = summed[at + 3] = true;
+  return summed;
+}
+
+const char* const kPerParticleReals[] = {"position", "velocity", "spin", "force", "torque", "position_at_build",
+                                         "contacts_u_t"};
+const char* const kPerParticleIntegers[] = {"id", "frozen", "contacts_partner"};
+
+}  // namespace
+
+std::vector<double> statistics_share(std::vector<double> packed, std::size_t statistics_block, int rank) {
+  if (rank == 0) return packed;
+  const auto summed = summed_entries(packed, statistics_block);
+  for (std::size_t k = 0; k < packed.size(); ++k)
+    if (summed[k]) packed[k] = 0.0;
+  return packed;
+}
+
+io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::State& state,
+                                     const std::vector<double>& statistics, std::size_t statistics_block,
+                                     const parallel::OwnershipMap* ownership, const parallel::Communicator& comm) {
+  // Rank 0 gives the counts and times, every rank its sums.
+  std::vector<double> sums = statistics;
+  if (comm.rank() != 0) {
+    const auto summed = summed_entries(sums, statistics_block);
+    for (std::size_t k = 0; k < sums.size(); ++k)
+      if (!summed[k]) sums[k] = 0.0;
+  }
+  comm.sum(sums);
+  io::CheckpointData local = local_checkpoint(scene, state, sums);
+  const std::vector<std::uint64_t> counts = comm.gather(std::vector<std::uint64_t>{state.particles.n_owned});
+  io::CheckpointData d;
+  if (comm.size() == 1) {
+    d = std::move(local);
+  } else {
+    for (const char* key : kPerParticleReals) d.reals[key] = comm.gather(local.reals[key]);
+    for (const char* key : kPerParticleIntegers) d.integers[key] = comm.gather(local.integers[key]);
+    // Each rank's offsets start at 0: shift them by the entries of the ranks before.
+    const std::vector<std::uint64_t> offsets = comm.gather(local.integers["contacts_offset"]);
+    if (comm.rank() != 0) return {};
+    auto& global = d.integers["contacts_offset"];
+    global = {0};
+    std::size_t at = 0;
+    for (const std::uint64_t n : counts) {
+      const std::uint64_t base = global.back();
+      for (std::uint64_t k = 1; k <= n; ++k) global.push_back(base + offsets[at + k]);
+      at += n + 1;
+    }
+    for (const char* key : {"gravity", "box", "time", "statistics"}) d.reals[key] = local.reals[key];
+    for (const char* key : {"step", "forces_current"}) d.integers[key] = local.integers[key];
+    d.attributes = local.attributes;
+  }
+  d.integers["rank_counts"] = counts;
+  if (ownership) {
+    d.integers["ownership_nx"] = {static_cast<std::uint64_t>(ownership->nx)};
+    d.reals["ownership_lx"] = {ownership->lx};
+    d.reals["ownership_y_edges"] = ownership->y_edges;
+    d.integers["ownership_owner"].assign(ownership->owner.begin(), ownership->owner.end());
+  }
+  return d;
+}
+
+StoredLayout layout_from_checkpoint(const io::CheckpointData& d, std::size_t particles, const std::string& path) {
+  StoredLayout layout;
+  const auto counts = d.integers.find("rank_counts");
+  layout.rank_counts = counts == d.integers.end() ? std::vector<std::uint64_t>{particles} : counts->second;
+  std::uint64_t total = 0;
+  for (const std::uint64_t n : layout.rank_counts) total += n;
+  if (total != particles) throw io::BadCheckpoint(path + ": damaged checkpoint (rank_counts do not add up)");
+  const auto owner = d.integers.find("ownership_owner");
+  if (owner == d.integers.end()) return layout;
+  parallel::OwnershipMap map;
+  map.nx = static_cast<int>(need(d.integers, "ownership_nx", path).at(0));
+  map.lx = need(d.reals, "ownership_lx", path).at(0);
+  map.y_edges = need(d.reals, "ownership_y_edges", path);
+  map.owner.assign(owner->second.begin(), owner->second.end());
+  if (map.nx < 1 || map.owner.size() != static_cast<std::size_t>(map.nx) * map.rows())
+    throw io::BadCheckpoint(path + ": damaged checkpoint (ownership map sizes disagree)");
+  layout.ownership = std::move(map);
+  return layout;
 }
 
 dem::State state_from_checkpoint(const io::CheckpointData& d, const std::string& path) {

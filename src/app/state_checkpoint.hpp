@@ -4,20 +4,43 @@
 // box, the diagnostics' running sums and the resolved scene.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "bagnold/config/scene.hpp"
 #include "bagnold/dem/state.hpp"
 #include "bagnold/io/checkpoint_file.hpp"
+#include "bagnold/parallel/communicator.hpp"
+#include "bagnold/parallel/ownership.hpp"
 
 namespace bagnold::app {
 
-io::CheckpointData to_checkpoint(const config::Scene& scene, const dem::State& state,
-                                 const std::vector<double>& statistics);
+// Collective. Every rank's particles in rank order (each rank's in its local order, so that a
+// restart on as many ranks continues bit for bit), with their contact history and positions at
+// the last build; the statistics' running sums summed over ranks (statistics_block: the size of
+// one block of sums, diagnostics::BinSums::values()); the particle count of each rank and the
+// ownership map, when there is one. Rank 0 gets the file's data, the other ranks an empty one.
+io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::State& state,
+                                     const std::vector<double>& statistics, std::size_t statistics_block,
+                                     const parallel::OwnershipMap* ownership, const parallel::Communicator& comm);
 
-// The state stored in a checkpoint; throws io::BadCheckpoint when arrays do not fit together.
+// The state stored in a checkpoint, all ranks' particles; throws io::BadCheckpoint when arrays
+// do not fit together.
 dem::State state_from_checkpoint(const io::CheckpointData& data, const std::string& path);
+
+// How the checkpoint's particles were shared: particles per rank, in file order (one rank for a
+// checkpoint without the record), and the ownership map if one was stored.
+struct StoredLayout {
+  std::vector<std::uint64_t> rank_counts;
+  std::optional<parallel::OwnershipMap> ownership;
+};
+StoredLayout layout_from_checkpoint(const io::CheckpointData& data, std::size_t particles, const std::string& path);
+
+// The share of ChuteStatistics::pack() sums that `rank` restores: all of them on rank 0, none
+// elsewhere (the counts of samples and blocks and the sample times, the same on every rank, are
+// kept everywhere), so that sums over ranks stay what they were.
+std::vector<double> statistics_share(std::vector<double> packed, std::size_t statistics_block, int rank);
 
 // The scene keys that decide the trajectory; a restart refuses a checkpoint whose differ.
 std::string trajectory_fingerprint(const config::Scene& scene);

@@ -3,8 +3,6 @@
 
 #include <spdlog/fmt/fmt.h>
 
-#include "bagnold/setup/chute.hpp"
-
 namespace bagnold::app {
 
 Thermo::Thermo(std::int64_t total_steps, std::size_t particles)
@@ -15,7 +13,8 @@ std::string Thermo::header() {
                      "U_mean", "overlap", "p-steps/s", "ETA");
 }
 
-std::string Thermo::line(std::int64_t step, double time, const Particles& p, double max_overlap) {
+std::string Thermo::line(std::int64_t step, double time, double kinetic_energy, double flow_velocity,
+                         double max_overlap) {
   const auto now = Clock::now();
   const double dt = std::chrono::duration<double>(now - last_).count();
   const double rate = dt > 0 ? (step - last_step_) * static_cast<double>(particles_) / dt : 0.0;
@@ -24,8 +23,7 @@ std::string Thermo::line(std::int64_t step, double time, const Particles& p, dou
   last_ = now;
   last_step_ = step;
   return fmt::format("{:>10} {:>10.3f} {:>12.5e} {:>10.4f} {:>10.2e} {:>12.3e} {:>8.0f}s", step, time,
-                     setup::kinetic_energy_per_particle(p), mean_flow_velocity(p), max_overlap, rate,
-                     eta);
+                     kinetic_energy, flow_velocity, max_overlap, rate, eta);
 }
 
 double mean_flow_velocity(const Particles& p) {

@@ -15,8 +15,9 @@ class Thermo {
  public:
   Thermo(std::int64_t total_steps, std::size_t particles);
   static std::string header();
-  // Line for the state after `step`; max_overlap is the largest since the last line.
-  std::string line(std::int64_t step, double time, const Particles& p, double max_overlap);
+  // Line for the state after `step`, from values over all ranks: kinetic energy per flowing
+  // particle, their mean x velocity, and the largest overlap since the last line.
+  std::string line(std::int64_t step, double time, double kinetic_energy, double flow_velocity, double max_overlap);
 
  private:
   using Clock = std::chrono::steady_clock;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "bagnold/dem/engine.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <chrono>
 
 #include "bagnold/contact/registry.hpp"
@@ -15,7 +17,96 @@ double seconds_since(Clock::time_point t0) {
 }
 }  // namespace
 
-Engine::Engine(const config::Scene& scene, State& state)
+// On sampling steps, between the pair loop and the sink: passes every contact on, and keeps
+// those whose second is a copy of another rank's particle, to be reported on that rank too.
+class Engine::CopyRelay final : public ContactSink {
+ public:
+  // Record: first's id, r_ij, n, distance, overlap, v_n, v_t, slip, f_n, f_t, three powers,
+  // sliding, is_new.
+  static constexpr std::size_t kWidth = 25;
+
+  void begin(ContactSink* target, const Particles& p) {
+    target_ = target;
+    p_ = &p;
+    ghosts_.clear();
+    payload_.clear();
+  }
+
+  void contact(std::size_t i, std::size_t j, const Vec3& r_ij, const contact::PairGeometry& g,
+               const contact::PairForce& f, bool is_new) override {
+    target_->contact(i, j, r_ij, g, f, is_new);
+    if (j < p_->n_owned || p_->ghost_source[j] >= 0) return;
+    ghosts_.push_back(static_cast<std::uint32_t>(j));
+    const double record[kWidth] = {std::bit_cast<double>(p_->id[i]),
+                                   r_ij.x, r_ij.y, r_ij.z, g.n.x, g.n.y, g.n.z, g.distance, g.overlap, g.v_n,
+                                   g.v_t.x, g.v_t.y, g.v_t.z, g.slip.x, g.slip.y, g.slip.z,
+                                   f.f_n, f.f_t.x, f.f_t.y, f.f_t.z,
+                                   f.power_normal, f.power_tangential, f.power_slip,
+                                   f.sliding ? 1.0 : 0.0, is_new ? 1.0 : 0.0};
+    payload_.insert(payload_.end(), record, record + kWidth);
+  }
+
+  // Sends the kept contacts to the owners of their seconds, and reports those sent here as the
+  // second sees them: r_ji = -r_ij, n -> -n, v_t, slip and f_t change sign; f_n, v_n, the powers
+  // and is_new are the pair's own.
+  void finish(parallel::Communicator& comm, const parallel::Halo& halo) {
+    comm.reverse_send(halo, ghosts_, payload_, kWidth, arrived_, arrived_payload_);
+    if (arrived_.empty()) return;
+    const Particles& p = *p_;
+    if (copies_.empty()) {
+      for (std::size_t g = p.n_owned; g < p.size(); ++g)
+        if (p.ghost_source[g] < 0) copies_.push_back({p.id[g], static_cast<std::uint32_t>(g)});
+      std::sort(copies_.begin(), copies_.end());
+    }
+    for (std::size_t k = 0; k < arrived_.size(); ++k) {
+      const double* r = arrived_payload_.data() + k * kWidth;
+      const std::uint32_t s = arrived_[k];
+      const Vec3 r_ij{r[1], r[2], r[3]};
+      contact::PairGeometry g;
+      g.n = {-r[4], -r[5], -r[6]};
+      g.distance = r[7];
+      g.overlap = r[8];
+      g.v_n = r[9];
+      g.v_t = {-r[10], -r[11], -r[12]};
+      g.slip = {-r[13], -r[14], -r[15]};
+      contact::PairForce f;
+      f.f_n = r[16];
+      f.f_t = {-r[17], -r[18], -r[19]};
+      f.power_normal = r[20];
+      f.power_tangential = r[21];
+      f.power_slip = r[22];
+      f.sliding = r[23] != 0.0;
+      target_->contact(s, copy_of(std::bit_cast<std::uint64_t>(r[0]), p.position[s] + r_ij), -1.0 * r_ij, g, f,
+                       r[24] != 0.0);
+    }
+  }
+
+  // Copies change at every list build.
+  void forget_copies() { copies_.clear(); }
+
+ private:
+  // The copy of particle `id` nearest to `where` (a small box may hold it twice, shifted).
+  std::uint32_t copy_of(std::uint64_t id, const Vec3& where) const {
+    auto it = std::lower_bound(copies_.begin(), copies_.end(), std::pair<std::uint64_t, std::uint32_t>{id, 0});
+    std::uint32_t best = it->second;
+    for (double best2 = 1e300; it != copies_.end() && it->first == id; ++it) {
+      const double d2 = norm2(p_->position[it->second] - where);
+      if (d2 < best2) {
+        best2 = d2;
+        best = it->second;
+      }
+    }
+    return best;
+  }
+
+  ContactSink* target_ = nullptr;
+  const Particles* p_ = nullptr;
+  std::vector<std::uint32_t> ghosts_, arrived_;
+  std::vector<double> payload_, arrived_payload_;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> copies_;  // (id, ghost slot), sorted
+};
+
+Engine::Engine(const config::Scene& scene, State& state, parallel::Communicator comm)
     : scene_(scene),
       s_(state),
       dt_(scene.resolved.dt),
@@ -23,13 +114,25 @@ Engine::Engine(const config::Scene& scene, State& state)
       cutoff_(kDiameter + scene.neighbor.skin),
       k_floor_(scene.contact.k_n),
       gamma_floor_(scene.resolved.gamma_n),
-      has_tangential_(contact::tangential_kind(scene) != contact::Tangential::none) {
+      has_tangential_(contact::tangential_kind(scene) != contact::Tangential::none),
+      comm_(std::move(comm)),
+      partitioner_(parallel::make_partitioner(scene.parallel, state.box, cutoff_)),
+      map_(parallel::OwnershipMap::single(state.box.lx)),
+      map_ready_(comm_.size() == 1),
+      relay_(std::make_unique<CopyRelay>()) {
   contact::with_law(scene, [this](auto law) {
     pair_loop_ = [this, law](ContactSink* sink) {
       if (sink) pair_forces(law, s_.particles, list_, dt_, counters_, sink);
       else pair_forces(law, s_.particles, list_, dt_, counters_, nullptr);
     };
   });
+}
+
+Engine::~Engine() = default;
+
+void Engine::adopt_ownership(parallel::OwnershipMap map) {
+  map_ = std::move(map);
+  map_ready_ = true;
 }
 
 void Engine::predict() {
@@ -82,16 +185,47 @@ void Engine::store() {
   s_.position_at_build = position_at_build_;
 }
 
+void Engine::balance(const std::vector<parallel::Link>& links) {
+  Particles& p = s_.particles;
+  if (map_ready_) {
+    comm_.migrate(p, s_.contacts, map_, s_.box);
+    imbalance_ = parallel::imbalance(p.n_owned, comm_);
+    if (imbalance_ <= scene_.parallel.rebalance_threshold) return;
+  }
+  map_ = partitioner_->partition(p, links, comm_);
+  map_ready_ = true;
+  ++rebalances_;
+  comm_.migrate(p, s_.contacts, map_, s_.box);
+  imbalance_ = parallel::imbalance(p.n_owned, comm_);
+}
+
 void Engine::rebuild() {
   Particles& p = s_.particles;
-  check_finite(scene_, s_);  // a non-finite position would make the cell grid meaningless
+  // A non-finite position would make the cell grid meaningless; every rank stops with the
+  // message of the first that sees one.
+  std::string failure;
+  try {
+    check_finite(scene_, s_);
+  } catch (const NumericalFailure& e) {
+    failure = e.what();
+  }
+  failure = comm_.first_message(failure);
+  if (!failure.empty()) throw NumericalFailure(failure);
+  std::vector<parallel::Link> links;  // touching pairs, for a partitioner that weighs them
+  if (comm_.size() > 1 && list_built_ && partitioner_->wants_links()) {
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      for (std::uint32_t k = list_.offset[i]; k < list_.offset[i + 1]; ++k)
+        if (list_.touching[k]) links.push_back({p.position[i], p.position[list_.second[k]]});
+  }
   store();
   if (s_.contacts.offset.size() != p.n_owned + 1) s_.contacts.offset.assign(p.n_owned + 1, 0);
   p.clear_ghosts();
+  if (comm_.size() > 1) balance(links);
   const auto order = neighbor::spatial_order(p, cutoff_);
   neighbor::permute_owned(p, order);
   s_.contacts.permute(order);
-  parallel::build_periodic_ghosts(p, s_.box, cutoff_, halo_);
+  comm_.build_ghosts(p, s_.box, cutoff_, map_, halo_);
+  relay_->forget_copies();
   neighbor::build_verlet_list(p, cutoff_, has_tangential_, grid_, list_);
   neighbor::unpack_contacts(s_.contacts, p, list_);
   position_at_build_.assign(p.position.begin(), p.position.begin() + p.n_owned);
@@ -104,10 +238,16 @@ void Engine::forces(ContactSink* sink) {
   std::fill(p.force.begin(), p.force.end(), Vec3{});
   if (has_tangential_) std::fill(p.torque.begin(), p.torque.end(), Vec3{});
   auto t0 = Clock::now();
-  pair_loop_(sink);
+  if (sink && comm_.size() > 1) {
+    relay_->begin(sink, p);
+    pair_loop_(relay_.get());
+    relay_->finish(comm_, halo_);
+  } else {
+    pair_loop_(sink);
+  }
   (sink ? timers_.sampling : timers_.pair) += seconds_since(t0);
   t0 = Clock::now();
-  parallel::reverse_accumulate(p);
+  comm_.reverse_accumulate(p, halo_, fields());
   timers_.ghosts += seconds_since(t0);
   const Vec3 weight = kMass * s_.gravity;
   for (std::size_t i = 0; i < p.n_owned; ++i) p.force[i] += weight;
@@ -129,7 +269,8 @@ void Engine::resume() {
   Particles& p = s_.particles;
   p.clear_ghosts();
   const double wide = cutoff_ + skin_;
-  parallel::build_periodic_ghosts(p, s_.box, wide, halo_, parallel::Wrap::no);
+  comm_.build_ghosts(p, s_.box, wide, map_, halo_, parallel::Wrap::no);
+  relay_->forget_copies();
   neighbor::build_verlet_list(p, wide, has_tangential_, grid_, list_);
   neighbor::unpack_contacts(s_.contacts, p, list_);
   position_at_build_ = s_.position_at_build;
@@ -137,8 +278,11 @@ void Engine::resume() {
 }
 
 void Engine::start() {
-  const bool resumable = s_.forces_current && s_.position_at_build.size() == s_.particles.n_owned &&
-                         s_.contacts.offset.size() == s_.particles.n_owned + 1;
+  // Every rank takes the same path (a rebuild is collective); on several ranks only a state
+  // stored on these ranks, whose ownership map was adopted, can be resumed as it stands.
+  const bool resumable =
+      comm_.all(map_ready_ && s_.forces_current && s_.position_at_build.size() == s_.particles.n_owned &&
+                s_.contacts.offset.size() == s_.particles.n_owned + 1);
   if (resumable) return resume();
   rebuild();
   if (s_.forces_current) return;
@@ -160,11 +304,11 @@ void Engine::step(ContactSink* sink) {
   timers_.integrate += seconds_since(t0);
 
   t0 = Clock::now();
-  if (rebuild_needed()) {
+  if (comm_.any(rebuild_needed())) {
     rebuild();
     timers_.neighbor += seconds_since(t0);
   } else {
-    parallel::update_ghosts(s_.particles, halo_);
+    comm_.update_ghosts(s_.particles, halo_, fields());
     timers_.ghosts += seconds_since(t0);
   }
   forces(sink);

@@ -1,10 +1,17 @@
 // SPDX-License-Identifier: MIT
-// The halo: which ghosts a rank holds and where each comes from. Communication is four verbs on
-// it — build ghosts, update ghosts (every step), reverse-accumulate ghost forces, and migrate (at
-// rebuilds) — and knows nothing of the physics. This file is the one-rank halo: ghosts are the
-// periodic images in x and z of the rank's own particles.
+// The halo plan: which ghosts a rank holds and where each comes from. It holds indices and
+// periodic shifts only, never particle data; the verbs of communicator.hpp move data along it.
+//
+// Glossary
+//   image  a ghost of one of this rank's own particles shifted by a periodic length
+//          (ghost_source = the particle's index); on one rank the only kind of ghost.
+//   copy   a ghost of another rank's particle (ghost_source = -1), possibly shifted too.
+//
+// Ghost slots, the same for the same owned particles, ownership map and width: images first (by
+// owned index, then shift: z, x, x and z), then copies by sending rank, each in its sender's order.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "bagnold/core/box.hpp"
@@ -13,19 +20,33 @@
 namespace bagnold::parallel {
 
 struct Halo {
-  std::vector<Vec3> shift;  // ghost k = owned particle ghost_source[n_owned + k] + shift[k]
+  // Owned particles `source` sent to `rank` (this rank itself for the images), each displaced by
+  // its `shift` (a multiple of the periodic lengths).
+  struct Send {
+    int rank = 0;
+    std::vector<std::uint32_t> source;
+    std::vector<Vec3> shift;
+  };
+  // Ghost slots [first, first + count) hold the particles `rank` sends here.
+  struct Receive {
+    int rank = 0;
+    std::uint32_t first = 0, count = 0;
+  };
+  std::vector<Send> sends;        // this rank first (images), then the others, ascending
+  std::vector<Receive> receives;  // in the same order: images, then copies by sender
 };
 
 enum class Wrap { yes, no };
 
-// Wraps owned particles into the box (unless told not to: resuming a stored state) and appends
-// every periodic image that lies within `width` of the box faces in x and z.
+// What the per-step verbs move, as the contact law needs it: a normal-only law reads a partner's
+// position and velocity and returns a force (a partner's spin never changes then, so the copy
+// made at the build stays right); a law with a tangential part also reads its spin and half
+// kicks, and returns a torque.
+enum class Fields { normal, tangential };
+
+// One rank: wraps the particles into the box (unless told not to: resuming a stored state) and
+// appends every periodic image that lies within `width` of the box faces in x and z. The same
+// code as Communicator::build_ghosts on one rank.
 void build_periodic_ghosts(Particles& p, const Box& box, double width, Halo& halo, Wrap wrap = Wrap::yes);
-
-// Copies position (plus shift), velocity, spin and the half kicks from each ghost's source.
-void update_ghosts(Particles& p, const Halo& halo);
-
-// Adds the force and torque collected on each ghost to its source.
-void reverse_accumulate(Particles& p);
 
 }  // namespace bagnold::parallel

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+// Strong scaling of the DEM chute: wall time per step and bytes sent per step per rank, for one
+// size on however many ranks it is started with. run_scaling.sh runs it on 1 and 2 ranks for
+// 16 000 and 64 000 particles and prints the speedups.
+//
+//   mpiexec -n R scaling_bench [--particles N] [--steps S] [--warmup W]
+//
+// The chute is built without a pour (a pour of 64 000 spheres takes hours): a simple cubic
+// lattice of touching spheres (jittered by 1e-4 d in x and z), on a base 2:1 in x:z sized for a
+// 40 d layer, two frozen layers, gravity at 24 degrees and a shear u_x = 0.5 (y - y_base) that
+// makes the layers collide and the lattice break up into a dense flow within the warm-up.
+// The default contact law (linear, tangential spring, Coulomb cap, k_n = 2e5) and skin.
+#include <mpi.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "bagnold/config/load.hpp"
+#include "bagnold/dem/engine.hpp"
+
+namespace {
+
+using namespace bagnold;
+
+dem::State lattice_chute(const config::Scene& scene, std::size_t flowing) {
+  dem::State s;
+  s.box.lx = scene.box.base_x;
+  s.box.lz = scene.box.base_z;
+  constexpr double a = 1.0;
+  const int nx = static_cast<int>(s.box.lx / a), nz = static_cast<int>(s.box.lz / a);
+  const std::size_t per_layer = static_cast<std::size_t>(nx) * nz, base = 2 * per_layer;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> jitter(-1e-4, 1e-4);
+  for (std::size_t k = 0; k < flowing + base; ++k) {
+    const auto layer = static_cast<int>(k / per_layer), in = static_cast<int>(k % per_layer);
+    const Vec3 r{(in % nx + 0.5) * s.box.lx / nx + jitter(rng), 0.5 + layer * a, (in / nx + 0.5) * s.box.lz / nz + jitter(rng)};
+    const bool frozen = k < base;
+    s.particles.add_owned(k, r, frozen ? Vec3{} : Vec3{0.5 * (r.y - 2 * a), 0.0, 0.0}, {}, frozen);
+  }
+  s.gravity = dem::tilted_gravity(scene.chute.angle_deg);
+  return s;
+}
+
+void keep_block(dem::State& s, int rank, int ranks) {
+  Particles& p = s.particles;
+  const std::size_t n = p.n_owned;
+  std::vector<std::uint32_t> block;
+  for (std::size_t i = n * rank / ranks; i < n * (rank + 1) / ranks; ++i) block.push_back(static_cast<std::uint32_t>(i));
+  neighbor::permute_owned(p, block);
+  p.n_owned = block.size();
+  p.ghost_source.assign(p.n_owned, -1);
+  s.contacts = {};
+}
+
+double argument(int argc, char** argv, const char* name, double fallback) {
+  for (int k = 1; k + 1 < argc; ++k)
+    if (std::strcmp(argv[k], name) == 0) return std::atof(argv[k + 1]);
+  return fallback;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  {
+    auto comm = parallel::Communicator::world();
+    const auto flowing = static_cast<std::size_t>(argument(argc, argv, "--particles", 16000));
+    const int steps = static_cast<int>(argument(argc, argv, "--steps", 500));
+    const int warmup = static_cast<int>(argument(argc, argv, "--warmup", 300));
+    config::Scene scene;
+    scene.particles.count = static_cast<std::int64_t>(flowing);
+    scene.box.base_z = std::max(3.0, std::round(std::sqrt(flowing / (2.0 * 40.0 * 0.5 * 6.0 / 3.14159265))));
+    scene.box.base_x = 2.0 * scene.box.base_z;
+    scene.contact.e_n = 0.8;
+    scene.contact.mu = 0.5;
+    config::resolve(scene);
+    dem::State state = lattice_chute(scene, flowing);
+    keep_block(state, comm.rank(), comm.size());
+    dem::Engine engine(scene, state, comm);
+    for (int n = 0; n < warmup; ++n) engine.step();
+    const parallel::Traffic before = engine.communicator().traffic();
+    const auto rebuilds_before = engine.rebuilds();
+    const dem::Timers timers_before = engine.timers();
+    MPI_Barrier(MPI_COMM_WORLD);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int n = 0; n < steps; ++n) engine.step();
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const parallel::Traffic& after = engine.communicator().traffic();
+    const double per_step = static_cast<double>(after.per_step() - before.per_step()) / steps;
+    const double at_builds = static_cast<double>((after.migrate - before.migrate) + (after.build_ghosts - before.build_ghosts));
+    const auto rebuilds = engine.rebuilds() - rebuilds_before;
+    const double ghosts = comm.sum(static_cast<double>(state.particles.n_ghost())) / comm.size();
+    const double bytes_mean = comm.sum(per_step) / comm.size(), bytes_max = comm.max(per_step);
+    const double build_bytes = comm.sum(at_builds) / comm.size() / std::max<double>(1.0, static_cast<double>(rebuilds));
+    const double imbalance = parallel::imbalance(state.particles.n_owned, comm);
+    // Compute (pair loop, lists, integration) apart from exchange and waiting (ghost verbs), the
+    // busiest rank's: on a loaded machine the waits grow, the compute share does not.
+    const dem::Timers& t = engine.timers();
+    const double compute = comm.max((t.pair - timers_before.pair) + (t.neighbor - timers_before.neighbor) +
+                                    (t.integrate - timers_before.integrate)) / steps;
+    const double exchange = comm.max(t.ghosts - timers_before.ghosts) / steps;
+    if (comm.rank() == 0)
+      std::printf("ranks %d particles %zu base %.0fx%.0f steps %d wall_s %.4f s_per_step %.6e particle_steps_per_s %.4e "
+                  "ghosts_per_rank %.0f bytes_per_step_per_rank %.0f (max %.0f) rebuilds %llu bytes_per_rebuild_per_rank %.0f "
+                  "imbalance %.3f compute_s_per_step %.6e exchange_s_per_step %.6e\n",
+                  comm.size(), flowing, scene.box.base_x, scene.box.base_z, steps, wall, wall / steps, static_cast<double>(flowing) * steps / wall,
+                  ghosts, bytes_mean, bytes_max, static_cast<unsigned long long>(rebuilds), build_bytes, imbalance, compute, exchange);
+  }
+  MPI_Finalize();
+  return 0;
+}
