@@ -12,7 +12,7 @@ import unittest
 
 BINARY, INPUT = sys.argv[1], sys.argv[2]
 SMALL = ["--set", "particles.count=150", "--set", "box.base_x=5", "--set", "box.base_z=5",
-         "--set", "run.thermo_every=100"]
+         "--set", "run.thermo_every=100", "--set", "run.initial=\"\""]
 
 
 def bagnold(*args, cwd=None):
@@ -70,7 +70,8 @@ class Runs(unittest.TestCase):
     def test_check_prints_resolved_scene(self):
         r = bagnold("check", os.path.join(INPUT, "default.toml"))
         self.assertEqual(r.returncode, 0, r.stderr)
-        for key in ("t_c = 0.00497", "dt = 9.95", "gamma_n = 89.6", "e_n = 0.8", "count = 2000", "base_x = 10"):
+        for key in ("t_c = 0.00497", "dt = 9.95", "gamma_n = 89.6", "e_n = 0.8", "count = 2000", "base_x = 10",
+                    "default_steady.h5"):
             self.assertIn(key, r.stdout)
 
     def test_version_names_every_library(self):

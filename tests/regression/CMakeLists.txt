@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: MIT
+# Physics against stored references: each test says which run produced its reference.
+add_test(NAME regression.default_chute
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_default_chute.py $<TARGET_FILE:bagnold>
+                 ${PROJECT_SOURCE_DIR}/input)
+set_tests_properties(regression.default_chute PROPERTIES LABELS regression TIMEOUT 900)
