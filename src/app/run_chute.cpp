@@ -21,6 +21,7 @@
 #include "bagnold/diagnostics/flow_state.hpp"
 #include "bagnold/diagnostics/profile_file.hpp"
 #include "bagnold/io/json_file.hpp"
+#include "bagnold/io/snapshot_file.hpp"
 #include "bagnold/parallel/communicator.hpp"
 #include "bagnold/setup/chute.hpp"
 #include "scene_json.hpp"
@@ -135,6 +136,27 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
                                                       engine.has_ownership() ? &engine.ownership() : nullptr, comm);
     if (comm.rank() == 0) io::write_checkpoint(out + "/checkpoint.h5", data);
   };
+  // Snapshots: every rank writes its own particles' rows (row = id) into one file, collectively.
+  auto write_snapshot = [&] {
+    const Particles& p = state.particles;
+    io::SnapshotFrame frame;
+    frame.step = state.step;
+    frame.time = state.time;
+    std::uint64_t rows = 0;
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      frame.id.push_back(p.id[i]);
+      frame.position.insert(frame.position.end(), {p.position[i].x, p.position[i].y, p.position[i].z});
+      frame.velocity.insert(frame.velocity.end(), {p.velocity[i].x, p.velocity[i].y, p.velocity[i].z});
+      frame.spin.insert(frame.spin.end(), {p.spin[i].x, p.spin[i].y, p.spin[i].z});
+      frame.frozen.push_back(p.frozen[i]);
+      rows = std::max<std::uint64_t>(rows, p.id[i] + 1);
+    }
+    frame.total = comm.max(rows);
+    frame.diameter = kDiameter;
+    io::append_snapshot(out + "/snapshots.h5", out + "/snapshots.xmf", frame);
+  };
+  const std::int64_t snapshot_every = scene.output.snapshot_every;
+  if (snapshot_every > 0 && state.step % snapshot_every == 0) write_snapshot();
   Thermo thermo(total, moving);
   // Progress line values over all ranks.
   auto progress = [&] {
@@ -182,6 +204,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
       engine.reset_counters();
     }
     if (scene.output.checkpoint_every > 0 && state.step % scene.output.checkpoint_every == 0) write_checkpoint();
+    if (snapshot_every > 0 && state.step % snapshot_every == 0) write_snapshot();
     if (state.step % check_every == 0) {
       const std::string reason = stop_request.poll([&comm](bool flag) { return comm.any(flag); });
       if (!reason.empty()) {

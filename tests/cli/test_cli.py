@@ -94,6 +94,27 @@ class Runs(unittest.TestCase):
             self.assertGreater(s["wall_s"], 0)
             self.assertEqual(s["scene"]["contact"]["k_n"], 2e5)
 
+    def test_snapshots_xdmf_references_every_dataset(self):
+        import h5py
+        import xml.etree.ElementTree as ET
+        with tempfile.TemporaryDirectory() as tmp:
+            r = bagnold("run", os.path.join(INPUT, "default.toml"), "--out", tmp, *SMALL,
+                        "--set", "run.steps=400", "--set", "output.snapshot_every=200")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            grids = ET.parse(os.path.join(tmp, "snapshots.xmf")).getroot().findall(".//Grid[@GridType='Uniform']")
+            self.assertEqual(len(grids), 3)  # steps 0, 200, 400
+            with h5py.File(os.path.join(tmp, "snapshots.h5")) as f:
+                for grid in grids:
+                    for item in grid.iter("DataItem"):
+                        name, path = item.text.strip().split(":")
+                        self.assertEqual(name, "snapshots.h5")
+                        data = f[path][()]
+                        dims = tuple(int(n) for n in item.get("Dimensions").split())
+                        self.assertEqual(data.shape, dims, path)
+                ids = f["snapshots/400/id"][()]
+                self.assertTrue((ids == range(len(ids))).all(), "rows sorted by id")
+                self.assertEqual(int(f["snapshots/400/frozen"][()].sum()), 50)
+
     def test_blow_up_exits_3_and_names_particle_step_and_parameter(self):
         with tempfile.TemporaryDirectory() as tmp:
             r = bagnold("run", os.path.join(INPUT, "default.toml"), "--out", tmp, *SMALL,
