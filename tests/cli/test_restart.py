@@ -72,6 +72,31 @@ class Restart(unittest.TestCase):
             sa, sb = json.load(fa), json.load(fb)
         self.assertEqual(sa["bulk"], sb["bulk"])
 
+    def test_restart_on_another_rank_count(self):
+        # Written on 2 ranks, continued on 1: the same particles (round-off apart) and statistics.
+        two, one = os.path.join(self.tmp, "two"), os.path.join(self.tmp, "one")
+        args = ["--set", "run.steps=2000"]
+        r = subprocess.run(["mpiexec", "-n", "2", BINARY, "run", SCENE, *SMALL, "--set", "run.steps=1000",
+                            "--out", two], capture_output=True, text=True, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = bagnold(*args, "--out", two, "--restart", os.path.join(two, "checkpoint.h5"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = bagnold(*args, "--out", one)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        a, step_a = final_state(one)
+        b, step_b = final_state(two)
+        self.assertEqual(step_a, step_b)
+        with h5py.File(os.path.join(one, "checkpoint.h5")) as fa, h5py.File(os.path.join(two, "checkpoint.h5")) as fb:
+            order_a = np.argsort(fa["integers"]["id"][()])
+            order_b = np.argsort(fb["integers"]["id"][()])
+        pa = a["position"].reshape(-1, 3)[order_a]
+        pb = b["position"].reshape(-1, 3)[order_b]
+        self.assertLess(np.abs(pa - pb).max(), 1e-6)
+        with open(os.path.join(one, "summary.json")) as fa, open(os.path.join(two, "summary.json")) as fb:
+            sa, sb = json.load(fa)["bulk"], json.load(fb)["bulk"]
+        for key in ("phi", "coordination", "T_star", "tan_theta_measured"):
+            self.assertLessEqual(abs(sa[key]["mean"] - sb[key]["mean"]), sa[key]["err"] + 1e-12, key)
+
     def test_sigterm_checkpoints_and_says_how_to_continue(self):
         out = os.path.join(self.tmp, "term")
         proc = subprocess.Popen([BINARY, "run", SCENE, *SMALL, "--set", "run.steps=2000000", "--out", out],
