@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "metis_partitioner.hpp"
+#include "bagnold/parallel/partition.hpp"
 
 namespace bagnold::parallel {
 
@@ -68,13 +69,7 @@ class MetisPartitioner final : public Partitioner {
  private:
   // Columns of about column_ on a side over the height the particles occupy now.
   OwnershipMap columns(const Particles& p, const Communicator& comm) const {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (std::size_t i = 0; i < p.n_owned; ++i) {
-      lo = std::min(lo, p.position[i].y);
-      hi = std::max(hi, p.position[i].y);
-    }
-    lo = comm.min(lo);
-    hi = comm.max(hi);
+    const auto [lo, hi] = height_range(p, comm);
     OwnershipMap map;
     map.lx = lx_;
     map.nx = std::max(1, static_cast<int>(std::floor(lx_ / column_)));

@@ -71,15 +71,18 @@ std::array<int, 2> choose_grid(int ranks, double lx, double height) {
   return best;
 }
 
-std::vector<double> balanced_cuts(const Particles& p, int py, const Communicator& comm) {
-  if (py <= 1) return {};
+std::array<double, 2> height_range(const Particles& p, const Communicator& comm) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     lo = std::min(lo, p.position[i].y);
     hi = std::max(hi, p.position[i].y);
   }
-  lo = comm.min(lo);
-  hi = comm.max(hi);
+  return {comm.min(lo), comm.max(hi)};
+}
+
+std::vector<double> balanced_cuts(const Particles& p, int py, const Communicator& comm) {
+  if (py <= 1) return {};
+  const auto [lo, hi] = height_range(p, comm);
   const double width = std::max(hi - lo, 1e-12) / kHistogramBins;
   std::vector<double> count(kHistogramBins, 0.0);
   for (std::size_t i = 0; i < p.n_owned; ++i) {

@@ -50,4 +50,7 @@ std::array<int, 2> choose_grid(int ranks, double lx, double height);
 // Py - 1 heights that split the particles of all ranks into Py equal counts. Collective.
 std::vector<double> balanced_cuts(const Particles& p, int py, const Communicator& comm);
 
+// Lowest and highest owned particle height over all ranks.
+std::array<double, 2> height_range(const Particles& p, const Communicator& comm);
+
 }  // namespace bagnold::parallel
