@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cluster/install_deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release
+cmake --build --preset release --target bagnold
 source cluster/mpi_env.sh
 # One rank per core: the chute is shared among ranks by columns (DESIGN.md, parallel).
 ranks=$(nproc)

@@ -34,7 +34,7 @@ bagnold_mpi_test(halo_tests RANKS 1 2 4 LIBS bagnold_parallel SOURCES halo_test.
 bagnold_mpi_test(chute_tests RANKS 1 2 4 LIBS "bagnold_setup;bagnold_diagnostics;bagnold_config"
                  SOURCES chute_test.cpp)
 
-# Not a test: speedup and traffic of 1 -> 2 ranks (run_scaling.sh); registered at a tiny size so
+# Not a test: speedup and traffic of 1 -> 2 ranks (tests/bench/mpi_scaling.sh); registered at a tiny size so
 # that it keeps building and running.
 add_executable(scaling_bench scaling_bench.cpp)
 target_link_libraries(scaling_bench PRIVATE bagnold_setup bagnold_config)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Strong scaling of the DEM chute: wall time per step and bytes sent per step per rank, for one
-// size on however many ranks it is started with. run_scaling.sh runs it on 1 and 2 ranks for
+// size on however many ranks it is started with. tests/bench/mpi_scaling.sh runs it on 1 and 2 ranks for
 // 16 000 and 64 000 particles and prints the speedups.
 //
 //   mpiexec -n R scaling_bench [--particles N] [--steps S] [--warmup W]

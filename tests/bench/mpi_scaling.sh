@@ -5,9 +5,9 @@
 # the machine only ever slows a run down). Also the speedup of the compute alone (busiest rank's
 # pair loop, lists and integration), which other load on the cores does not distort the way it
 # distorts the waits of the exchange.
-#   tests/mpi/run_scaling.sh BUILD_DIR [repeats] [steps]
+#   tests/bench/mpi_scaling.sh BUILD_DIR [repeats] [steps]
 set -euo pipefail
-build=${1:?usage: run_scaling.sh BUILD_DIR [repeats] [steps]}
+build=${1:?usage: mpi_scaling.sh BUILD_DIR [repeats] [steps]}
 repeats=${2:-3}
 steps=${3:-500}
 source "$(dirname "$0")/../../cluster/mpi_env.sh"
