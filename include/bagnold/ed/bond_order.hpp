@@ -4,11 +4,10 @@
 // 0.5745 for the twelve bonds of fcc, ≈ 0 for isotropically distributed bonds.
 #pragma once
 
-#include <array>
-#include <complex>
 #include <cstdint>
 
 #include "bagnold/core/vec3.hpp"
+#include "bagnold/diagnostics/q6.hpp"
 
 namespace bagnold::ed {
 
@@ -22,7 +21,7 @@ class BondOrder {
   double q6() const;
 
  private:
-  std::array<std::complex<double>, 7> sum_{};  // Σ Y_6m for m = 0 … 6 (m < 0 follow by symmetry)
+  diagnostics::Harmonics6 sum_{};  // Σ Y_6m over the bonds, the chute diagnostics' definition
   std::uint64_t bonds_ = 0;
 };
 
