@@ -15,5 +15,8 @@ common=(--set run.equilibrate_steps=0 --set run.sample_every=1000 --set run.ther
   --set run.steps=5300000 --out "$work/24"
 "$bagnold" run input/default.toml "${common[@]}" --set chute.angle_deg=22 --set run.steps=7000000 \
   --set "run.initial=\"$PWD/$work/24/checkpoint.h5\"" --out "$work/22"
-cp "$work/22/checkpoint.h5" input/default_steady.h5
+# A zero-step run re-saves the state alone: no statistics, no Verlet-list positions (a small file).
+"$bagnold" run input/default.toml --set run.steps=0 --set "run.initial=\"$PWD/$work/22/checkpoint.h5\"" \
+  --out "$work/shipped"
+cp "$work/shipped/checkpoint.h5" input/default_steady.h5
 echo "wrote input/default_steady.h5"

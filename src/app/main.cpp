@@ -9,6 +9,7 @@
 
 #include "bagnold/config/load.hpp"
 #include "bagnold/dem/guards.hpp"
+#include "bagnold/io/checkpoint_file.hpp"
 #include "run_chute.hpp"
 #include "run_shear_box.hpp"
 #include "version.hpp"
@@ -83,6 +84,8 @@ int main(int argc, char** argv) {
     bagnold::app::run_chute(scene, {out_dir.empty() ? scene.output.dir : out_dir, restart, mpi.size()});
     return 0;
   } catch (const bagnold::config::InputError& e) {
+    return fail(mpi, 2, e.what());
+  } catch (const bagnold::io::BadCheckpoint& e) {
     return fail(mpi, 2, e.what());
   } catch (const bagnold::dem::NumericalFailure& e) {
     return fail(mpi, 3, e.what());

@@ -2,6 +2,7 @@
 #include "state_checkpoint.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "bagnold/config/load.hpp"
 
@@ -27,6 +28,14 @@ const auto& need(const Map& map, const std::string& key, const std::string& path
   const auto it = map.find(key);
   if (it == map.end()) throw io::BadCheckpoint(path + ": damaged checkpoint (no " + key + ")");
   return it->second;
+}
+
+// A one-element entry.
+template <class Map>
+auto scalar(const Map& map, const std::string& key, const std::string& path) {
+  const auto& values = need(map, key, path);
+  if (values.size() != 1) throw io::BadCheckpoint(path + ": damaged checkpoint (" + key + " is not one value)");
+  return values[0];
 }
 
 }  // namespace
@@ -154,11 +163,17 @@ StoredLayout layout_from_checkpoint(const io::CheckpointData& d, std::size_t par
   const auto owner = d.integers.find("ownership_owner");
   if (owner == d.integers.end()) return layout;
   parallel::OwnershipMap map;
-  map.nx = static_cast<int>(need(d.integers, "ownership_nx", path).at(0));
-  map.lx = need(d.reals, "ownership_lx", path).at(0);
+  const std::uint64_t nx = scalar(d.integers, "ownership_nx", path);
+  if (nx < 1 || nx > owner->second.size()) throw io::BadCheckpoint(path + ": damaged checkpoint (ownership map)");
+  map.nx = static_cast<int>(nx);
+  map.lx = scalar(d.reals, "ownership_lx", path);
   map.y_edges = need(d.reals, "ownership_y_edges", path);
   map.owner.assign(owner->second.begin(), owner->second.end());
-  if (map.nx < 1 || map.owner.size() != static_cast<std::size_t>(map.nx) * map.rows())
+  const auto ranks = layout.rank_counts.size();
+  const bool edges_ok = std::all_of(map.y_edges.begin(), map.y_edges.end(), [](double y) { return std::isfinite(y); }) &&
+                        std::is_sorted(map.y_edges.begin(), map.y_edges.end());
+  if (!edges_ok || !(map.lx > 0.0) || map.owner.size() != static_cast<std::size_t>(map.nx) * map.rows() ||
+      std::any_of(map.owner.begin(), map.owner.end(), [&](auto r) { return static_cast<std::size_t>(r) >= ranks; }))
     throw io::BadCheckpoint(path + ": damaged checkpoint (ownership map sizes disagree)");
   layout.ownership = std::move(map);
   return layout;
@@ -184,6 +199,21 @@ dem::State state_from_checkpoint(const io::CheckpointData& d, const std::string&
                           offset.size() == n + 1 && partner.size() == u_t.size() &&
                           offset.back() == partner.size() && gravity.size() == 3 && box.size() == 3;
   if (!consistent) throw io::BadCheckpoint(path + ": damaged checkpoint (array sizes disagree)");
+  if (offset.front() != 0 || !std::is_sorted(offset.begin(), offset.end()))
+    throw io::BadCheckpoint(path + ": damaged checkpoint (contact offsets)");
+  std::vector<std::uint64_t> sorted_id = id;
+  std::sort(sorted_id.begin(), sorted_id.end());
+  if (std::adjacent_find(sorted_id.begin(), sorted_id.end()) != sorted_id.end() ||
+      std::any_of(frozen.begin(), frozen.end(), [](std::uint64_t f) { return f > 1; }))
+    throw io::BadCheckpoint(path + ": damaged checkpoint (particle ids or frozen flags)");
+  for (const char* key : {"position", "velocity", "spin", "force", "torque", "position_at_build", "contacts_u_t",
+                          "gravity", "box", "time"}) {
+    const auto& values = need(d.reals, key, path);
+    if (!std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); }))
+      throw io::BadCheckpoint(path + ": damaged checkpoint (" + key + " is not finite)");
+  }
+  if (!(box[0] > 0.0 && box[1] > 0.0 && std::isfinite(box[2])))
+    throw io::BadCheckpoint(path + ": damaged checkpoint (box)");
   s.particles.resize_owned(n);
   for (std::size_t i = 0; i < n; ++i) {
     s.particles.id[i] = id[i];
@@ -198,11 +228,15 @@ dem::State state_from_checkpoint(const io::CheckpointData& d, const std::string&
   s.contacts.partner_id = partner;
   s.contacts.u_t = u_t;
   s.position_at_build = unflatten(need(d.reals, "position_at_build", path));
+  if (!s.position_at_build.empty() && s.position_at_build.size() != n)
+    throw io::BadCheckpoint(path + ": damaged checkpoint (array sizes disagree)");
   s.gravity = {gravity[0], gravity[1], gravity[2]};
   s.box = {box[0], box[1], box[2]};
-  s.time = need(d.reals, "time", path).at(0);
-  s.step = static_cast<std::int64_t>(need(d.integers, "step", path).at(0));
-  s.forces_current = need(d.integers, "forces_current", path).at(0) != 0;
+  s.time = scalar(d.reals, "time", path);
+  const std::uint64_t step = scalar(d.integers, "step", path);
+  if (step > static_cast<std::uint64_t>(INT64_MAX)) throw io::BadCheckpoint(path + ": damaged checkpoint (step)");
+  s.step = static_cast<std::int64_t>(step);
+  s.forces_current = scalar(d.integers, "forces_current", path) != 0;
   return s;
 }
 

@@ -150,10 +150,16 @@ std::vector<double> ChuteStatistics::pack() const {
 
 bool ChuteStatistics::unpack(const std::vector<double>& in) {
   const std::size_t per_block = open_.values().size();
-  if (in.size() < 2) return false;
+  // Counts are checked as doubles first: casting a NaN or a huge value to an integer is undefined.
+  const auto count = [&](double v) { return v >= 0.0 && v <= static_cast<double>(in.size()) && v == std::floor(v); };
+  if (in.size() < 2 || !count(in[0]) || !count(in[1])) return false;
   const auto n_blocks = static_cast<std::size_t>(in[0]);
   const auto n_series = static_cast<std::size_t>(in[1]);
   if (in.size() != 2 + n_blocks + per_block * (n_blocks + 1) + 4 * n_series) return false;
+  for (std::size_t b = 0; b < n_blocks; ++b) {
+    const double end = in[2 + b], previous = b == 0 ? 0.0 : in[1 + b];
+    if (!count(end) || end < previous || end > in[1]) return false;
+  }
   auto it = in.begin() + 2;
   block_ends_.assign(it, it + static_cast<std::ptrdiff_t>(n_blocks));
   it += static_cast<std::ptrdiff_t>(n_blocks);

@@ -15,26 +15,98 @@ namespace bagnold::io {
 
 namespace {
 
-// FNV-1a over names and raw bytes, in the map's (sorted) order.
+// The file opens with a 512-byte HDF5 user block that HDF5 itself never reads:
+//   "bagnold checkpoint\nformat <version>\nbytes <file size>\nfnv1a64 <hash of bytes 512..end>\n"
+// The reader checks it before HDF5 parses a single byte, so a truncated or damaged file is refused
+// by us and never reaches HDF5's decoder, which is not hardened against malformed files.
+constexpr hsize_t kHeaderBytes = 512;
+constexpr char kMagic[] = "bagnold checkpoint\n";
+
+// FNV-1a, 64 bit.
 class Checksum {
  public:
   void add(const void* data, std::size_t bytes) {
     const auto* p = static_cast<const unsigned char*>(data);
     for (std::size_t k = 0; k < bytes; ++k) hash_ = (hash_ ^ p[k]) * 1099511628211ULL;
   }
-  void add(const std::string& s) { add(s.data(), s.size() + 1); }
   std::uint64_t value() const { return hash_; }
 
  private:
   std::uint64_t hash_ = 14695981039346656037ULL;
 };
 
-std::uint64_t checksum(const CheckpointData& d) {
+// Size and checksum of everything after the header; false on a read error.
+bool body_digest(int fd, std::uint64_t& bytes, std::uint64_t& hash) {
   Checksum c;
-  for (const auto& [k, v] : d.attributes) { c.add(k); c.add(v); }
-  for (const auto& [k, v] : d.reals) { c.add(k); c.add(v.data(), v.size() * sizeof(double)); }
-  for (const auto& [k, v] : d.integers) { c.add(k); c.add(v.data(), v.size() * sizeof(std::uint64_t)); }
-  return c.value();
+  std::vector<char> buffer(1 << 16);
+  bytes = kHeaderBytes;
+  for (off_t at = kHeaderBytes;;) {
+    const ssize_t got = ::pread(fd, buffer.data(), buffer.size(), at);
+    if (got < 0) return false;
+    if (got == 0) break;
+    c.add(buffer.data(), static_cast<std::size_t>(got));
+    at += got;
+    bytes += static_cast<std::uint64_t>(got);
+  }
+  hash = c.value();
+  return true;
+}
+
+std::string header_text(std::int64_t version, std::uint64_t bytes, std::uint64_t hash) {
+  char text[kHeaderBytes] = {};
+  std::snprintf(text, sizeof text, "%sformat %lld\nbytes %llu\nfnv1a64 %016llx\n", kMagic,
+                static_cast<long long>(version), static_cast<unsigned long long>(bytes),
+                static_cast<unsigned long long>(hash));
+  return std::string(text, sizeof text);
+}
+
+// Refuses a file whose header is missing, from another format, or disagrees with its body.
+void verify_header(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw BadCheckpoint(path + ": cannot open (" + std::strerror(errno) + ")");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  char text[kHeaderBytes + 1] = {};
+  const ssize_t got = ::pread(fd, text, kHeaderBytes, 0);
+  if (got < 0) throw BadCheckpoint(path + ": cannot read (" + std::strerror(errno) + ")");
+  if (std::strncmp(text, "\x89HDF", 4) == 0)
+    throw BadCheckpoint(path + ": checkpoint format version 1, this bagnold reads version " +
+                        std::to_string(kCheckpointFormat));
+  if (got < static_cast<ssize_t>(sizeof kMagic - 1) || std::strncmp(text, kMagic, sizeof kMagic - 1) != 0)
+    throw BadCheckpoint(path + ": not a bagnold checkpoint");
+  long long version = -1;
+  unsigned long long bytes = 0, hash = 0;
+  const char* fields = text + sizeof kMagic - 1;
+  if (std::sscanf(fields, "format %lld", &version) != 1)
+    throw BadCheckpoint(path + ": damaged checkpoint (header)");
+  if (version != kCheckpointFormat)
+    throw BadCheckpoint(path + ": checkpoint format version " + std::to_string(version) +
+                        ", this bagnold reads version " + std::to_string(kCheckpointFormat));
+  // Parsed, then compared byte for byte with the header those values give: nothing else passes.
+  if (std::sscanf(fields, "format %*d\nbytes %llu\nfnv1a64 %llx", &bytes, &hash) != 2 ||
+      header_text(version, bytes, hash) != std::string(text, kHeaderBytes))
+    throw BadCheckpoint(path + ": damaged checkpoint (header)");
+  std::uint64_t actual_bytes = 0, actual_hash = 0;
+  if (!body_digest(fd, actual_bytes, actual_hash)) throw BadCheckpoint(path + ": cannot read");
+  if (actual_bytes != bytes)
+    throw BadCheckpoint(path + ": truncated or damaged checkpoint (" + std::to_string(actual_bytes) +
+                        " bytes, the header says " + std::to_string(bytes) + ")");
+  if (actual_hash != hash) throw BadCheckpoint(path + ": checksum mismatch (the file is damaged)");
+}
+
+// Writes the header of a closed file; false on failure.
+bool seal(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDWR);
+  if (fd < 0) return false;
+  std::uint64_t bytes = 0, hash = 0;
+  bool ok = body_digest(fd, bytes, hash);
+  const std::string header = header_text(kCheckpointFormat, bytes, hash);
+  ok = ok && ::pwrite(fd, header.data(), header.size(), 0) == static_cast<ssize_t>(header.size());
+  ok = ::fsync(fd) == 0 && ok;  // the data must be on disk before the rename makes it the checkpoint
+  ::close(fd);
+  return ok;
 }
 
 template <class T>
@@ -94,11 +166,12 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string tmp = path + ".tmp";
   {
-    Handle h5(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    Handle create(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    H5Pset_userblock(create.get(), kHeaderBytes);
+    Handle h5(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, create.get(), H5P_DEFAULT), H5Fclose);
     if (!h5.ok()) fail_write(path, std::string("cannot create ") + tmp + ": " + std::strerror(errno));
     bool ok = write_string_attribute(h5.get(), "format", "bagnold checkpoint") &&
-              write_string_attribute(h5.get(), "format_version", std::to_string(kCheckpointFormat)) &&
-              write_string_attribute(h5.get(), "checksum", std::to_string(checksum(data)));
+              write_string_attribute(h5.get(), "format_version", std::to_string(kCheckpointFormat));
     Handle attrs(H5Gcreate2(h5.get(), "attributes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     for (const auto& [k, v] : data.attributes) ok = ok && write_string_attribute(attrs.get(), k, v);
     Handle reals(H5Gcreate2(h5.get(), "reals", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
@@ -111,11 +184,7 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
       fail_write(path, "HDF5 write failed, disk full?");
     }
   }
-  // The data must be on disk before the rename makes it the checkpoint.
-  const int fd = ::open(tmp.c_str(), O_RDONLY);
-  const bool synced = fd >= 0 && ::fsync(fd) == 0;
-  if (fd >= 0) ::close(fd);
-  if (!synced || std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (!seal(tmp) || std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
     fail_write(path, why);
@@ -125,15 +194,12 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
 CheckpointData read_checkpoint(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (!std::filesystem::exists(path)) throw BadCheckpoint(path + ": no such checkpoint");
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw BadCheckpoint(path + ": not an HDF5 file (truncated or damaged)");
+  if (!std::filesystem::is_regular_file(path)) throw BadCheckpoint(path + ": not a file");
+  verify_header(path);
   Handle h5(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!h5.ok()) throw BadCheckpoint(path + ": cannot open (truncated or damaged)");
   if (read_string_attribute(h5.get(), "format", path) != "bagnold checkpoint")
     throw BadCheckpoint(path + ": not a bagnold checkpoint");
-  const std::string version = read_string_attribute(h5.get(), "format_version", path);
-  if (version != std::to_string(kCheckpointFormat))
-    throw BadCheckpoint(path + ": checkpoint format version " + version + ", this bagnold reads version " +
-                        std::to_string(kCheckpointFormat));
   CheckpointData data;
   {
     Handle attrs(H5Gopen2(h5.get(), "attributes", H5P_DEFAULT), H5Gclose);
@@ -152,8 +218,6 @@ CheckpointData read_checkpoint(const std::string& path) {
     for (const auto& name : member_names(ints.get()))
       data.integers[name] = read_array<std::uint64_t>(ints.get(), name, H5T_NATIVE_UINT64, path);
   }
-  if (read_string_attribute(h5.get(), "checksum", path) != std::to_string(checksum(data)))
-    throw BadCheckpoint(path + ": checksum mismatch (the file is damaged)");
   return data;
 }
 

@@ -168,11 +168,12 @@ class Refusals(unittest.TestCase):
         self.refused(self.damaged_copy("flipped.h5", flip), fragment="checksum")
 
     def test_other_format_version(self):
-        def version(p):
-            with h5py.File(p, "r+") as f:
-                del f.attrs["format_version"]
-                f.attrs.create("format_version", np.bytes_("99"))
-        self.refused(self.damaged_copy("version.h5", version), fragment="version 99")
+        def version(p):  # the header in the HDF5 user block names the format
+            with open(p, "r+b") as f:
+                header = f.read(512)
+                f.seek(0)
+                f.write(header.replace(b"format 2\n", b"format 9\n"))
+        self.refused(self.damaged_copy("version.h5", version), fragment="version 9,")
 
     def test_other_scene(self):
         self.refused(os.path.join(self.good, "checkpoint.h5"), "--set", "contact.k_n=3e5",

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The checkpoint file: named one-dimensional arrays and string attributes in HDF5, with a format
-// version and a checksum over everything. Written atomically (temporary file, flush, rename: the
-// previous checkpoint stays in place until the new one is complete); verified on read. Knows no
-// physics: dem::State <-> CheckpointData lives with the caller.
+// The checkpoint file: named one-dimensional arrays and string attributes in HDF5, behind a header
+// with the format version and a checksum over the whole file. Written atomically (temporary file,
+// flush, rename: the previous checkpoint stays in place until the new one is complete); verified on
+// read. Knows no physics: dem::State <-> CheckpointData lives with the caller.
 #pragma once
 
 #include <cstdint>
@@ -13,7 +13,8 @@
 
 namespace bagnold::io {
 
-inline constexpr std::int64_t kCheckpointFormat = 1;
+// 2: a 512-byte header (format, size, checksum of the whole file) in the HDF5 user block.
+inline constexpr std::int64_t kCheckpointFormat = 2;
 
 struct CheckpointData {
   std::map<std::string, std::string> attributes;

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+// Checkpoint files: what is written comes back exactly, and any damage (truncation at any length,
+// any flipped byte, an edited header, a format-1 file, something that is not a file) is refused
+// with BadCheckpoint naming the path, before HDF5 parses the damaged bytes.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "bagnold/io/checkpoint_file.hpp"
+
+namespace bagnold {
+namespace {
+
+namespace fs = std::filesystem;
+
+io::CheckpointData sample() {
+  io::CheckpointData d;
+  d.attributes["scene"] = "[contact]\nk_n = 200000.0\n";
+  d.attributes["empty"] = "";
+  d.reals["position"] = {0.5, -1.25, 3.0e300, 4.9e-324};
+  d.reals["none"] = {};
+  d.integers["id"] = {0, 7, 18446744073709551615ULL};
+  return d;
+}
+
+class CheckpointFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("bagnold_checkpoint_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    good_ = (dir_ / "good.h5").string();
+    io::write_checkpoint(good_, sample());
+    std::ifstream in(good_, std::ios::binary);
+    bytes_.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write_bytes(const std::string& name, const std::string& bytes) const {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+
+  // The message of the refusal, or "" if the file was accepted.
+  static std::string refusal(const std::string& path) {
+    try {
+      io::read_checkpoint(path);
+    } catch (const io::BadCheckpoint& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  fs::path dir_;
+  std::string good_;
+  std::string bytes_;
+};
+
+TEST_F(CheckpointFile, RoundTripIsExact) {
+  const io::CheckpointData back = io::read_checkpoint(good_);
+  const io::CheckpointData want = sample();
+  EXPECT_EQ(back.attributes, want.attributes);
+  EXPECT_EQ(back.reals, want.reals);
+  EXPECT_EQ(back.integers, want.integers);
+}
+
+TEST_F(CheckpointFile, StartsWithTheHeaderAndIsAnHdf5FileBehindIt) {
+  ASSERT_GT(bytes_.size(), 512u);
+  EXPECT_EQ(bytes_.rfind("bagnold checkpoint\nformat 2\nbytes " + std::to_string(bytes_.size()) + "\n", 0), 0u);
+  EXPECT_GT(H5Fis_hdf5(good_.c_str()), 0);  // h5py and h5dump still open it
+}
+
+TEST_F(CheckpointFile, EveryTruncationIsRefused) {
+  for (std::size_t length = 0; length < bytes_.size(); length += 1 + length / 3) {
+    const std::string path = write_bytes("cut.h5", bytes_.substr(0, length));
+    const std::string message = refusal(path);
+    EXPECT_TRUE(message.starts_with(path + ": ")) << "length " << length << ": '" << message << "'";
+  }
+}
+
+TEST_F(CheckpointFile, EveryFlippedByteIsRefused) {
+  // Every byte of the header and a spread of bytes through the HDF5 body.
+  for (std::size_t at = 0; at < bytes_.size(); at += at < 512 ? 1 : 61) {
+    std::string damaged = bytes_;
+    damaged[at] = static_cast<char>(damaged[at] ^ 0x10);
+    const std::string path = write_bytes("flip.h5", damaged);
+    EXPECT_FALSE(refusal(path).empty()) << "byte " << at << " flipped was accepted";
+  }
+}
+
+TEST_F(CheckpointFile, ABodyFlipIsNamedAsAChecksumMismatch) {
+  std::string damaged = bytes_;
+  damaged[bytes_.size() / 2] ^= 0x01;
+  EXPECT_NE(refusal(write_bytes("flip.h5", damaged)).find("checksum mismatch"), std::string::npos);
+}
+
+TEST_F(CheckpointFile, AnotherFormatVersionIsNamed) {
+  std::string other = bytes_;
+  other.replace(other.find("format 2"), 8, "format 7");
+  EXPECT_NE(refusal(write_bytes("v7.h5", other)).find("format version 7, this bagnold reads version 2"),
+            std::string::npos);
+  // A format-1 file was a bare HDF5 file, without the header.
+  EXPECT_NE(refusal(write_bytes("v1.h5", bytes_.substr(512))).find("format version 1"), std::string::npos);
+}
+
+TEST_F(CheckpointFile, WhatIsNotACheckpointIsNamed) {
+  EXPECT_NE(refusal((dir_ / "missing.h5").string()).find("no such checkpoint"), std::string::npos);
+  EXPECT_NE(refusal(dir_.string()).find("not a file"), std::string::npos);
+  EXPECT_NE(refusal(write_bytes("scene.toml", "[contact]\nk_n = 2e5\n")).find("not a bagnold checkpoint"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace bagnold
