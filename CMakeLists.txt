@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(BAGNOLD_WERROR "Treat warnings as errors" OFF)
 option(BAGNOLD_TESTS "Build the test suite" ON)
+option(BAGNOLD_FUZZ "Link the fuzz targets with libFuzzer (clang; the fuzz preset)" OFF)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 set(HDF5_PREFER_PARALLEL ON)

@@ -2,6 +2,7 @@
 // bagnold: command line (DESIGN.md "Command line"). Exit codes: 0 success, 2 bad input (nothing
 // written), 3 numerical failure detected (state and diagnosis saved), 1 anything else.
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <mpi.h>
@@ -10,6 +11,7 @@
 #include "bagnold/config/load.hpp"
 #include "bagnold/dem/guards.hpp"
 #include "bagnold/io/checkpoint_file.hpp"
+#include "resources.hpp"
 #include "run_chute.hpp"
 #include "run_shear_box.hpp"
 #include "version.hpp"
@@ -28,6 +30,13 @@ struct MpiSession {
 int fail(const MpiSession& mpi, int code, const std::string& line) {
   if (mpi.rank() == 0) std::cerr << "bagnold: " << line << '\n';
   return code;
+}
+
+// Ranks on this node: Open MPI says so; without it, assume all of them.
+int local_ranks(const MpiSession& mpi) {
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  const int n = local ? std::atoi(local) : 0;
+  return n > 0 ? n : mpi.size();
 }
 
 }  // namespace
@@ -72,6 +81,7 @@ int main(int argc, char** argv) {
   try {
     const auto scene = bagnold::config::load_scene(scene_path, overrides);
     for (const auto& warning : bagnold::config::scene_warnings(scene)) spdlog::warn("warning: {}", warning);
+    bagnold::app::refuse_if_too_big(scene, mpi.size(), local_ranks(mpi), bagnold::app::available_memory());
     if (*check) {
       if (mpi.rank() == 0) std::cout << bagnold::config::to_toml(scene);
       return 0;

@@ -273,6 +273,8 @@ const std::vector<Key>& scene_keys() {
       integer("output.snapshot_every", [](auto& s) -> auto& { return s.output.snapshot_every; }, non_negative),
       integer("output.checkpoint_every", [](auto& s) -> auto& { return s.output.checkpoint_every; },
               non_negative),
+      number("output.size_warning_gb", [](auto& s) -> auto& { return s.output.size_warning_gb; }, positive,
+             "a run whose output would be larger is warned about before it starts"),
       number("diagnostics.bin_width", [](auto& s) -> auto& { return s.diagnostics.bin_width; }, positive),
       number_pair("diagnostics.bulk", [](auto& s) -> auto& { return s.diagnostics.bulk; }, non_negative),
       number("diagnostics.stop_at_rel_error", [](auto& s) -> auto& { return s.diagnostics.stop_at_rel_error; },

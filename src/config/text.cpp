@@ -59,16 +59,22 @@ std::string toml_string(std::string_view text) {
   return quoted + "\"";
 }
 
-std::string describe(const toml::node& node) {
+namespace {
+
+std::string describe_whole(const toml::node& node) {
   if (const auto* s = node.as_string()) return toml_string(s->get());
   if (const auto* f = node.as_floating_point()) return toml_float(f->get());
   if (const auto* i = node.as_integer()) return std::to_string(i->get());
   if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
   if (node.is_table()) return "a table";
-  std::ostringstream out;
   if (const auto* a = node.as_array()) {
-    out << toml::toml_formatter(*a, toml::format_flags::none);
-  } else if (const auto* d = node.as_date()) {
+    // Element by element: toml++'s own printer breaks long arrays over several lines.
+    std::string out = "[";
+    for (std::size_t k = 0; k < a->size(); ++k) out += (k ? ", " : "") + describe_whole(*a->get(k));
+    return out + "]";
+  }
+  std::ostringstream out;
+  if (const auto* d = node.as_date()) {
     out << d->get();
   } else if (const auto* t = node.as_time()) {
     out << t->get();
@@ -76,6 +82,16 @@ std::string describe(const toml::node& node) {
     out << dt->get();
   }
   return out.str();
+}
+
+}  // namespace
+
+std::string describe(const toml::node& node) {
+  // An error is one line of readable length, whatever the value.
+  constexpr std::size_t kLongest = 80;
+  std::string text = describe_whole(node);
+  if (text.size() > kLongest) text = text.substr(0, kLongest - 3) + "...";
+  return text;
 }
 
 }  // namespace bagnold::config::detail

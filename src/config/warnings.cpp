@@ -36,6 +36,24 @@ void chute_flow_warnings(const Scene& scene, std::vector<std::string>& warnings)
   }
 }
 
+// Snapshots are the output that grows with the run: a frame holds id, position, velocity, spin and
+// the frozen flag of every particle (81 bytes), at step 0 and every snapshot_every steps.
+void output_size_warning(const Scene& scene, std::vector<std::string>& warnings) {
+  const auto& output = scene.output;
+  if (scene.kind != SceneKind::chute || output.snapshot_every <= 0) return;
+  const double frames = 1.0 + std::floor(static_cast<double>(scene.run.equilibrate_steps + scene.run.steps) /
+                                         static_cast<double>(output.snapshot_every));
+  const double particles =
+      static_cast<double>(scene.particles.count) + scene.chute.base_layers * scene.box.base_x * scene.box.base_z;
+  const double gigabytes = frames * particles * 81.0 / 1e9;
+  if (gigabytes > output.size_warning_gb) {
+    warnings.push_back("output.snapshot_every: " + detail::format_number(frames) + " snapshots of " +
+                       detail::format_number(std::round(particles)) + " particles make about " +
+                       detail::format_number(std::round(gigabytes)) + " GB, above output.size_warning_gb = " +
+                       detail::format_number(output.size_warning_gb));
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> scene_warnings(const Scene& scene) {
@@ -57,6 +75,7 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
     warnings.push_back("parallel.grid: ignored by the metis partitioner");
   }
   if (scene.kind == SceneKind::chute) chute_flow_warnings(scene, warnings);
+  output_size_warning(scene, warnings);
   return warnings;
 }
 

@@ -124,8 +124,12 @@ std::vector<T> read_array(hid_t group, const std::string& name, hid_t type, cons
   if (!set.ok()) throw BadCheckpoint(path + ": damaged checkpoint (dataset " + name + " unreadable)");
   Handle space(H5Dget_space(set.get()), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
-  std::vector<T> v(static_cast<std::size_t>(std::max<hssize_t>(n, 0)));
-  if (n < 0 || (n > 0 && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0))
+  // Stored uncompressed: a dataset claiming more values than its storage holds is damaged, and
+  // must not make us allocate what it claims.
+  if (n < 0 || H5Dget_storage_size(set.get()) < static_cast<hsize_t>(n) * sizeof(T))
+    throw BadCheckpoint(path + ": damaged checkpoint (dataset " + name + " unreadable)");
+  std::vector<T> v(static_cast<std::size_t>(n));
+  if (n > 0 && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     throw BadCheckpoint(path + ": damaged checkpoint (dataset " + name + " unreadable)");
   return v;
 }
@@ -190,6 +194,8 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
     fail_write(path, why);
   }
 }
+
+bool seal_checkpoint(const std::string& path) { return seal(path); }
 
 CheckpointData read_checkpoint(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);

@@ -57,6 +57,7 @@ struct OutputSpec {
   std::string dir = "out";
   std::int64_t snapshot_every = 0;
   std::int64_t checkpoint_every = 0;
+  double size_warning_gb = 10.0;  // warn before a run whose output would be larger [GB]
 };
 
 struct DiagnosticsSpec {

@@ -35,6 +35,16 @@ TEST(ConfigWarnings, FlowsThePaperFoundUnsteady) {
   EXPECT_TRUE(has_warning(warnings_for("[contact]\ne_n = 0.8\n[chute]\nangle_deg = 20\n"), "outside 21-24"));
 }
 
+TEST(ConfigWarnings, OutputAboveTheSetSize) {
+  // 8000 + 2 x 20 x 10 base particles x 81 bytes x 1001 frames = 0.68 GB.
+  const std::string scene = "[contact]\ne_n = 0.8\n[run]\nsteps = 100000\n[output]\nsnapshot_every = 100\n";
+  EXPECT_FALSE(has_warning(warnings_for(scene), "output.snapshot_every"));
+  const auto warnings = warnings_for(scene + "size_warning_gb = 0.5\n");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "output.snapshot_every: 1001 snapshots of 8400 particles make about 1 GB, above output.size_warning_gb = 0.5");
+}
+
 TEST(ConfigWarnings, SettingsWithoutEffect) {
   EXPECT_TRUE(has_warning(warnings_for("[contact]\ne_n = 0.8\n[run]\nsteps = 50\n"), "run.sample_every"));
   EXPECT_TRUE(

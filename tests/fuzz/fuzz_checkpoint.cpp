@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// Fuzz target: any bytes as a checkpoint file, taken as far as a run takes it before stepping:
+// the file, the particle state, the rank layout, the scene it carries and its statistics.
+// Everything must be accepted or refused with BadCheckpoint / InputError; nothing may crash.
+// With BAGNOLD_FUZZ_SEAL=1 in the environment each input is given a valid header first, so that
+// mutations get past the checksum into HDF5 and into the validation behind it.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "../../src/app/state_checkpoint.hpp"
+#include "bagnold/config/load.hpp"
+#include "bagnold/diagnostics/bins.hpp"
+#include "bagnold/diagnostics/chute_statistics.hpp"
+#include "bagnold/io/checkpoint_file.hpp"
+
+namespace {
+
+void load_as_a_run_would(const std::string& path) {
+  using namespace bagnold;
+  const io::CheckpointData data = io::read_checkpoint(path);
+  const dem::State state = app::state_from_checkpoint(data, path);
+  (void)app::layout_from_checkpoint(data, state.particles.n_owned, path);
+  const auto scene_text = data.attributes.find("scene");
+  const auto statistics = data.reals.find("statistics");
+  if (scene_text == data.attributes.end() || statistics == data.reals.end()) return;
+  const config::Scene scene = config::parse_scene(scene_text->second, path);
+  if (scene.kind != config::SceneKind::chute || state.particles.n_owned == 0) return;
+  diagnostics::ChuteStatistics stats(scene, diagnostics::chute_bins(scene, diagnostics::base_top(state.particles)));
+  (void)stats.unpack(statistics->second);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string path = "/tmp/bagnold_fuzz_checkpoint_" + std::to_string(::getpid()) + ".h5";
+  static const bool seal = std::getenv("BAGNOLD_FUZZ_SEAL") != nullptr;
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
+                                                                 static_cast<std::streamsize>(size));
+  if (seal) bagnold::io::seal_checkpoint(path);
+  try {
+    load_as_a_run_would(path);
+  } catch (const bagnold::io::BadCheckpoint&) {
+  } catch (const bagnold::config::InputError&) {
+  }
+  return 0;
+}
