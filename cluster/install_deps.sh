@@ -7,7 +7,8 @@ set -euo pipefail
 
 packages=(cmake g++ make pkg-config libopenmpi-dev openmpi-bin libhdf5-openmpi-dev hdf5-tools
           libeigen3-dev libmetis-dev libtomlplusplus-dev libcli11-dev libspdlog-dev libgtest-dev
-          nlohmann-json3-dev python3 python3-numpy python3-h5py python3-matplotlib python3-scipy)
+          nlohmann-json3-dev python3 python3-numpy python3-h5py python3-matplotlib python3-scipy
+          slurmctld slurmd slurm-client munge)  # a private single-node SLURM for tests/cluster
 [[ "${1:-}" == "--bench" ]] && packages+=(lammps)
 
 missing=()
