@@ -130,7 +130,9 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     }
     if (comm.rank() == 0) io::write_json_atomic(out + "/summary.json", summary);
   };
+  std::int64_t checkpoint_step = -1;  // the step of the last checkpoint this run wrote
   auto write_checkpoint = [&] {
+    checkpoint_step = state.step;
     engine.store();
     const io::CheckpointData data = gather_checkpoint(scene, state, stats.pack(), statistics_block,
                                                       engine.has_ownership() ? &engine.ownership() : nullptr, comm);
@@ -185,10 +187,14 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
       if (state.step % check_every == 0) check_on_all(comm, [&] { dem::check_finite(scene, state); });
     } catch (const dem::NumericalFailure& e) {
       // The diagnosis and the state before the blow-up can no longer be told apart from what
-      // follows; what the run has so far is the summary up to here.
-      summary["failure"] = e.what();
+      // follows; what the run has so far is the summary up to here, and its last checkpoint.
+      std::string failure = e.what();
+      if (checkpoint_step >= 0)
+        failure += "; the state at step " + std::to_string(checkpoint_step) + " is in " + out +
+                   "/checkpoint.h5: go on from it with --set run.initial=\"" + out + "/checkpoint.h5\"";
+      summary["failure"] = failure;
       write_summary();
-      throw;
+      throw dem::NumericalFailure(failure);
     }
     if (production_step > 0 && production_step % block_steps == 0 && stats.samples() > 0) {
       stats.close_block();

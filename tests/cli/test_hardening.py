@@ -3,8 +3,8 @@
 """Hardening through the command line: every scene of the broken-input corpus and every damaged
 start file is refused with exit 2 and one line, within seconds, writing nothing, on one rank and
 on two; a run too big for this machine's memory is refused before allocation with its estimate;
-output above output.size_warning_gb is warned about; a frictionless e_n = 0.9 chute that keeps
-accelerating gets the verdict "accelerating".
+output above output.size_warning_gb is warned about; a blow-up names the last checkpoint to go on
+from; a frictionless e_n = 0.9 chute that keeps accelerating gets the verdict "accelerating".
 Usage: test_hardening.py BAGNOLD_BINARY INPUT_DIR BAD_SCENES_DIR"""
 import glob
 import json
@@ -128,6 +128,22 @@ class Resources(Refusals):
 
 
 class Verdicts(unittest.TestCase):
+    def test_a_blow_up_leaves_a_state_to_go_on_from(self):
+        small = ["--set", "particles.count=150", "--set", "box.base_x=5", "--set", "box.base_z=5"]
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "out")
+            r = subprocess.run([BINARY, "run", os.path.join(INPUT, "default.toml"), "--out", out, *small,
+                                "--set", 'run.initial=""', "--set", "run.dt_factor=0.5", "--set", "run.steps=2000",
+                                "--set", "output.checkpoint_every=5"], capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 3, r.stderr)
+            line = r.stderr.strip().splitlines()[-1]
+            self.assertRegex(line, r"the state at step \d+ is in .*checkpoint.h5: go on from it with --set run.initial=")
+            checkpoint = os.path.join(out, "checkpoint.h5")
+            r = subprocess.run([BINARY, "run", os.path.join(INPUT, "default.toml"), "--out", os.path.join(tmp, "again"),
+                                *small, "--set", f'run.initial="{checkpoint}"', "--set", "run.steps=200"],
+                               capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 0, r.stderr)
+
     def test_frictionless_elastic_chute_keeps_accelerating(self):
         # The paper's frictionless e_n = 0.9 flow has no steady state; from the shipped developed
         # flow, at 28 deg, 6 sqrt(d/g) are enough for the drift test to see it.
