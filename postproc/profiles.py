@@ -110,8 +110,8 @@ def measured_wn(row, h5):
     edges, hist = read(h5, "collisions/wn_edges", "collisions/wn_histogram")
     if not np.any(hist > 0):
         return None
-    # The chute's histogram counts collisions (weight w_n); the shear box's is already f of Eq. 7.
-    f = hist if is_ed(row) else theory.pair_distribution(edges, hist)
+    # Both engines write f of Eq. 7 (the chute weights each collision by 1/w_n).
+    f = hist
     mid = 0.5 * (edges[1:] + edges[:-1])
     x, fx = theory.to_fig18_axis(mid, f)
     return x, fx, theory.alpha_from_distribution(edges, f)

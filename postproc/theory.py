@@ -121,16 +121,6 @@ def t_wn_from_distribution(edges, f):
     return _moment_ratio(edges, f) / 2.0
 
 
-def pair_distribution(edges, collision_histogram):
-    """f of Eq. 7 from a histogram of w_n over collisions: collisions sample pairs with weight w_n,
-    so f(w) ~ h(w)/w, renormalised to unit area on the bins."""
-    edges, h = np.asarray(edges, dtype=float), np.asarray(collision_histogram, dtype=float)
-    w, dw = 0.5 * (edges[1:] + edges[:-1]), np.diff(edges)
-    f = h / w
-    area = np.sum(f * dw)
-    return f / area if area > 0 else f
-
-
 def to_fig18_axis(w, f):
     """(w_n/sqrt(T), f) -> (w_n/sqrt(2T), f): x = w/sqrt(2), density sqrt(2) f."""
     return np.asarray(w) / math.sqrt(2.0), math.sqrt(2.0) * np.asarray(f)

@@ -67,7 +67,8 @@ io::ProfileFile profile_file(const Reduced& r, const std::string& scene_toml) {
   const auto [first, last] = bulk_bins(r.bins, r.bulk);
   add("collisions/wn_edges", {kScaledBins + 1}, scaled_edges, "w_n / sqrt(T), T local (Eq. 5)");
   add("collisions/wn_histogram", {kScaledBins}, scaled_wn_density(total, p, first, last),
-      "f(w_n / sqrt(T)) of new contacts in the bulk, unit area (Fig. 18 plots w_n / sqrt(2T))");
+      "f(w_n / sqrt(T)) of Eq. 7 in the bulk: new contacts weighted by 1/w_n, unit area "
+      "(Fig. 18 plots w_n / sqrt(2T))");
   add("collisions/raw_edges", {kRawBins + 1}, raw_edges, "precollisional approach speed w_n [sqrt(g d)]");
   std::vector<double> raw;
   raw.reserve(n * (kRawBins + 1));

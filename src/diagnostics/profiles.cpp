@@ -130,9 +130,11 @@ std::vector<double> scaled_wn_density(const BinSums& sums, const Profiles& profi
     const double t = profiles.temperature[b];
     if (!(t > 0.0)) continue;
     const double scale = 1.0 / std::sqrt(t);
-    // Each raw slot's count spread uniformly over its scaled interval.
+    // Each raw slot's count spread uniformly over its scaled interval, weighted by 1/w_n*: a pair
+    // approaching at w_n collides within a step with a chance proportional to w_n, so counting
+    // collisions samples w_n f(w_n); f itself is what Eq. 7 describes (and the shear box writes).
     for (std::size_t k = 0; k < kRawBins; ++k) {
-      const double c = sums.at(b, field::wn + k);
+      const double c = sums.at(b, field::wn + k) / ((k + 0.5) * kRawWidth * scale);
       if (c == 0.0) continue;
       const double lo = k * kRawWidth * scale, hi = (k + 1) * kRawWidth * scale;
       for (auto s = static_cast<std::size_t>(lo / width); s < kScaledBins && s * width < hi; ++s) {

@@ -83,12 +83,12 @@ def write_run(folder, summary, datasets, attrs):
 
 
 def chute_run(folder):
-    """A 40-bin chute profile; its w_n histogram counts collisions (weight w_n), as the DE engine writes."""
+    """A 40-bin chute profile; its w_n histogram is f of Eq. 7, as both engines write."""
     y = np.arange(40) + 0.5
     phi = np.where(y < 36, 0.57, 0.0)
     edges = np.linspace(0, 8, 81)
     w = 0.5 * (edges[1:] + edges[:-1])
-    h = w * theory.wn_distribution(w, 1.6, 0.8, unit_area=True)
+    h = theory.wn_distribution(w, 1.6, 0.8, unit_area=True)
     n = len(y)
     write_run(folder,
               {"engine": "dem", "flow_state": "steady", "bulk": {"phi": {"mean": 0.57, "err": 0.001}},

@@ -115,9 +115,6 @@ class RelativeVelocityDistribution(unittest.TestCase):
         f = theory.wn_distribution(w, 1.8, 0.7, unit_area=True)
         self.assertAlmostEqual(theory.alpha_from_distribution(edges, f), 1.8, delta=1e-4)
         self.assertAlmostEqual(theory.t_wn_from_distribution(edges, f), 3 / 1.8**2, delta=1e-4)
-        # A collision-weighted histogram (h ~ w f) converts back to f.
-        back = theory.pair_distribution(edges, w * f)
-        self.assertLess(np.max(np.abs(back - f)), 1e-4)
 
     def test_fig18_axis(self):
         # The elastic pair f (half-Gaussian of variance 2 in w/sqrt(T)) is Fig. 18's Gaussian.

@@ -44,8 +44,9 @@ struct Profiles {
 
 Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt);
 
-// f(w_n*) of new contacts, w_n* = w_n / sqrt(T) with the local T of Eq. 5 (Sec. V), pooled over
-// bins [first, last) and normalised to unit area on [0, kScaledMax).
+// f(w_n*) of Eq. 7 from the new contacts, w_n* = w_n / sqrt(T) with the local T of Eq. 5 (Sec. V):
+// each collision weighted by 1/w_n* (collisions sample w_n* f), pooled over bins [first, last) and
+// normalised to unit area on [0, kScaledMax).
 inline constexpr std::size_t kScaledBins = 80;
 inline constexpr double kScaledMax = 8.0;
 std::vector<double> scaled_wn_density(const BinSums& sums, const Profiles& profiles,

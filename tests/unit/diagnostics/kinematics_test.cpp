@@ -111,5 +111,20 @@ TEST(Collisions, FrequencyAndScaledHistogram) {
   EXPECT_NEAR(f[9] + f[11], 0.0, 1e-12);
 }
 
+// As many collisions at w_n* = 1.0125 as at 2.0125: twice as many pairs approach at the slower
+// speed (collisions sample w_n f), so f is twice as high there.
+TEST(Collisions, HistogramIsThePairDistribution) {
+  BinSums sums(1);
+  sums.samples() = 1.0;
+  sums.at(0, field::mass) = 1.0;
+  sums.at(0, field::velocity2 + xx) = sums.at(0, field::velocity2 + yy) = sums.at(0, field::velocity2 + zz) = 2.0;
+  sums.at(0, field::wn + 202) = sums.at(0, field::wn + 402) = 50.0;  // slots of width 0.005, T = 1
+  const Profiles p = compute_profiles(sums, BinSpec{0.0, 1.0, 1, 20.0, 10.0}, 0.01);
+  ASSERT_NEAR(p.temperature[0], 1.0, 1e-12);
+  const std::vector<double> f = scaled_wn_density(sums, p, 0, 1);
+  EXPECT_NEAR(f[10] / f[20], 2.0125 / 1.0125, 1e-9);
+  EXPECT_NEAR((f[10] + f[20]) * (kScaledMax / kScaledBins), 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace bagnold::diagnostics
