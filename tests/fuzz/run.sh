@@ -7,6 +7,7 @@
 #   BAGNOLD_FUZZ_SEAL=1 tests/fuzz/run.sh  checkpoint inputs get a valid header (reach HDF5)
 #   FUZZ_NICE=0 tests/fuzz/run.sh          not niced (default nice 19: it yields to other work)
 #   FUZZ_FLAGS="-fork=1 -ignore_crashes=1" tests/fuzz/run.sh   go on after a finding
+#   FUZZ_TARGETS=checkpoint tests/fuzz/run.sh   one target only
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-1800}
@@ -21,14 +22,18 @@ fuzz() {  # target, seed directories...
     > "$work/$target.log" 2>&1
 }
 cp input/*.toml build/fuzz/corpus/scene/  # libFuzzer takes directories only
-fuzz scene input/table2 input/shear_box tests/data/bad_scenes tests/fuzz/crashes/scene &
-scene=$!
-fuzz checkpoint tests/fuzz/corpus/checkpoint tests/fuzz/crashes/checkpoint &
-checkpoint=$!
+declare -A seeds=([scene]="input/table2 input/shear_box tests/data/bad_scenes tests/fuzz/crashes/scene"
+                  [checkpoint]="tests/fuzz/corpus/checkpoint tests/fuzz/crashes/checkpoint")
+targets=(${FUZZ_TARGETS:-scene checkpoint})
+pids=()
+for target in "${targets[@]}"; do
+  # shellcheck disable=SC2086  # the seed list splits into directories
+  fuzz "$target" ${seeds[$target]} &
+  pids+=($!)
+done
 status=0
-wait $scene || status=1
-wait $checkpoint || status=1
-for target in scene checkpoint; do
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+for target in "${targets[@]}"; do
   echo "== $target: $(grep -E '^stat::number_of_executed_units' "$work/$target.log" || true)"
   grep -E "^(==|SUMMARY|artifact_prefix|Test unit written)" "$work/$target.log" || true
 done
