@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace bagnold::ed {
 
@@ -51,6 +53,28 @@ CellGrid::CellGrid(double length, double min_width, double min_distance, std::si
             const int face = 2 * axis + (d[axis] > 0 ? 1 : 0);
             face_stencils_[face][on_face[face]++] = offset;
           }
+      }
+  const auto offset_of = [&](int dx, int dy, int dz) { return (dx + n_ * (dy + n_ * dz)) * stride_; };
+  const auto near = [](int dx, int dy, int dz) {
+    return std::abs(dx) <= 1 && std::abs(dy) <= 1 && std::abs(dz) <= 1;
+  };
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        PairStencil& p = pair_stencils_[(dx + 1) + 3 * ((dy + 1) + 3 * (dz + 1))];
+        std::vector<int> first_only, shared, second_only;
+        for (int ez = -1; ez <= 1; ++ez)
+          for (int ey = -1; ey <= 1; ++ey)
+            for (int ex = -1; ex <= 1; ++ex) {
+              (near(ex - dx, ey - dy, ez - dz) ? shared : first_only).push_back(offset_of(ex, ey, ez));
+              if (!near(dx + ex, dy + ey, dz + ez)) second_only.push_back(offset_of(dx + ex, dy + ey, dz + ez));
+            }
+        p.first_only = static_cast<int>(first_only.size());
+        p.shared = static_cast<int>(shared.size());
+        p.second_only = static_cast<int>(second_only.size());
+        auto out = p.offsets.begin();
+        for (const auto* part : {&first_only, &shared, &second_only})
+          out = std::copy(part->begin(), part->end(), out);
       }
 }
 

@@ -56,7 +56,7 @@ Engine::Engine(const EngineParams& params, std::vector<Vec3> positions, std::vec
     kin_[i] = {r, 0.0, v, 0, -1};
   }
   spin_ = std::move(spins);
-  const std::size_t most = images_.size() * static_cast<std::size_t>(grid_.capacity()) + CellGrid::kCopyWidth;
+  const std::size_t most = kMostCells * static_cast<std::size_t>(grid_.capacity()) + CellGrid::kCopyWidth;
   candidates_.reserve(most);
   contact_time_.resize(most);
   event_.resize(n);
@@ -110,37 +110,40 @@ void Engine::collect(const CellWindow& w, int x_lo, int x_hi) {
   const int stride = grid_.stride();
   const double length = params_.length;
   const double image_shift = w.iy != 0 ? w.iy * le_.shift(t_) : 0.0;
-  const Image row_image{image_shift, w.iy * length, w.iz * length, w.iy * le_.image_velocity()};
   const std::int32_t* row = grid_.block(grid_.index(0, w.cy, w.cz));
   std::int32_t* members = candidates_.index.data();
-  std::int32_t* images = candidates_.image.data();
-  Image* image_table = images_.data();
   int count = candidates_.count;
-  int image = n_images_;
-  for (int raw = x_lo; raw <= x_hi; ++raw, ++image) {
-    const XCell column = split_x(raw, n);
-    image_table[image] = row_image;
-    image_table[image].dx += column.ix * length;
-    const std::int32_t* block = row + column.cx * stride;
+  // The window's cells are consecutive columns, wrapping at most once through x = L: one image
+  // before the wrap, the next one after.
+  auto [cx, ix] = split_x(x_lo, n);
+  int begin = count;
+  auto close_run = [&] {
+    if ((ix != 0 || w.iy != 0 || w.iz != 0) && count > begin)
+      runs_[n_runs_++] = {begin, count,
+                          {image_shift + ix * length, w.iy * length, w.iz * length, w.iy * le_.image_velocity()}};
+  };
+  for (int raw = x_lo; raw <= x_hi; ++raw, ++cx) {
+    if (cx == n) {
+      close_run();
+      cx = 0, ++ix, begin = count;
+    }
+    const std::int32_t* block = row + cx * stride;
     const int size = block[0];
     // Fixed-width copies: a cell rarely holds more than kCopyWidth, and the tail is overwritten.
     std::memcpy(members + count, block + 1, width * sizeof(std::int32_t));
-    std::fill_n(images + count, width, image);
-    if (size > width) [[unlikely]] {
+    if (size > width) [[unlikely]]
       std::memcpy(members + count + width, block + 1 + width, (size - width) * sizeof(std::int32_t));
-      std::fill_n(images + count + width, size - width, image);
-    }
     count += size;
   }
+  close_run();
   candidates_.count = count;
-  n_images_ = image;
 }
 
 void Engine::collect_block(int cell, std::span<const int> offsets) {
   constexpr int width = CellGrid::kCopyWidth;
   const std::int32_t* centre = grid_.block(cell);
   std::int32_t* members = candidates_.index.data();
-  int count = 0;
+  int count = candidates_.count;
   for (const int offset : offsets) {
     const std::int32_t* block = centre + offset;
     const int size = block[0];
@@ -150,19 +153,9 @@ void Engine::collect_block(int cell, std::span<const int> offsets) {
     count += size;
   }
   candidates_.count = count;
-  candidates_.in_box = true;
 }
 
 void Engine::bring_candidates_to_now() {
-  if (candidates_.in_box)
-    bring_candidates_to_now_with<true>();
-  else
-    bring_candidates_to_now_with<false>();
-  candidates_.current = true;
-}
-
-template <bool InBox>
-void Engine::bring_candidates_to_now_with() {
   const double now = t_;
   const Kinematics* kin = kin_.data();
   Candidates& c = candidates_;
@@ -170,8 +163,6 @@ void Engine::bring_candidates_to_now_with() {
   double *x = c.x.data(), *y = c.y.data(), *z = c.z.data(), *vx = c.vx.data(), *vy = c.vy.data(),
          *vz = c.vz.data();
   const std::int32_t* index = c.index.data();
-  const std::int32_t* image = c.image.data();
-  const Image* images = images_.data();
   const int count = c.count;
   for (int m = 0; m < count; ++m) {
     const Kinematics& b = kin[index[m]];
@@ -182,29 +173,32 @@ void Engine::bring_candidates_to_now_with() {
     vx[m] = b.v.x;
     vy[m] = b.v.y;
     vz[m] = b.v.z;
-    if constexpr (!InBox) {
-      const Image& im = images[image[m]];
-      x[m] += im.dx;
-      y[m] += im.dy;
-      z[m] += im.dz;
-      vx[m] += im.dvx;
+  }
+  for (int r = 0; r < n_runs_; ++r) {
+    const ImageRun run = runs_[r];
+    for (int m = run.begin; m < run.end; ++m) {
+      x[m] += run.image.dx;
+      y[m] += run.image.dy;
+      z[m] += run.image.dz;
+      vx[m] += run.image.dvx;
     }
   }
+  c.current = true;
 }
 
-bool Engine::test_candidates(std::int32_t i) {
-  return params_.growth_rate > 0.0 ? test_candidates_with<true>(i) : test_candidates_with<false>(i);
+bool Engine::test_candidates(std::int32_t i, int begin, int end) {
+  return params_.growth_rate > 0.0 ? test_candidates_with<true>(i, begin, end)
+                                   : test_candidates_with<false>(i, begin, end);
 }
 
 template <bool Growing>
-bool Engine::test_candidates_with(std::int32_t i) {
+bool Engine::test_candidates_with(std::int32_t i, int begin, int end) {
   const double sigma = diameter();
   const double growth = params_.growth_rate;
   const Vec3 r_i = position(i);
   const Vec3 v_i = kin_[i].v;
   if (!candidates_.current) bring_candidates_to_now();
   const Candidates& c = candidates_;
-  const int count = c.count;
   const double *x = c.x.data(), *y = c.y.data(), *z = c.z.data(), *vx = c.vx.data(), *vy = c.vy.data(),
                *vz = c.vz.data();
   const std::int32_t* index = c.index.data();
@@ -212,7 +206,7 @@ bool Engine::test_candidates_with(std::int32_t i) {
   // First every contact time, in a loop without branches over contiguous arrays that the compiler
   // vectorises, then the earliest. At fixed σ, i meets itself never (dv = 0 exactly, so b = 0);
   // growing spheres would meet themselves at once, hence the explicit test there.
-  for (int m = 0; m < count; ++m) {
+  for (int m = begin; m < end; ++m) {
     const Vec3 dr{r_i.x - x[m], r_i.y - y[m], r_i.z - z[m]};
     const Vec3 dv{v_i.x - vx[m], v_i.y - vy[m], v_i.z - vz[m]};
     if constexpr (Growing)
@@ -222,7 +216,7 @@ bool Engine::test_candidates_with(std::int32_t i) {
   }
   double best = event_[i].collision_time - t_;
   int found = -1;
-  for (int m = 0; m < count; ++m) {
+  for (int m = begin; m < end; ++m) {
     const bool earlier = contact_time[m] < best;
     best = earlier ? contact_time[m] : best;
     found = earlier ? m : found;
@@ -271,7 +265,7 @@ void Engine::predict(std::int32_t i) {
          neighbour_windows(c[0], c[1], c[2], grid_.cells_per_side(), le_.sliding(), le_.window_offset()))
       collect(w, w.x_lo, w.x_hi);
   }
-  test_candidates(i);
+  test_candidates(i, 0, candidates_.count);
   predict_crossing(i);
 }
 
@@ -332,11 +326,40 @@ RunStatus Engine::collide(std::int32_t i, std::int32_t j, CollisionObserver* obs
   if (stats_.collisions % size() == 0)  // measured from now on: N t / (2 collisions)
     mean_free_time_ = static_cast<double>(size()) * t_ / (2.0 * static_cast<double>(stats_.collisions));
 
-  predict(i);
-  schedule(i);
-  predict(j);
-  schedule(j);
+  predict_pair(i, j);
   return RunStatus::ok;
+}
+
+void Engine::predict_pair(std::int32_t i, std::int32_t j) {
+  const auto& a = coords_[i];
+  const auto& b = coords_[j];
+  if (!grid_.interior(a[0], a[1], a[2]) || !grid_.interior(b[0], b[1], b[2])) {
+    predict(i);
+    schedule(i);
+    predict(j);
+    schedule(j);
+    return;
+  }
+  // Two spheres in contact lie in the same or adjacent cells: their blocks share 8 to 27 cells, whose
+  // members are gathered and brought to now once for both.
+  const CellGrid::PairStencil& s = grid_.pair_stencil(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+  const std::span<const int> offsets(s.offsets);
+  begin_scan();
+  collect_block(kin_[i].cell, offsets.first(s.first_only));
+  const int shared_begin = candidates_.count;
+  collect_block(kin_[i].cell, offsets.subspan(s.first_only, s.shared));
+  const int shared_end = candidates_.count;
+  collect_block(kin_[i].cell, offsets.subspan(s.first_only + s.shared, s.second_only));
+  for (const std::int32_t k : {i, j}) {
+    event_[k].collision_time = kNever;
+    event_[k].partner = -1;
+  }
+  test_candidates(i, 0, shared_end);
+  test_candidates(j, shared_begin, candidates_.count);
+  for (const std::int32_t k : {i, j}) {
+    predict_crossing(k);
+    schedule(k);
+  }
 }
 
 void Engine::cross(std::int32_t i, CollisionObserver* observer) {
@@ -395,7 +418,7 @@ void Engine::cross(std::int32_t i, CollisionObserver* observer) {
           collect(win, win.x_lo, win.x_hi);
       }
     }
-    test_candidates(i);
+    test_candidates(i, 0, candidates_.count);
     predict_crossing(i);
   }
   schedule(i);
@@ -414,7 +437,7 @@ void Engine::pass_window_event() {
       begin_scan();
       for (int index = 6; index < 9; ++index) collect(windows[index], raw, raw);
       for (const std::int32_t i : grid_.members(grid_.index(cx, n - 1, cz)))
-        if (test_candidates(i)) schedule(i);
+        if (test_candidates(i, 0, candidates_.count)) schedule(i);
     }
 }
 
@@ -490,10 +513,13 @@ void Engine::rescale_fluctuations(double factor) {
 
 void Engine::sort_by_cell() {
   for (std::size_t i = 0; i < size(); ++i) advance(static_cast<std::int32_t>(i));
+  // A counting sort by cell, stable: particles of one cell keep their order.
+  const int n = grid_.cells_per_side();
+  std::vector<std::int32_t> first(static_cast<std::size_t>(n) * n * n + 1, 0);
+  for (const Kinematics& k : kin_) ++first[k.cell + 1];
+  std::partial_sum(first.begin(), first.end(), first.begin());
   std::vector<std::int32_t> order(size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::int32_t a, std::int32_t b) { return kin_[a].cell < kin_[b].cell; });
+  for (std::size_t i = 0; i < size(); ++i) order[first[kin_[i].cell]++] = static_cast<std::int32_t>(i);
   auto permute = [&](auto& values) {
     auto copy = values;
     for (std::size_t k = 0; k < order.size(); ++k) values[k] = copy[order[k]];

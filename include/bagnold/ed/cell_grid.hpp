@@ -97,6 +97,17 @@ class CellGrid {
   // Its 9 neighbours on one side (face = 2 × axis + 1 towards +, 2 × axis towards −): those that
   // become neighbours when a particle enters it through the opposite face.
   const std::array<int, 9>& face_stencil(int face) const { return face_stencils_[face]; }
+  // Two interior cells a and b = a + d, d ∈ {−1, 0, 1}³ (the cells of two spheres in contact): the
+  // union of their 27-cell blocks as offsets from block(a), ordered as the cells only a neighbours,
+  // the shared ones, the ones only b neighbours. A scan of the union serves both spheres: a's block
+  // is offsets [0, first_only + shared), b's is [first_only, first_only + shared + second_only).
+  struct PairStencil {
+    std::array<int, 27 + 19> offsets;
+    int first_only = 0, shared = 0, second_only = 0;
+  };
+  const PairStencil& pair_stencil(int dx, int dy, int dz) const {
+    return pair_stencils_[(dx + 1) + 3 * ((dy + 1) + 3 * (dz + 1))];
+  }
   const std::int32_t* block(int cell) const {
     return &slots_[first_ + static_cast<std::size_t>(cell) * stride_];
   }
@@ -113,6 +124,7 @@ class CellGrid {
   std::size_t first_ = 0;               // the first block starts on a cache line
   std::array<int, 27> stencil_;
   std::array<std::array<int, 9>, 6> face_stencils_;
+  std::array<PairStencil, 27> pair_stencils_;
   std::vector<std::int32_t> slot_of_;   // per particle: its slot within its cell's block
 };
 

@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: MIT
-// Event queue of the engine: a complete binary tournament tree over one key per particle (the time
-// of its next event). Every internal node holds the smaller of its children, so the root is the
-// earliest event; changing one key replays the matches on its way to the root, O(log N), and stops
-// as soon as a match result is unchanged.
+// Event queue of the engine: a complete 4-ary tournament tree over one key per particle (the time
+// of its next event). Every internal node holds the smallest of its four children, so the root is
+// the earliest event; changing one key replays the matches on its way to the root, O(log₄ N), and
+// stops as soon as a match result is unchanged. Four children of 16 bytes fill one cache line (the
+// nodes are stored in aligned groups of four), so a replay reads one line per level, half the levels
+// of a binary tree. Ties go to the lowest index, as in a binary tree that prefers its left child.
+//
+// Layout: group g holds nodes 4g … 4g+3; the children of node p are group p + 1. The root is node 0
+// (its group-mates are unused), level l starts at first(l) = 4 (first(l−1) + 1) and holds 4^l nodes.
 #pragma once
 
 #include <cstdint>
@@ -14,23 +19,27 @@ namespace bagnold::ed {
 class EventTree {
  public:
   explicit EventTree(std::size_t keys) {
-    while (leaves_ < keys) leaves_ *= 2;
-    nodes_.assign(2 * leaves_, Node{});
-    for (std::size_t i = 0; i < leaves_; ++i) nodes_[leaves_ + i].index = static_cast<std::uint32_t>(i);
-    for (std::size_t node = leaves_ - 1; node > 0; --node) nodes_[node] = winner(node);
+    std::size_t width = 1;
+    while (width < keys) width *= 4, first_leaf_ = 4 * (first_leaf_ + 1);
+    groups_.resize((first_leaf_ + width + 3) / 4);
+    for (std::size_t i = 0; i < width; ++i) node(first_leaf_ + i).index = static_cast<std::uint32_t>(i);
+    for (std::size_t p = first_leaf_; p-- > 0;)
+      if (first_child(p) < first_leaf_ + width) node(p) = winner(p);
   }
 
-  std::uint32_t top() const { return nodes_[1].index; }
-  double top_key() const { return nodes_[1].key; }
-  double key(std::size_t i) const { return nodes_[leaves_ + i].key; }
+  std::uint32_t top() const { return node(0).index; }
+  double top_key() const { return node(0).key; }
+  double key(std::size_t i) const { return node(first_leaf_ + i).key; }
 
   void update(std::size_t i, double key) {
-    std::size_t node = leaves_ + i;
-    nodes_[node].key = key;
-    for (node /= 2; node > 0; node /= 2) {
-      const Node best = winner(node);
-      if (best.index == nodes_[node].index && best.key == nodes_[node].key) break;
-      nodes_[node] = best;
+    std::size_t c = first_leaf_ + i;
+    node(c).key = key;
+    while (c > 0) {
+      c = c / 4 - 1;
+      const Node best = winner(c);
+      Node& parent = node(c);
+      if (best.index == parent.index && best.key == parent.key) break;
+      parent = best;
     }
   }
 
@@ -39,14 +48,22 @@ class EventTree {
     double key = std::numeric_limits<double>::infinity();
     std::uint32_t index = 0;
   };
-  Node winner(std::size_t node) const {
-    const Node& a = nodes_[2 * node];
-    const Node& b = nodes_[2 * node + 1];
-    return b.key < a.key ? b : a;
+  struct alignas(64) Group {
+    Node node[4];
+  };
+  static std::size_t first_child(std::size_t p) { return 4 * (p + 1); }
+  Node& node(std::size_t k) { return groups_[k / 4].node[k % 4]; }
+  const Node& node(std::size_t k) const { return groups_[k / 4].node[k % 4]; }
+  // Selected by index arithmetic rather than branches: which child wins is unpredictable.
+  Node winner(std::size_t p) const {
+    const Node* c = groups_[p + 1].node;
+    const int a = c[1].key < c[0].key;
+    const int b = 2 + (c[3].key < c[2].key);
+    return c[c[b].key < c[a].key ? b : a];
   }
 
-  std::size_t leaves_ = 1;
-  std::vector<Node> nodes_;  // [1, leaves_) internal, [leaves_, 2 leaves_) one per key
+  std::size_t first_leaf_ = 0;
+  std::vector<Group> groups_;
 };
 
 }  // namespace bagnold::ed

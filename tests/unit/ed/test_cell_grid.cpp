@@ -96,3 +96,34 @@ TEST(CellGrid, InteriorStencilIsTheNeighbourWindows) {
         }
       }
 }
+
+// The scan after a collision: for every pair of interior cells a and b = a + d, the pair stencil
+// lists each cell of the union of their blocks once, a's block first and b's last, with the shared
+// cells in the middle.
+TEST(CellGrid, PairStencilIsTheUnionOfBothBlocks) {
+  const CellGrid grid(7.5, 1.0, 1.0, 10);
+  const std::int32_t* a = grid.block(grid.index(3, 3, 3));
+  std::multiset<const std::int32_t*> block_a;
+  for (const int offset : grid.stencil()) block_a.insert(a + offset);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const std::int32_t* b = grid.block(grid.index(3 + dx, 3 + dy, 3 + dz));
+        std::multiset<const std::int32_t*> block_b, both;
+        for (const int offset : grid.stencil()) block_b.insert(b + offset);
+        both = block_a;
+        for (const auto* cell : block_b)
+          if (!block_a.contains(cell)) both.insert(cell);
+        const CellGrid::PairStencil& s = grid.pair_stencil(dx, dy, dz);
+        const int all = s.first_only + s.shared + s.second_only;
+        std::multiset<const std::int32_t*> listed, listed_a, listed_b;
+        for (int k = 0; k < all; ++k) {
+          listed.insert(a + s.offsets[k]);
+          if (k < s.first_only + s.shared) listed_a.insert(a + s.offsets[k]);
+          if (k >= s.first_only) listed_b.insert(a + s.offsets[k]);
+        }
+        EXPECT_EQ(listed, both);
+        EXPECT_EQ(listed_a, block_a);
+        EXPECT_EQ(listed_b, block_b);
+      }
+}

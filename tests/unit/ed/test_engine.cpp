@@ -91,6 +91,22 @@ TEST(Engine, NextCollisionMatchesBruteForceUnderShear) {
   }
 }
 
+// The same in a dense box with interior cells (10 per side), where the two spheres of a collision
+// predict afresh from one scan of their joint neighbourhood (CellGrid::pair_stencil).
+TEST(Engine, NextCollisionMatchesBruteForceInADenseShearedBox) {
+  Engine e = make_engine(1000, 0.5, 0.8, 1.0, 1.0, 5);
+  ASSERT_GE(e.cells_per_side(), 8);
+  ASSERT_EQ(e.run(20000, kForever), RunStatus::ok);
+  for (int check = 0; check < 40; ++check) {
+    const double expected = e.time() + brute_force_next_contact(e);
+    ASSERT_EQ(e.run(e.collisions() + 1, kForever), RunStatus::ok);
+    ASSERT_NEAR(e.time(), expected, 1e-9 * (1.0 + expected)) << "check " << check;
+    ASSERT_EQ(e.run(e.collisions() + 997, kForever), RunStatus::ok);
+  }
+  EXPECT_EQ(e.stats().time_reversals, 0u);
+  EXPECT_EQ(e.find_overlap(), "");
+}
+
 TEST(Engine, RoughElasticCollisionsConserveEnergyAndMomentum) {
   for (const double e_t : {1.0, -1.0}) {
     Engine e = make_engine(500, 0.45, 1.0, e_t, 0.0, 3);

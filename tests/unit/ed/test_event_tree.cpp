@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -24,6 +25,21 @@ TEST(EventTree, RootIsTheMinimumAfterRandomUpdates) {
       const auto best = std::min_element(keys.begin(), keys.end());
       ASSERT_EQ(tree.top_key(), *best);
       ASSERT_EQ(keys[tree.top()], *best);
+    }
+  }
+}
+
+// Equal keys: the lowest index wins, so the engine processes simultaneous events in a fixed order.
+TEST(EventTree, TiesGoToTheLowestIndex) {
+  for (const std::size_t n : {5u, 17u, 300u}) {
+    EventTree tree(n);
+    std::mt19937_64 rng(n);
+    std::uniform_int_distribution<int> coarse(0, 3);
+    std::vector<double> keys(n);
+    for (int round = 0; round < 200; ++round) {
+      for (std::size_t i = 0; i < n; ++i) tree.update(i, keys[i] = coarse(rng));
+      const auto best = std::min_element(keys.begin(), keys.end());
+      ASSERT_EQ(tree.top(), static_cast<std::size_t>(best - keys.begin()));
     }
   }
 }
