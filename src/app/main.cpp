@@ -80,8 +80,10 @@ int main(int argc, char** argv) {
 
   try {
     const auto scene = bagnold::config::load_scene(scene_path, overrides);
-    for (const auto& warning : bagnold::config::scene_warnings(scene)) spdlog::warn("warning: {}", warning);
     bagnold::app::refuse_if_too_big(scene, mpi.size(), local_ranks(mpi), bagnold::app::available_memory());
+    // On stderr: `bagnold check` prints the resolved scene alone on stdout, for scripts to read.
+    if (mpi.rank() == 0)
+      for (const auto& warning : bagnold::config::scene_warnings(scene)) std::cerr << "warning: " << warning << '\n';
     if (*check) {
       if (mpi.rank() == 0) std::cout << bagnold::config::to_toml(scene);
       return 0;

@@ -124,7 +124,8 @@ class Resources(Refusals):
         r = bagnold("check", os.path.join(INPUT, "default.toml"), "--set", "output.snapshot_every=100",
                     "--set", "output.size_warning_gb=0.1")
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("warning: output.snapshot_every: 2001 snapshots of 2100 particles make about 0 GB", r.stdout)
+        self.assertIn("warning: output.snapshot_every: 2001 snapshots of 2100 particles make about 0 GB", r.stderr)
+        self.assertNotIn("warning:", r.stdout)  # stdout is the resolved scene alone
 
 
 class Verdicts(unittest.TestCase):
