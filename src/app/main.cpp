@@ -15,6 +15,7 @@
 #include "run_chute.hpp"
 #include "run_shear_box.hpp"
 #include "version.hpp"
+#include "warnings.hpp"
 
 namespace {
 
@@ -81,10 +82,8 @@ int main(int argc, char** argv) {
   try {
     const auto scene = bagnold::config::load_scene(scene_path, overrides);
     bagnold::app::refuse_if_too_big(scene, mpi.size(), local_ranks(mpi), bagnold::app::available_memory());
-    // On stderr: `bagnold check` prints the resolved scene alone on stdout, for scripts to read.
-    if (mpi.rank() == 0)
-      for (const auto& warning : bagnold::config::scene_warnings(scene)) std::cerr << "warning: " << warning << '\n';
     if (*check) {
+      bagnold::app::print_warnings(scene, mpi.rank());
       if (mpi.rank() == 0) std::cout << bagnold::config::to_toml(scene);
       return 0;
     }

@@ -28,6 +28,7 @@
 #include "start_state.hpp"
 #include "state_checkpoint.hpp"
 #include "stop_request.hpp"
+#include "warnings.hpp"
 #include "thermo.hpp"
 
 namespace bagnold::app {
@@ -71,6 +72,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
                              std::to_string(grid[1]) + "] needs " + std::to_string(grid[0] * grid[1]) +
                              " ranks, the run has " + std::to_string(comm.size()));
   StartState start = start_state(scene, options.restart);  // checks every input: nothing written yet
+  print_warnings(scene, comm.rank());
   keep_rank_share(start, comm);
   dem::State& state = start.state;
   const std::string& out = options.out_dir;

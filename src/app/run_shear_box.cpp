@@ -9,6 +9,7 @@
 #include "bagnold/io/json_file.hpp"
 #include "bagnold/io/profiles.hpp"
 #include "scene_json.hpp"
+#include "warnings.hpp"
 
 namespace bagnold::app {
 
@@ -28,6 +29,7 @@ std::string anisotropy_key(const std::string& name) {
 }  // namespace
 
 int run_shear_box(const config::Scene& scene, const std::string& out_dir, int ranks) {
+  print_warnings(scene, 0);  // rank 0 alone runs the box
   if (ranks > 1) spdlog::warn("warning: the event-driven engine is serial; rank 0 runs the box, {} ranks idle", ranks - 1);
   const auto& spec = scene.shear_box;
   spdlog::info("shear box: {} rough inelastic hard spheres, phi = {}, e_n = {}, e_t = {}, shear rate {}",
