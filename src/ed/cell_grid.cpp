@@ -33,11 +33,12 @@ CellGrid::CellGrid(double length, double min_width, double min_distance, std::si
     throw std::invalid_argument("event-driven box of side " + std::to_string(length) +
                                 " holds fewer than 4 cells of width " + std::to_string(min_width) +
                                 " per side; use more particles or a lower volume fraction");
+  nx_ = n_ + 2 * kGhosts;
   width_ = length / n_;
   capacity_ = max_members(width_, min_distance);
   stride_ = std::max(capacity_ + 1, 1 + kCopyWidth + 15) / 16 * 16;
   constexpr std::size_t line = 64 / sizeof(std::int32_t);  // blocks start on cache lines
-  slots_.assign(static_cast<std::size_t>(n_) * n_ * n_ * stride_ + line, 0);
+  slots_.assign(static_cast<std::size_t>(cell_count()) * stride_ + line, 0);
   first_ = (line - reinterpret_cast<std::uintptr_t>(slots_.data()) / sizeof(std::int32_t) % line) % line;
   slot_of_.assign(particles, -1);
   int k = 0;
@@ -45,7 +46,7 @@ CellGrid::CellGrid(double length, double min_width, double min_distance, std::si
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
-        const int offset = (dx + n_ * (dy + n_ * dz)) * stride_;
+        const int offset = (dx + nx_ * (dy + n_ * dz)) * stride_;
         stencil_[k++] = offset;
         const std::array<int, 3> d{dx, dy, dz};
         for (int axis = 0; axis < 3; ++axis)
@@ -54,7 +55,7 @@ CellGrid::CellGrid(double length, double min_width, double min_distance, std::si
             face_stencils_[face][on_face[face]++] = offset;
           }
       }
-  const auto offset_of = [&](int dx, int dy, int dz) { return (dx + n_ * (dy + n_ * dz)) * stride_; };
+  const auto offset_of = [&](int dx, int dy, int dz) { return (dx + nx_ * (dy + n_ * dz)) * stride_; };
   const auto near = [](int dx, int dy, int dz) {
     return std::abs(dx) <= 1 && std::abs(dy) <= 1 && std::abs(dz) <= 1;
   };
@@ -83,21 +84,43 @@ int CellGrid::cell_of(const Vec3& r) const {
   return index(column(r.x), column(r.y), column(r.z));
 }
 
+template <typename Op>
+void CellGrid::for_each_copy(int cell, Op op) {
+  const auto [cx, cy, cz] = coords(cell);
+  // The images of column c in [−kGhosts, n + kGhosts): c itself, c + n, c − n.
+  const auto images = [&](int c, int* out) {
+    int count = 0;
+    for (const int image : {c, c + n_, c - n_})
+      if (image >= -kGhosts && image < n_ + kGhosts) out[count++] = image;
+    return count;
+  };
+  int xs[3], zs[3];
+  const int nx = images(cx, xs), nz = images(cz, zs);
+  for (int a = 0; a < nz; ++a)
+    for (int b = 0; b < nx; ++b) op(&slots_[first_ + static_cast<std::size_t>(index(xs[b], cy, zs[a])) * stride_]);
+}
+
 void CellGrid::insert(int cell, std::int32_t particle) {
-  std::int32_t* block = &slots_[first_ + static_cast<std::size_t>(cell) * stride_];
-  if (block[0] == capacity_)
+  const std::int32_t count = block(cell)[0];
+  if (count == capacity_)
     throw std::logic_error("ed cell " + std::to_string(cell) + " is over its geometric capacity");
-  block[1 + block[0]] = particle;
-  slot_of_[particle] = block[0]++;
+  for_each_copy(cell, [&](std::int32_t* b) {
+    b[1 + count] = particle;
+    b[0] = count + 1;
+  });
+  slot_of_[particle] = count;
 }
 
 void CellGrid::remove(int cell, std::int32_t particle) {
-  std::int32_t* block = &slots_[first_ + static_cast<std::size_t>(cell) * stride_];
+  const std::int32_t* real = block(cell);
   const std::int32_t slot = slot_of_[particle];
-  const std::int32_t last = block[block[0]];
-  block[1 + slot] = last;
+  const std::int32_t count = real[0];
+  const std::int32_t last = real[count];
+  for_each_copy(cell, [&](std::int32_t* b) {
+    b[1 + slot] = last;
+    b[0] = count - 1;
+  });
   slot_of_[last] = slot;
-  --block[0];
   slot_of_[particle] = -1;
 }
 

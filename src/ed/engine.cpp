@@ -58,7 +58,7 @@ Engine::Engine(const EngineParams& params, std::vector<Vec3> positions, std::vec
   spin_ = std::move(spins);
   const std::size_t most = kMostCells * static_cast<std::size_t>(grid_.capacity()) + CellGrid::kCopyWidth;
   candidates_.reserve(most);
-  contact_time_.resize(most);
+  contact_time_.resize(most + kLanes - 1);
   event_.resize(n);
   last_collision_.assign(n, -kNever);
   burst_.assign(n, 0);
@@ -108,25 +108,13 @@ void Engine::collect(const CellWindow& w, int x_lo, int x_hi) {
   // alias it and force reloads.
   const int n = grid_.cells_per_side();
   const int stride = grid_.stride();
-  const double length = params_.length;
-  const double image_shift = w.iy != 0 ? w.iy * le_.shift(t_) : 0.0;
   const std::int32_t* row = grid_.block(grid_.index(0, w.cy, w.cz));
   std::int32_t* members = candidates_.index.data();
   int count = candidates_.count;
-  // The window's cells are consecutive columns, wrapping at most once through x = L: one image
-  // before the wrap, the next one after.
-  auto [cx, ix] = split_x(x_lo, n);
-  int begin = count;
-  auto close_run = [&] {
-    if ((ix != 0 || w.iy != 0 || w.iz != 0) && count > begin)
-      runs_[n_runs_++] = {begin, count,
-                          {image_shift + ix * length, w.iy * length, w.iz * length, w.iy * le_.image_velocity()}};
-  };
+  // The window's cells are consecutive columns, wrapping at most once through x = L.
+  int cx = wrap_x(x_lo, n);
   for (int raw = x_lo; raw <= x_hi; ++raw, ++cx) {
-    if (cx == n) {
-      close_run();
-      cx = 0, ++ix, begin = count;
-    }
+    if (cx == n) cx = 0;
     const std::int32_t* block = row + cx * stride;
     const int size = block[0];
     // Fixed-width copies: a cell rarely holds more than kCopyWidth, and the tail is overwritten.
@@ -135,7 +123,6 @@ void Engine::collect(const CellWindow& w, int x_lo, int x_hi) {
       std::memcpy(members + count + width, block + 1 + width, (size - width) * sizeof(std::int32_t));
     count += size;
   }
-  close_run();
   candidates_.count = count;
 }
 
@@ -165,66 +152,49 @@ void Engine::bring_candidates_to_now() {
   const std::int32_t* index = c.index.data();
   const int count = c.count;
   for (int m = 0; m < count; ++m) {
+    // Loaded once, before the stores (which could alias them).
     const Kinematics& b = kin[index[m]];
+    const Vec3 r = b.r, v = b.v;
     const double age = now - b.t;
-    x[m] = b.r.x + age * b.v.x;
-    y[m] = b.r.y + age * b.v.y;
-    z[m] = b.r.z + age * b.v.z;
-    vx[m] = b.v.x;
-    vy[m] = b.v.y;
-    vz[m] = b.v.z;
-  }
-  for (int r = 0; r < n_runs_; ++r) {
-    const ImageRun run = runs_[r];
-    for (int m = run.begin; m < run.end; ++m) {
-      x[m] += run.image.dx;
-      y[m] += run.image.dy;
-      z[m] += run.image.dz;
-      vx[m] += run.image.dvx;
-    }
+    x[m] = r.x + age * v.x;
+    y[m] = r.y + age * v.y;
+    z[m] = r.z + age * v.z;
+    vx[m] = v.x;
+    vy[m] = v.y;
+    vz[m] = v.z;
   }
   c.current = true;
 }
 
-bool Engine::test_candidates(std::int32_t i, int begin, int end) {
-  return params_.growth_rate > 0.0 ? test_candidates_with<true>(i, begin, end)
-                                   : test_candidates_with<false>(i, begin, end);
+bool Engine::test_candidates(std::int32_t i, int begin, int end, Images reach) {
+  const bool growing = params_.growth_rate > 0.0;
+  switch (reach) {
+    case Images::none:
+      return growing ? test_candidates_with<Images::none, true>(i, begin, end)
+                     : test_candidates_with<Images::none, false>(i, begin, end);
+    case Images::x_z:
+      return growing ? test_candidates_with<Images::x_z, true>(i, begin, end)
+                     : test_candidates_with<Images::x_z, false>(i, begin, end);
+    case Images::all:
+      break;
+  }
+  return growing ? test_candidates_with<Images::all, true>(i, begin, end)
+                 : test_candidates_with<Images::all, false>(i, begin, end);
 }
 
-template <bool Growing>
+template <Images Reach, bool Growing>
 bool Engine::test_candidates_with(std::int32_t i, int begin, int end) {
-  const double sigma = diameter();
-  const double growth = params_.growth_rate;
-  const Vec3 r_i = position(i);
-  const Vec3 v_i = kin_[i].v;
   if (!candidates_.current) bring_candidates_to_now();
   const Candidates& c = candidates_;
-  const double *x = c.x.data(), *y = c.y.data(), *z = c.z.data(), *vx = c.vx.data(), *vy = c.vy.data(),
-               *vz = c.vz.data();
-  const std::int32_t* index = c.index.data();
-  double* contact_time = contact_time_.data();
-  // First every contact time, in a loop without branches over contiguous arrays that the compiler
-  // vectorises, then the earliest. At fixed σ, i meets itself never (dv = 0 exactly, so b = 0);
-  // growing spheres would meet themselves at once, hence the explicit test there.
-  for (int m = begin; m < end; ++m) {
-    const Vec3 dr{r_i.x - x[m], r_i.y - y[m], r_i.z - z[m]};
-    const Vec3 dv{v_i.x - vx[m], v_i.y - vy[m], v_i.z - vz[m]};
-    if constexpr (Growing)
-      contact_time[m] = index[m] == i ? kNever : time_to_contact(dr, dv, sigma, growth);
-    else
-      contact_time[m] = time_to_contact(dr, dv, sigma);
-  }
-  double best = event_[i].collision_time - t_;
-  int found = -1;
-  for (int m = begin; m < end; ++m) {
-    const bool earlier = contact_time[m] < best;
-    best = earlier ? contact_time[m] : best;
-    found = earlier ? m : found;
-  }
-  if (found < 0) return false;
-  const std::int32_t partner = index[found];
+  const CandidateArrays arrays{c.index.data(), c.x.data(), c.y.data(), c.z.data(), c.vx.data(), c.vy.data(), c.vz.data()};
+  const ImageFrame frame{params_.length, le_.shift(t_), le_.image_velocity()};
   Event& e = event_[i];
-  e.collision_time = t_ + best;
+  contact_times<Reach, Growing>(i, position(i), kin_[i].v, arrays, begin, end, diameter(), params_.growth_rate,
+                                 frame, contact_time_.data());
+  const EarliestContact best = earliest(contact_time_.data(), begin, end, e.collision_time - t_);
+  if (best.slot < 0) return false;
+  const std::int32_t partner = c.index[best.slot];
+  e.collision_time = t_ + best.time;
   e.partner = partner;
   e.partner_count = kin_[partner].count;
   return true;
@@ -258,14 +228,14 @@ void Engine::predict(std::int32_t i) {
   e.partner = -1;
   const auto& c = coords_[i];
   begin_scan();
-  if (grid_.interior(c[0], c[1], c[2])) {
+  if (grid_.ghosted(c[1])) {
     collect_block(kin_[i].cell, grid_.stencil());
   } else {
     for (const CellWindow& w :
          neighbour_windows(c[0], c[1], c[2], grid_.cells_per_side(), le_.sliding(), le_.window_offset()))
       collect(w, w.x_lo, w.x_hi);
   }
-  test_candidates(i, 0, candidates_.count);
+  test_candidates(i, 0, candidates_.count, grid_.ghosted(c[1]) ? block_reach(c) : Images::all);
   predict_crossing(i);
 }
 
@@ -333,16 +303,19 @@ RunStatus Engine::collide(std::int32_t i, std::int32_t j, CollisionObserver* obs
 void Engine::predict_pair(std::int32_t i, std::int32_t j) {
   const auto& a = coords_[i];
   const auto& b = coords_[j];
-  if (!grid_.interior(a[0], a[1], a[2]) || !grid_.interior(b[0], b[1], b[2])) {
+  if (!grid_.ghosted(a[1]) || !grid_.ghosted(b[1])) {
     predict(i);
     schedule(i);
     predict(j);
     schedule(j);
     return;
   }
-  // Two spheres in contact lie in the same or adjacent cells: their blocks share 8 to 27 cells, whose
-  // members are gathered and brought to now once for both.
-  const CellGrid::PairStencil& s = grid_.pair_stencil(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+  // Two spheres in contact lie in the same or adjacent cells (adjacent through a periodic face too):
+  // their blocks share 8 to 27 cells, whose members are gathered and brought to now once for both.
+  const int n = grid_.cells_per_side();
+  const auto step = [n](int d) { return d > 1 ? d - n : (d < -1 ? d + n : d); };
+  const CellGrid::PairStencil& s = grid_.pair_stencil(step(b[0] - a[0]), b[1] - a[1], step(b[2] - a[2]));
+  const Images reach = std::max(block_reach(a), block_reach(b));
   const std::span<const int> offsets(s.offsets);
   begin_scan();
   collect_block(kin_[i].cell, offsets.first(s.first_only));
@@ -354,8 +327,8 @@ void Engine::predict_pair(std::int32_t i, std::int32_t j) {
     event_[k].collision_time = kNever;
     event_[k].partner = -1;
   }
-  test_candidates(i, 0, shared_end);
-  test_candidates(j, shared_begin, candidates_.count);
+  test_candidates(i, 0, shared_end, reach);
+  test_candidates(j, shared_begin, candidates_.count, reach);
   for (const std::int32_t k : {i, j}) {
     predict_crossing(k);
     schedule(k);
@@ -405,7 +378,7 @@ void Engine::cross(std::int32_t i, CollisionObserver* observer) {
     predict(i);
   } else {
     begin_scan();
-    if (grid_.interior(c[0], c[1], c[2])) {
+    if (grid_.ghosted(c[1])) {
       collect_block(cell, grid_.face_stencil(event_[i].crossing));
     } else {
       const auto windows = neighbour_windows(c[0], c[1], c[2], n, le_.sliding(), le_.window_offset());
@@ -418,7 +391,7 @@ void Engine::cross(std::int32_t i, CollisionObserver* observer) {
           collect(win, win.x_lo, win.x_hi);
       }
     }
-    test_candidates(i, 0, candidates_.count);
+    test_candidates(i, 0, candidates_.count, grid_.ghosted(c[1]) ? block_reach(c) : Images::all);
     predict_crossing(i);
   }
   schedule(i);
@@ -437,7 +410,7 @@ void Engine::pass_window_event() {
       begin_scan();
       for (int index = 6; index < 9; ++index) collect(windows[index], raw, raw);
       for (const std::int32_t i : grid_.members(grid_.index(cx, n - 1, cz)))
-        if (test_candidates(i, 0, candidates_.count)) schedule(i);
+        if (test_candidates(i, 0, candidates_.count, Images::all)) schedule(i);
     }
 }
 
@@ -489,7 +462,10 @@ std::string Engine::find_overlap() {
     const Candidates& cand = candidates_;
     for (int m = 0; m < cand.count; ++m) {
       const auto j = static_cast<std::size_t>(cand.index[m]);
-      const double distance = norm(r_i - Vec3{cand.x[m], cand.y[m], cand.z[m]});
+      Vec3 dr = r_i - Vec3{cand.x[m], cand.y[m], cand.z[m]};
+      Vec3 dv;
+      le_.minimum_image(dr, dv, t_);
+      const double distance = norm(dr);
       if (j != i && distance < closest) {
         std::ostringstream msg;
         msg << "particles " << id_[i] << " and " << id_[j] << " overlap at t = " << t_ << ": distance "
@@ -514,8 +490,7 @@ void Engine::rescale_fluctuations(double factor) {
 void Engine::sort_by_cell() {
   for (std::size_t i = 0; i < size(); ++i) advance(static_cast<std::int32_t>(i));
   // A counting sort by cell, stable: particles of one cell keep their order.
-  const int n = grid_.cells_per_side();
-  std::vector<std::int32_t> first(static_cast<std::size_t>(n) * n * n + 1, 0);
+  std::vector<std::int32_t> first(static_cast<std::size_t>(grid_.cell_count()) + 1, 0);
   for (const Kinematics& k : kin_) ++first[k.cell + 1];
   std::partial_sum(first.begin(), first.end(), first.begin());
   std::vector<std::int32_t> order(size());

@@ -44,8 +44,8 @@ inline double time_to_contact(const Vec3& dr, const Vec3& dv, double sigma) {
   const double c = r2 - sigma * sigma;
   const double disc = b * b - a * c;
   const double tau = c / (std::sqrt(std::max(disc, 0.0)) - b);
-  const double apart = (b < 0.0) & (disc >= 0.0) ? tau : never;
-  const double touching = (b < 0.0) & (b * b > 1e-24 * r2 * a) ? 0.0 : never;
+  const double apart = ((b < 0.0) & (disc >= 0.0)) ? tau : never;
+  const double touching = ((b < 0.0) & (b * b > 1e-24 * r2 * a)) ? 0.0 : never;
   return c > 0.0 ? apart : touching;
 }
 

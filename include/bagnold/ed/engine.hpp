@@ -17,7 +17,7 @@
 //   1. t = min(root of the event tree, next window event).
 //   2. Collision of i with j, j's count unchanged: advance i and j to t, apply the collision rule,
 //      bump both counts, predict both afresh (scan the nine windows around each, cell_grid.hpp; two
-//      interior cells share one scan of the union of their blocks, CellGrid::pair_stencil).
+//      cells off the y faces share one scan of the union of their blocks, CellGrid::pair_stencil).
 //      Collision gone stale: predict i afresh at t.
 //   3. Crossing: advance i to the face, move it to the next cell (through a sliding y face: x − δ',
 //      v_x − γ̇L), scan only the cells that just became neighbours, keep the earlier of the old and
@@ -28,11 +28,11 @@
 //   Cost per event: O(1) particles and O(log N) in the tree; window events cost O(N^(2/3)) at a rate
 //   of γ̇ n, i.e. O(1) per collision.
 //   A scan (the bulk of the work: ~2.4 full scans of ~26 candidates per collision at φ = 0.5) runs in
-//   three passes, so that each is a simple loop: collect member indices, one cache line per cell
-//   (cells off every face of the box take a fixed 27-cell stencil, the rest the windows, noting
-//   which runs of candidates lie in a periodic image); copy each candidate, moved to now, into
-//   contiguous arrays (loads independent of each other) and shift each run into its image; compute
-//   every contact time in one branch-free loop that the compiler vectorises, and take the earliest.
+//   passes, so that each is a simple loop: collect member indices, one cache line per cell (cells
+//   off the y faces take a fixed 27-cell stencil through ghost cells, the rest the windows); copy
+//   each candidate, moved to now, into contiguous arrays (loads independent of each other); compute
+//   every contact time, bringing each candidate to its nearest image where the cells reach through a
+//   box face, then the earliest, both in branch-free loops that vectorise (contact_scan.hpp).
 //
 // Failure: a collision found at a distance that is not σ (beyond overlap_tolerance, relative) stops
 // the run as an overlap; a particle colliding collapse_collisions times in a row, each within
@@ -52,6 +52,7 @@
 #include "bagnold/core/vec3.hpp"
 #include "bagnold/ed/cell_grid.hpp"
 #include "bagnold/ed/collision_rule.hpp"
+#include "bagnold/ed/contact_scan.hpp"
 #include "bagnold/ed/event_tree.hpp"
 #include "bagnold/ed/lees_edwards.hpp"
 
@@ -157,20 +158,25 @@ class Engine {
 
   void advance(std::int32_t i);
   void predict(std::int32_t i);  // afresh: collision and crossing
-  // A scan gathers the members of the cells to search into one flat list, noting the runs of it
-  // reached through a periodic image (collect: one cache line per cell), then copies them, moved to
-  // the present time, into contiguous arrays (one independent load per candidate) and shifts each
-  // run into its image, then tests them all in one loop that vectorises. Scans of one list by
-  // several particles (window events) copy once.
-  void begin_scan() { n_runs_ = 0, candidates_.count = 0, candidates_.current = false; }
+  // A scan gathers the members of the cells to search into one flat list (collect: one cache line
+  // per cell), then copies them, moved to the present time, into contiguous arrays (one independent
+  // load per candidate), then tests them all in one loop that vectorises (contact_scan.hpp). Scans
+  // of one list by several particles (window events) copy once. Cells reached through a box face
+  // leave the candidates as they are: the test brings them to the nearest image.
+  void begin_scan() { candidates_.count = 0, candidates_.current = false; }
   void collect(const CellWindow& w, int x_lo, int x_hi);
   // Cells around an interior cell (CellGrid::stencil and face_stencil): no images, fixed offsets.
   void collect_block(int cell, std::span<const int> offsets);
   void bring_candidates_to_now();
-  // Candidates [begin, end) against i; true if i found an earlier collision.
-  bool test_candidates(std::int32_t i, int begin, int end);
-  template <bool Growing>
+  // Candidates [begin, end) against i; true if i found an earlier collision. reach: the box faces
+  // the cells collected reach through.
+  bool test_candidates(std::int32_t i, int begin, int end, Images reach);
+  template <Images Reach, bool Growing>
   bool test_candidates_with(std::int32_t i, int begin, int end);
+  // The faces the 27-cell block of a cell off the y faces reaches through.
+  Images block_reach(const std::array<int, 3>& c) const {
+    return grid_.interior(c[0], c[1], c[2]) ? Images::none : Images::x_z;
+  }
   void predict_crossing(std::int32_t i);
   void predict_pair(std::int32_t i, std::int32_t j);  // both afresh, after their collision
   void schedule(std::int32_t i) { tree_.update(i, std::min(event_[i].collision_time, event_[i].crossing_time)); }
@@ -191,24 +197,15 @@ class Engine {
   CellGrid grid_;
   LeesEdwards le_;
   EventTree tree_;
-  static constexpr std::size_t kMostCells = 36;  // in one scan: 9 windows of at most 4 cells
-  struct Image {
-    double dx, dy, dz, dvx;  // added to a candidate's position and x velocity
-  };
-  struct ImageRun {  // candidates [begin, end) lie in this image
-    int begin, end;
-    Image image;
-  };
-  std::array<ImageRun, 18> runs_;  // a window wraps through x = L at most once: two runs
-  int n_runs_ = 0;
+  static constexpr std::size_t kMostCells = 27 + 19;  // in one scan: a pair stencil (9 windows: 36)
   struct Candidates {  // structure of arrays, for the vector loop
     std::vector<std::int32_t> index;
-    std::vector<double> x, y, z, vx, vy, vz;  // at the present time, in the image
+    std::vector<double> x, y, z, vx, vy, vz;  // at the present time
     int count = 0;
     bool current = false;  // x … vz filled in
     void reserve(std::size_t most) {
-      for (auto* a : {&x, &y, &z, &vx, &vy, &vz}) a->resize(most);
-      index.resize(most);
+      for (auto* a : {&x, &y, &z, &vx, &vy, &vz}) a->resize(most + kLanes - 1);
+      index.resize(most + kLanes - 1);
     }
   } candidates_;
   std::vector<double> contact_time_;  // per candidate, from now

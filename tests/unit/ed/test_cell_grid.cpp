@@ -7,7 +7,6 @@
 #include <cmath>
 #include <random>
 #include <set>
-#include <tuple>
 
 #include "bagnold/ed/cell_grid.hpp"
 
@@ -40,15 +39,13 @@ TEST(CellGrid, CapacityBoundsEveryPointSetOfACell) {
   }
 }
 
-TEST(CellGrid, SplitXCoversEveryRawIndexOfAWindow) {
+TEST(CellGrid, WrapXCoversEveryRawIndexOfAWindow) {
   for (const int n : {4, 5, 9}) {
     for (int raw = -n - 1; raw <= 2 * n; ++raw) {
-      int cx = raw, ix = 0;
-      while (cx < 0) cx += n, --ix;
-      while (cx >= n) cx -= n, ++ix;
-      const XCell c = split_x(raw, n);
-      EXPECT_EQ(c.cx, cx) << raw;
-      EXPECT_EQ(c.ix, ix) << raw;
+      int cx = raw;
+      while (cx < 0) cx += n;
+      while (cx >= n) cx -= n;
+      EXPECT_EQ(wrap_x(raw, n), cx) << raw;
     }
     for (int cx = 0; cx < n; ++cx)
       for (int f = 0; f < n; ++f)
@@ -68,11 +65,9 @@ TEST(CellGrid, InteriorStencilIsTheNeighbourWindows) {
         if (!grid.interior(cx, cy, cz)) continue;
         std::multiset<const std::int32_t*> from_windows, from_stencil;
         for (const CellWindow& w : neighbour_windows(cx, cy, cz, n, true, 3)) {
-          EXPECT_EQ(std::tie(w.iy, w.iz), std::make_tuple(0, 0));
           for (int raw = w.x_lo; raw <= w.x_hi; ++raw) {
-            const XCell c = split_x(raw, n);
-            EXPECT_EQ(c.ix, 0);
-            from_windows.insert(grid.block(grid.index(c.cx, w.cy, w.cz)));
+            EXPECT_EQ(wrap_x(raw, n), raw);
+            from_windows.insert(grid.block(grid.index(raw, w.cy, w.cz)));
           }
         }
         const std::int32_t* centre = grid.block(grid.index(cx, cy, cz));
@@ -89,7 +84,7 @@ TEST(CellGrid, InteriorStencilIsTheNeighbourWindows) {
             const bool far = axis == 0 || (axis == 1 ? index / 3 : index % 3) - 1 == lead;
             for (int raw = w.x_lo; raw <= w.x_hi && far; ++raw)
               if (axis != 0 || raw == (lead > 0 ? w.x_hi : w.x_lo))
-                from_face_windows.insert(grid.block(grid.index(split_x(raw, n).cx, w.cy, w.cz)));
+                from_face_windows.insert(grid.block(grid.index(wrap_x(raw, n), w.cy, w.cz)));
           }
           for (const int offset : grid.face_stencil(face)) from_face_stencil.insert(centre + offset);
           ASSERT_EQ(from_face_windows, from_face_stencil) << face;
@@ -126,4 +121,50 @@ TEST(CellGrid, PairStencilIsTheUnionOfBothBlocks) {
         EXPECT_EQ(listed_a, block_a);
         EXPECT_EQ(listed_b, block_b);
       }
+}
+
+// Ghost cells: after inserts and removals, the fixed stencil of every cell off the y faces reads the
+// same members as its neighbour windows, through the x and z faces included, and a pair stencil of
+// two such cells adjacent through a periodic face reads those of both blocks.
+TEST(CellGrid, GhostsMirrorTheirCells) {
+  CellGrid grid(6.2, 1.0, 1.0, 400);
+  const int n = grid.cells_per_side();
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> column(0, n - 1);
+  std::vector<int> cell_of(400);
+  for (std::int32_t p = 0; p < 400; ++p) {
+    cell_of[p] = grid.index(column(rng), column(rng), column(rng));
+    if (grid.members(cell_of[p]).size() < 4) grid.insert(cell_of[p], p);
+    else cell_of[p] = -1;
+  }
+  for (std::int32_t p = 0; p < 400; p += 3)
+    if (cell_of[p] >= 0) grid.remove(cell_of[p], p);
+  const auto members_at = [&](const std::int32_t* block, std::multiset<std::int32_t>& out) {
+    for (int k = 1; k <= block[0]; ++k) out.insert(block[k]);
+  };
+  const auto window_members = [&](int cx, int cy, int cz) {
+    std::multiset<std::int32_t> out;
+    for (const CellWindow& w : neighbour_windows(cx, cy, cz, n, false, 0))
+      for (int raw = w.x_lo; raw <= w.x_hi; ++raw) members_at(grid.block(grid.index(wrap_x(raw, n), w.cy, w.cz)), out);
+    return out;
+  };
+  for (int cz = 0; cz < n; ++cz)
+    for (int cy = 1; cy < n - 1; ++cy)
+      for (int cx = 0; cx < n; ++cx) {
+        ASSERT_TRUE(grid.ghosted(cy));
+        const std::int32_t* centre = grid.block(grid.index(cx, cy, cz));
+        std::multiset<std::int32_t> from_stencil;
+        for (const int offset : grid.stencil()) members_at(centre + offset, from_stencil);
+        ASSERT_EQ(from_stencil, window_members(cx, cy, cz)) << cx << " " << cy << " " << cz;
+      }
+  // Cell (0, 1, n − 1) and its neighbour (n − 1, 2, 0) through the x and z faces: d = (−1, 1, 1).
+  const CellGrid::PairStencil& s = grid.pair_stencil(-1, 1, 1);
+  const std::int32_t* a = grid.block(grid.index(0, 1, n - 1));
+  std::multiset<std::int32_t> listed_a, listed_b;
+  for (int k = 0; k < s.first_only + s.shared + s.second_only; ++k) {
+    if (k < s.first_only + s.shared) members_at(a + s.offsets[k], listed_a);
+    if (k >= s.first_only) members_at(a + s.offsets[k], listed_b);
+  }
+  EXPECT_EQ(listed_a, window_members(0, 1, n - 1));
+  EXPECT_EQ(listed_b, window_members(n - 1, 2, 0));
 }

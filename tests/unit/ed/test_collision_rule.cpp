@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "bagnold/ed/collision_rule.hpp"
+#include "bagnold/ed/contact_scan.hpp"
 #include "bagnold/ed/engine.hpp"
 
 using namespace bagnold;
@@ -125,4 +128,46 @@ TEST(Engine, TwoParticleCollisionFollowsTheRuleAtTheAnalyticTime) {
   EXPECT_NEAR(norm(engine.velocity(1) - (v2 - expected.impulse)), 0.0, 1e-12);
   EXPECT_NEAR(norm(engine.spin(0) - (w1 + expected.spin_change)), 0.0, 1e-12);
   EXPECT_NEAR(norm(engine.spin(1) - (w2 + expected.spin_change)), 0.0, 1e-12);
+}
+
+// The vector scan (contact_scan.hpp) against a plain loop over the same candidates: every range of
+// an unaligned start and length (the masked last chunk), ties resolved to the lowest slot, the bound
+// respected, and Images::all scans equal to a scan of the nearest Lees–Edwards images placed by hand.
+TEST(ContactScan, EarliestMatchesAPlainScan) {
+  constexpr int count = 23;
+  const double length = 6.0, shift = 1.7, image_velocity = 6.0;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::int32_t> index(count + kLanes);
+  std::vector<double> x(count + kLanes), y(x), z(x), vx(x), vy(x), vz(x), times(x);
+  const Vec3 r{0.2, 5.8, 0.1}, v{0.3, 0.5, -0.2};  // near the top face and the x and z faces
+  std::vector<double> plain(count);
+  for (int m = 0; m < count; ++m) {
+    // An image near r, stored in the box as a window scan would see it.
+    Vec3 d{1.6 * u(rng), 1.6 * u(rng), 1.6 * u(rng)}, w{u(rng), u(rng), u(rng)};
+    if (m == 7 || m == 15) d = {1.5, 0.0, 0.0}, w = {0.0, 0.0, 0.0};  // a tie
+    Vec3 p = r + d, q = w;
+    plain[m] = time_to_contact(r - p, v - q, 1.0);
+    if (p.y >= length) p.y -= length, p.x -= shift, q.x -= image_velocity;
+    p.x -= length * std::floor(p.x / length);
+    p.z -= length * std::floor(p.z / length);
+    index[m] = m, x[m] = p.x, y[m] = p.y, z[m] = p.z, vx[m] = q.x, vy[m] = q.y, vz[m] = q.z;
+  }
+  const CandidateArrays c{index.data(), x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data()};
+  const ImageFrame frame{length, shift, image_velocity};
+  for (const double bound : {std::numeric_limits<double>::infinity(), 0.8})
+    for (int begin = 0; begin < 6; ++begin)
+      for (int end = begin; end <= count; ++end) {
+        contact_times<Images::all, false>(-1, r, v, c, begin, end, 1.0, 0.0, frame, times.data());
+        const EarliestContact e = earliest(times.data(), begin, end, bound);
+        int want = -1;
+        double best = bound;
+        for (int m = begin; m < end; ++m) {
+          if (std::isinf(plain[m])) EXPECT_EQ(times[m], plain[m]) << m;
+          else EXPECT_NEAR(times[m], plain[m], 1e-12 * (1.0 + plain[m])) << m;
+          if (times[m] < best) best = times[m], want = m;
+        }
+        ASSERT_EQ(e.slot, want) << begin << " " << end;
+        ASSERT_EQ(e.time, best);
+      }
 }
