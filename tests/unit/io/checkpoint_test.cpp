@@ -74,7 +74,7 @@ TEST_F(CheckpointFile, StartsWithTheHeaderAndIsAnHdf5FileBehindIt) {
 }
 
 TEST_F(CheckpointFile, EveryTruncationIsRefused) {
-  for (std::size_t length = 0; length < bytes_.size(); length += 1 + length / 3) {
+  for (std::size_t length = 0; length < bytes_.size(); ++length) {
     const std::string path = write_bytes("cut.h5", bytes_.substr(0, length));
     const std::string message = refusal(path);
     EXPECT_TRUE(message.starts_with(path + ": ")) << "length " << length << ": '" << message << "'";
