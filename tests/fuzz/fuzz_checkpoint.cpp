@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -36,7 +37,12 @@ void load_as_a_run_would(const std::string& path) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = "/tmp/bagnold_fuzz_checkpoint_" + std::to_string(::getpid()) + ".h5";
+  // One scratch file per process, removed at exit.
+  static const struct Scratch {
+    std::string path = "/tmp/bagnold_fuzz_checkpoint_" + std::to_string(::getpid()) + ".h5";
+    ~Scratch() { std::remove(path.c_str()); }
+  } scratch;
+  const std::string& path = scratch.path;
   static const bool seal = std::getenv("BAGNOLD_FUZZ_SEAL") != nullptr;
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
                                                                  static_cast<std::streamsize>(size));
