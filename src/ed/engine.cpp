@@ -31,6 +31,18 @@ double enskog_mean_free_time(double phi, double temperature, double sigma) {
   return rate > 0.0 ? 1.0 / rate : kNever;
 }
 
+// Appends a cell block's members (block[0] = count, then the indices) at members[count]; returns
+// the new count. Fixed-width copies: a cell rarely holds more than kCopyWidth, and the tail is
+// overwritten by the next cell.
+inline int append_members(const std::int32_t* block, std::int32_t* members, int count) {
+  constexpr int width = CellGrid::kCopyWidth;
+  const int size = block[0];
+  std::memcpy(members + count, block + 1, width * sizeof(std::int32_t));
+  if (size > width) [[unlikely]]
+    std::memcpy(members + count + width, block + 1 + width, (size - width) * sizeof(std::int32_t));
+  return count + size;
+}
+
 }  // namespace
 
 Engine::Engine(const EngineParams& params, std::vector<Vec3> positions, std::vector<Vec3> velocities,
@@ -103,7 +115,6 @@ void Engine::rebuild() {
 }
 
 void Engine::collect(const CellWindow& w, int x_lo, int x_hi) {
-  constexpr int width = CellGrid::kCopyWidth;
   // Everything read in the loop is local first: the stores into the candidate list could otherwise
   // alias it and force reloads.
   const int n = grid_.cells_per_side();
@@ -115,30 +126,16 @@ void Engine::collect(const CellWindow& w, int x_lo, int x_hi) {
   int cx = wrap_x(x_lo, n);
   for (int raw = x_lo; raw <= x_hi; ++raw, ++cx) {
     if (cx == n) cx = 0;
-    const std::int32_t* block = row + cx * stride;
-    const int size = block[0];
-    // Fixed-width copies: a cell rarely holds more than kCopyWidth, and the tail is overwritten.
-    std::memcpy(members + count, block + 1, width * sizeof(std::int32_t));
-    if (size > width) [[unlikely]]
-      std::memcpy(members + count + width, block + 1 + width, (size - width) * sizeof(std::int32_t));
-    count += size;
+    count = append_members(row + cx * stride, members, count);
   }
   candidates_.count = count;
 }
 
 void Engine::collect_block(int cell, std::span<const int> offsets) {
-  constexpr int width = CellGrid::kCopyWidth;
   const std::int32_t* centre = grid_.block(cell);
   std::int32_t* members = candidates_.index.data();
   int count = candidates_.count;
-  for (const int offset : offsets) {
-    const std::int32_t* block = centre + offset;
-    const int size = block[0];
-    std::memcpy(members + count, block + 1, width * sizeof(std::int32_t));
-    if (size > width) [[unlikely]]
-      std::memcpy(members + count + width, block + 1 + width, (size - width) * sizeof(std::int32_t));
-    count += size;
-  }
+  for (const int offset : offsets) count = append_members(centre + offset, members, count);
   candidates_.count = count;
 }
 
