@@ -12,14 +12,6 @@ namespace bagnold::app {
 
 namespace {
 
-io::CheckpointData read(const std::string& path) {
-  try {
-    return io::read_checkpoint(path);
-  } catch (const io::BadCheckpoint& e) {
-    throw config::InputError(e.what());
-  }
-}
-
 // The first line where two TOML texts differ, for the message of a mismatched restart.
 std::string first_difference(const std::string& a, const std::string& b) {
   std::size_t i = 0, j = 0;
@@ -45,7 +37,7 @@ std::size_t flowing(const Particles& p) {
 StartState start_state(const config::Scene& scene, const std::string& restart) {
   StartState start;
   if (!restart.empty()) {
-    const io::CheckpointData data = read(restart);
+    const io::CheckpointData data = io::read_checkpoint(restart);  // BadCheckpoint: exit 2, as bad input
     const std::string expected = trajectory_fingerprint(scene);
     const auto it = data.attributes.find("fingerprint");
     if (it == data.attributes.end() || it->second != expected)
@@ -53,18 +45,14 @@ StartState start_state(const config::Scene& scene, const std::string& restart) {
                                first_difference(it == data.attributes.end() ? "" : it->second, expected) +
                                "); only run.steps, run.wall_limit, run.thermo_every and output.* may change");
     start.state = state_from_checkpoint(data, restart);
-    try {
-      start.layout = layout_from_checkpoint(data, start.state.particles.n_owned, restart);
-    } catch (const io::BadCheckpoint& e) {
-      throw config::InputError(e.what());
-    }
+    start.layout = layout_from_checkpoint(data, start.state.particles.n_owned, restart);
     start.statistics = data.reals.at("statistics");
     start.origin = "restart " + restart;
     return start;
   }
   if (!scene.run.initial.empty()) {
     const std::string& path = scene.run.initial;
-    start.state = state_from_checkpoint(read(path), path);
+    start.state = state_from_checkpoint(io::read_checkpoint(path), path);
     dem::State& s = start.state;
     if (s.box.lx != scene.box.base_x || s.box.lz != scene.box.base_z)
       throw config::InputError(scene.source + ": run.initial: " + path + " holds a " + std::to_string(s.box.lx) +

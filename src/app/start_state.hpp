@@ -18,7 +18,7 @@ struct StartState {
 // The state a run begins from: --restart (the same run, continued; its scene must match),
 // run.initial (a new run from a saved state, such as a shipped steady flow), or a pour.
 // Every rank makes the same one (the pour is deterministic; each rank reads the checkpoint).
-// Throws config::InputError for a checkpoint that cannot be used.
+// Throws io::BadCheckpoint or config::InputError (both exit 2) for a checkpoint that cannot be used.
 StartState start_state(const config::Scene& scene, const std::string& restart);
 
 // Keeps this rank's share of the particles: on as many ranks as wrote a restart, each rank's own
