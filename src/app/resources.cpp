@@ -34,8 +34,7 @@ std::uint64_t memory_estimate(const config::Scene& scene, int ranks, int local_r
   // The event-driven engine is serial: rank 0 holds the whole box.
   if (scene.kind == config::SceneKind::shear_box)
     return static_cast<std::uint64_t>(fixed + static_cast<double>(scene.shear_box.count) * kShearBoxPerParticle);
-  const double base = scene.chute.base_layers * scene.box.base_x * scene.box.base_z * setup::kBaseLayerDensity;
-  const double particles = static_cast<double>(scene.particles.count) + base;
+  const double particles = static_cast<double>(scene.particles.count) + setup::base_particles(scene);
   return static_cast<std::uint64_t>(fixed + particles * kChutePerParticle * local_ranks / ranks);
 }
 
@@ -53,7 +52,7 @@ void refuse_if_too_big(const config::Scene& scene, int ranks, int local_ranks, s
   const std::uint64_t need = memory_estimate(scene, ranks, local_ranks);
   if (available == 0 || need <= available) return;
   // Name the key that makes the run big: the count, or a base so wide that its frozen layers are.
-  const double base = scene.chute.base_layers * scene.box.base_x * scene.box.base_z * setup::kBaseLayerDensity;
+  const double base = setup::base_particles(scene);
   const char* key = scene.kind == config::SceneKind::shear_box           ? "shear_box.count"
                     : base > static_cast<double>(scene.particles.count) ? "box.base_x, box.base_z"
                                                                         : "particles.count";

@@ -74,8 +74,7 @@ dem::State pour_chute(const config::Scene& scene, const Log& log) {
   dem::State state;
   state.box.lx = scene.box.base_x;
   state.box.lz = scene.box.base_z;
-  const auto n_base = static_cast<std::size_t>(
-      std::lround(scene.chute.base_layers * scene.box.base_x * scene.box.base_z * kBaseLayerDensity));
+  const auto n_base = static_cast<std::size_t>(std::lround(base_particles(scene)));
   const std::size_t n_total = static_cast<std::size_t>(scene.particles.count) + n_base;
   insert_random(state, n_total, kPourPhi, scene.run.seed);
   state.gravity = {0.0, -1.0, 0.0};

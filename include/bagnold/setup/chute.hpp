@@ -17,6 +17,11 @@ using Log = std::function<void(const std::string&)>;
 // (number density 1.22/d^3, layer spacing ~0.82 d).
 inline constexpr double kBaseLayerDensity = 1.0;
 
+// The frozen base particles a pour makes for this scene (a double: absurd sizes must not wrap).
+inline double base_particles(const config::Scene& scene) {
+  return scene.chute.base_layers * scene.box.base_x * scene.box.base_z * kBaseLayerDensity;
+}
+
 // Random non-overlapping insertion of `n` spheres in [0, lx) x [0.5, ...) x [0, lz) at volume
 // fraction `phi`, deterministic for a seed.
 void insert_random(dem::State& state, std::size_t n, double phi, std::uint64_t seed);
