@@ -73,6 +73,8 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
                              " ranks, the run has " + std::to_string(comm.size()));
   StartState start = start_state(scene, options.restart);  // checks every input: nothing written yet
   print_warnings(scene, comm.rank());
+  const dem::IntegrationCheck integration = dem::integration_check(scene);
+  print_integration_warning(integration, comm.rank());
   keep_rank_share(start, comm);
   dem::State& state = start.state;
   const std::string& out = options.out_dir;
@@ -105,6 +107,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   summary["particles"] = moving;
   summary["base_particles"] = all_particles - moving;
   summary["start"] = start.origin;
+  summary["integration"] = dem::integration_json(integration);
   summary["flow_state"] = "unknown";
   summary["particle_steps_per_s"] = 0.0;
 

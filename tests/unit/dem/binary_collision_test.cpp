@@ -6,50 +6,12 @@
 #include <cmath>
 
 #include "../support/test_scene.hpp"
-#include "bagnold/dem/engine.hpp"
+#include "bagnold/dem/binary_collision.hpp"
 
 namespace bagnold {
 namespace {
 
-struct Collision {
-  double contact_time = 0;  // from first to last overlap, crossings interpolated linearly
-  double restitution = 0;   // -v_n after / v_n before
-  Vec3 v_after_i, w_after_i;
-};
-
-// Sphere 0 at the origin, sphere 1 approaching along -x with speed v0 (offset b in y).
-Collision collide(const config::Scene& scene, double v0, double b = 0.0, Vec3 w0 = {}) {
-  dem::State s;
-  s.box.lx = s.box.lz = 50.0;
-  s.gravity = {};
-  const double gap = 0.01;
-  s.particles.add_owned(0, {20.0, 20.0, 20.0}, {}, w0);
-  s.particles.add_owned(1, {20.0 + std::sqrt(1.0 - b * b) + gap, 20.0 + b, 20.0}, {-v0, 0, 0});
-  dem::Engine engine(scene, s);
-  const double dt = engine.dt();
-  auto overlap = [&] { return 1.0 - norm(s.particles.position[1] - s.particles.position[0]); };
-  auto normal_velocity = [&] {
-    const Vec3 r = s.particles.position[1] - s.particles.position[0];
-    return dot(s.particles.velocity[1] - s.particles.velocity[0], (1.0 / norm(r)) * r);
-  };
-  // Particles are reordered at rebuilds: find them by id.
-  auto by_id = [&](std::uint64_t id) { return s.particles.id[0] == id ? 0u : 1u; };
-  double prev = overlap(), t_start = -1, t_end = -1, vn_before = normal_velocity();
-  for (int n = 0; n < 200000 && t_end < 0; ++n) {
-    engine.step();
-    const double now = overlap();
-    if (prev <= 0 && now > 0) t_start = s.time - dt * now / (now - prev);
-    if (prev > 0 && now <= 0) t_end = s.time - dt * now / (now - prev);
-    prev = now;
-  }
-  Collision c;
-  c.contact_time = t_end - t_start;
-  const double vn_after = by_id(1) == 1 ? normal_velocity() : -normal_velocity();
-  c.restitution = -vn_after / vn_before;
-  c.v_after_i = s.particles.velocity[by_id(0)];
-  c.w_after_i = s.particles.spin[by_id(0)];
-  return c;
-}
+using dem::collide;
 
 TEST(BinaryCollision, LinearContactTimeAndRestitutionMatchA6A7) {
   for (double k : {2e5, 2e6, 2e7, 2e8}) {
@@ -105,6 +67,35 @@ TEST(BinaryCollision, HertzRestitutionAgainstImpactVelocity) {
     EXPECT_LT(reference, previous);
     previous = reference;
   }
+}
+
+// The integration check of a run (summary.json "integration"): the reference step reproduces
+// A6-A7; the linear law has no scale of its own, so the error depends on dt / t_c alone; up to
+// dt = 0.4 t_c velocity Verlet with a velocity-dependent dashpot takes energy out of a collision
+// (e_n too low), and near dt = 2 t_c / pi, where the bare oscillator turns unstable, it adds some.
+TEST(IntegrationCheck, ReferenceIsA6A7AndErrorDependsOnDtOverTcAlone) {
+  for (double k : {2e5, 2e8}) {
+    const auto check = dem::integration_check(test::linear_scene(k, 0.8, 0.5, 0.02));
+    EXPECT_NEAR(check.restitution_reference, 0.8, 1e-4) << "k_n " << k;
+    EXPECT_NEAR(check.contact_time_reference / test::linear_scene(k, 0.8).resolved.t_c, 1.0, 1e-4);
+    EXPECT_NEAR(check.restitution_error(), -5e-4, 2e-4) << "k_n " << k;
+  }
+  for (double f : {0.05, 0.2, 0.4}) {
+    const double soft = dem::integration_check(test::linear_scene(2e5, 0.8, 0.5, f)).restitution_error();
+    const double stiff = dem::integration_check(test::linear_scene(2e8, 0.8, 0.5, f)).restitution_error();
+    EXPECT_NEAR(soft, stiff, 1e-6) << "dt_factor " << f;
+  }
+}
+
+TEST(IntegrationCheck, LargeStepsDampThenInjectEnergy) {
+  double previous = 0.0;
+  for (double f : {0.02, 0.05, 0.1, 0.2, 0.3, 0.4}) {
+    const double error = dem::integration_check(test::linear_scene(2e5, 0.8, 0.5, f)).restitution_error();
+    EXPECT_LT(error, previous) << "dt_factor " << f;
+    previous = error;
+  }
+  EXPECT_NEAR(previous, -0.09, 0.01);
+  EXPECT_GT(dem::integration_check(test::linear_scene(2e5, 0.8, 0.5, 0.6)).restitution_error(), 0.1);
 }
 
 }  // namespace
