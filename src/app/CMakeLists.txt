@@ -1,3 +1,10 @@
 # SPDX-License-Identifier: MIT
-target_sources(bagnold PRIVATE main.cpp run_chute.cpp run_shear_box.cpp scene_json.cpp resources.cpp start_state.cpp
-                               state_checkpoint.cpp stop_request.cpp thermo.cpp version.cpp)
+target_sources(bagnold PRIVATE advise.cpp main.cpp run_chute.cpp run_shear_box.cpp scene_json.cpp resources.cpp
+                               start_state.cpp state_checkpoint.cpp stop_request.cpp thermo.cpp version.cpp)
+
+# The default chute's speed-accuracy table, compiled in: `bagnold advise` works from any folder.
+set(speed_accuracy_csv ${PROJECT_SOURCE_DIR}/tests/regression/speed_accuracy/default_chute.csv)
+file(READ ${speed_accuracy_csv} BAGNOLD_SPEED_ACCURACY_CSV)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${speed_accuracy_csv})
+configure_file(speed_accuracy_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/speed_accuracy_table.cpp @ONLY)
+target_sources(bagnold PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/speed_accuracy_table.cpp)

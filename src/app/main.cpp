@@ -11,6 +11,7 @@
 #include "bagnold/config/load.hpp"
 #include "bagnold/dem/guards.hpp"
 #include "bagnold/io/checkpoint_file.hpp"
+#include "advise.hpp"
 #include "resources.hpp"
 #include "run_chute.hpp"
 #include "run_shear_box.hpp"
@@ -62,6 +63,14 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "validate a scene and print it resolved");
   check->add_option("scene", scene_path, "scene file (TOML)")->required();
   check->add_option("--set", overrides, "override a scene key: key.path=value")->take_all();
+  double tolerance = 0.05;
+  std::string table_path;
+  auto* advise = app.add_subcommand("advise", "cheapest stiffness and time step for each observable of a chute scene");
+  advise->add_option("scene", scene_path, "scene file (TOML)")->required();
+  advise->add_option("--set", overrides, "override a scene key: key.path=value")->take_all();
+  advise->add_option("--tolerance", tolerance, "largest relative deviation from the hard-particle limit (default 0.05)")
+      ->check(CLI::Range(1e-4, 1.0));
+  advise->add_option("--table", table_path, "speed-accuracy table (postproc/speed_accuracy.py; default: the shipped one)");
 
   try {
     app.parse(argc, argv);
@@ -74,13 +83,18 @@ int main(int argc, char** argv) {
     if (mpi.rank() == 0) std::cout << bagnold::app::version_text();
     return 0;
   }
-  if (!*run && !*check) {
+  if (!*run && !*check && !*advise) {
     std::cout << app.help();
     return 2;
   }
 
   try {
     const auto scene = bagnold::config::load_scene(scene_path, overrides);
+    if (*advise) {
+      const auto table = bagnold::app::read_speed_accuracy(table_path);
+      if (mpi.rank() == 0) bagnold::app::advise(scene, table, tolerance, std::cout);
+      return 0;
+    }
     bagnold::app::refuse_if_too_big(scene, mpi.size(), local_ranks(mpi), bagnold::app::available_memory());
     if (*check) {
       bagnold::app::print_warnings(scene, mpi.rank());

@@ -8,3 +8,6 @@ set_tests_properties(restart PROPERTIES LABELS cli TIMEOUT 600)
 add_test(NAME hardening COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_hardening.py $<TARGET_FILE:bagnold>
                                 ${PROJECT_SOURCE_DIR}/input ${PROJECT_SOURCE_DIR}/tests/data/bad_scenes)
 set_tests_properties(hardening PROPERTIES LABELS cli TIMEOUT 900)
+add_test(NAME advise COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_advise.py $<TARGET_FILE:bagnold>
+                             ${PROJECT_SOURCE_DIR}/input)
+set_tests_properties(advise PROPERTIES LABELS cli TIMEOUT 300)
