@@ -151,7 +151,8 @@ def write_csv(path, rows, ref, scene_summary, root):
         f.write(f"# e_n: {s['resolved']['e_n']}\n")
         f.write(f"# angle_deg: {s['chute']['angle_deg']}\n")
         f.write(f"# particles: {scene_summary['particles']}\n")
-        f.write(f"# start: {scene_summary['start']}\n")
+        starts = sorted({r["summary"].get("start", "?") for r in rows})
+        f.write(f"# start: {'; '.join(starts)}\n")
         f.write(f"# reference: k_n={ref['k_n']:g} dt_factor={ref['dt_factor']:g}\n")
         f.write(f"# scan: {os.path.abspath(root)}; cost commits {', '.join(commits)}\n")
         f.write(f"# run lengths (sqrt(d/g), equilibration included): {', '.join(str(x) for x in lengths)}\n")
@@ -182,19 +183,27 @@ def fmt(v):
 K_COLOURS = {2e5: "C0", 2e6: "C1", 2e7: "C2", 2e8: "C3"}
 
 
+def estimated_cost(rows, r):
+    """Cost scales as 1/dt at a given k_n: from the same k_n's run at the nearest step."""
+    same_k = [o for o in rows if o["k_n"] == r["k_n"] and math.isfinite(o["cost"])]
+    if not same_k:
+        return math.nan
+    near = min(same_k, key=lambda o: abs(math.log(o["dt_factor"] / r["dt_factor"])))
+    return near["cost"] * near["dt_factor"] / r["dt_factor"]
+
+
 def chart(path, rows, ref, tolerance):
     n = len(OBSERVABLES)
     cols = 4
     fig, axes = plt.subplots((n + cols - 1) // cols, cols, figsize=(4.2 * cols, 3.4 * ((n + cols - 1) // cols)),
                              squeeze=False)
-    finite_cost = [r["cost"] for r in rows if math.isfinite(r["cost"])]
     top = 30.0
     for ax, (key, label) in zip(axes.flat, OBSERVABLES):
         for r in rows:
             colour = K_COLOURS.get(r["k_n"], "k")
-            if r["status"] == "blow_up" or not math.isfinite(r["cost"]):
-                # No cost measured: drawn at the left edge, at the top.
-                ax.plot(min(finite_cost) / 2, top, "x", color=colour, ms=7)
+            if not math.isfinite(r["cost"]):
+                # A run that blew up has no cost: drawn at the top, where its step would have put it.
+                ax.plot(estimated_cost(rows, r), top, "x", color=colour, ms=7)
                 continue
             dev = abs(r[key + "_dev"])
             y = max(dev, 1e-4)
@@ -207,6 +216,10 @@ def chart(path, rows, ref, tolerance):
                 marker, fill = "s", colour
             else:
                 marker, fill = "o", colour
+            if r is ref:
+                ax.plot(r["cost"], y, "o", mfc="none", mec="k", ms=11)
+                ax.annotate("reference", (r["cost"], y), textcoords="offset points", xytext=(-8, 8), fontsize=7,
+                            ha="right")
             ax.errorbar(r["cost"], y, yerr=min(r[key + "_dev_err"], 0.9 * y) if r is not ref else None,
                         marker=marker, mfc=fill, **style)
         best = cheapest(rows, key, tolerance)

@@ -123,7 +123,7 @@ void campaign_part(const config::Scene& scene, const SpeedAccuracyTable& t, doub
     const double dev = t.number(best, key + "_dev"), err = t.number(best, key + "_dev_err");
     out << fmt::format("  {:<21} {:<7g} {:<11g} {:<27.3g} {:+6.1f} ± {:4.1f} %{}\n", label, t.number(best, "k_n"),
                        t.number(best, "dt_factor"), t.number(best, "cost") * particles * 1000.0 / 3600.0, 100 * dev,
-                       100 * err, err > tolerance ? "  unresolved" : "");
+                       100 * err, dev == 0.0 ? "  (the reference itself)" : err > tolerance ? "  unresolved" : "");
   }
   out << "  (unresolved: the campaign's error bar is wider than the tolerance; longer runs would decide)\n";
   out << "  where the campaign's integration failed, or its contacts were not binary:\n";
