@@ -31,6 +31,7 @@ scan goes on. Runs already done (cost.json present) are skipped, so the scan can
 Then: postproc/speed_accuracy.py ROOT.
 """
 import argparse
+import hashlib
 import json
 import os
 import resource
@@ -53,8 +54,14 @@ def resolved_dt(bagnold, scene, sets):
 
 
 def commit():
+    """The checkout this script runs in (the binary may be older: its checksum is kept too)."""
     r = subprocess.run(["git", "-C", REPO, "describe", "--always", "--dirty"], capture_output=True, text=True)
     return r.stdout.strip() or "unknown"
+
+
+def checksum(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
 
 
 def timed(command, log_path):
@@ -85,6 +92,7 @@ def run_point(args, k, f, out):
     rc, cpu, wall = timed(command, os.path.join(out, "log.txt"))
     cost = {"k_n": k, "dt_factor": f, "dt": dt, "equilibrate_steps": eq, "steps": steps, "exit_code": rc,
             "cpu_s": cpu, "wall_s": wall, "load_at_start": load, "commit": commit(),
+            "binary_sha256": checksum(args.bagnold),
             "host": os.uname().nodename, "command": command}
     if args.cost_probe:
         start_only = [*command[:-2], "--set", "run.steps=0", "--out", os.path.join(out, "start_only")]

@@ -8,3 +8,7 @@ add_test(NAME regression.speed_accuracy
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_accuracy.py $<TARGET_FILE:bagnold>
                  ${PROJECT_SOURCE_DIR}/input)
 set_tests_properties(regression.speed_accuracy PROPERTIES LABELS regression TIMEOUT 600)
+add_test(NAME regression.shear_box
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_shear_box.py $<TARGET_FILE:bagnold>
+                 ${PROJECT_SOURCE_DIR}/input)
+set_tests_properties(regression.shear_box PROPERTIES LABELS regression TIMEOUT 600)
