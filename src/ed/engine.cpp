@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <numbers>
@@ -42,6 +43,24 @@ inline int append_members(const std::int32_t* block, std::int32_t* members, int 
     std::memcpy(members + count + width, block + 1 + width, (size - width) * sizeof(std::int32_t));
   return count + size;
 }
+
+using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
+
+struct Columns {
+  Lanes a, b, c, d;
+};
+
+// Four rows of four into their columns: column k holds element k of each row.
+inline Columns transpose(Lanes a, Lanes b, Lanes c, Lanes d) {
+  const Lanes even_ab = __builtin_shufflevector(a, b, 0, 4, 2, 6);
+  const Lanes odd_ab = __builtin_shufflevector(a, b, 1, 5, 3, 7);
+  const Lanes even_cd = __builtin_shufflevector(c, d, 0, 4, 2, 6);
+  const Lanes odd_cd = __builtin_shufflevector(c, d, 1, 5, 3, 7);
+  return {__builtin_shufflevector(even_ab, even_cd, 0, 1, 4, 5), __builtin_shufflevector(odd_ab, odd_cd, 0, 1, 4, 5),
+          __builtin_shufflevector(even_ab, even_cd, 2, 3, 6, 7), __builtin_shufflevector(odd_ab, odd_cd, 2, 3, 6, 7)};
+}
+
+inline void store(double* out, Lanes v) { std::memcpy(out, &v, sizeof v); }
 
 }  // namespace
 
@@ -140,7 +159,9 @@ void Engine::collect_block(int cell, std::span<const int> offsets) {
 }
 
 void Engine::bring_candidates_to_now() {
-  const double now = t_;
+  static_assert(kLanes == 4 && offsetof(Kinematics, t) == 3 * sizeof(double) &&
+                offsetof(Kinematics, v) == 4 * sizeof(double));
+  const Lanes now = t_ + Lanes{};
   const Kinematics* kin = kin_.data();
   Candidates& c = candidates_;
   // Local pointers: the stores below could otherwise alias them and force reloads.
@@ -148,17 +169,24 @@ void Engine::bring_candidates_to_now() {
          *vz = c.vz.data();
   const std::int32_t* index = c.index.data();
   const int count = c.count;
-  for (int m = 0; m < count; ++m) {
-    // Loaded once, before the stores (which could alias them).
-    const Kinematics& b = kin[index[m]];
-    const Vec3 r = b.r, v = b.v;
-    const double age = now - b.t;
-    x[m] = r.x + age * v.x;
-    y[m] = r.y + age * v.y;
-    z[m] = r.z + age * v.z;
-    vx[m] = v.x;
-    vy[m] = v.y;
-    vz[m] = v.z;
+  // Whole chunks: the slots past count hold particle indices too (cell blocks hold nothing else).
+  // Each candidate is two aligned vector loads, (x, y, z, t) and (vx, vy, vz, ·), turned into columns.
+  for (int m = 0; m < count; m += kLanes) {
+    const auto row = [&](int k, std::size_t offset) {
+      Lanes v;
+      std::memcpy(&v, __builtin_assume_aligned(reinterpret_cast<const char*>(&kin[index[m + k]]) + offset, 32), sizeof v);
+      return v;
+    };
+    const auto [rx, ry, rz, t] = transpose(row(0, 0), row(1, 0), row(2, 0), row(3, 0));
+    constexpr std::size_t v = offsetof(Kinematics, v);
+    const auto [ux, uy, uz, unused] = transpose(row(0, v), row(1, v), row(2, v), row(3, v));
+    const Lanes age = now - t;
+    store(x + m, rx + age * ux);
+    store(y + m, ry + age * uy);
+    store(z + m, rz + age * uz);
+    store(vx + m, ux);
+    store(vy + m, uy);
+    store(vz + m, uz);
   }
   c.current = true;
 }
