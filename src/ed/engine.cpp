@@ -513,13 +513,16 @@ void Engine::rescale_fluctuations(double factor) {
 }
 
 void Engine::sort_by_cell() {
-  for (std::size_t i = 0; i < size(); ++i) advance(static_cast<std::int32_t>(i));
   // A counting sort by cell, stable: particles of one cell keep their order.
   std::vector<std::int32_t> first(static_cast<std::size_t>(grid_.cell_count()) + 1, 0);
   for (const Kinematics& k : kin_) ++first[k.cell + 1];
   std::partial_sum(first.begin(), first.end(), first.begin());
-  std::vector<std::int32_t> order(size());
-  for (std::size_t i = 0; i < size(); ++i) order[first[kin_[i].cell]++] = static_cast<std::int32_t>(i);
+  std::vector<std::int32_t> order(size()), renamed(size());
+  for (std::size_t i = 0; i < size(); ++i) {
+    const std::int32_t k = first[kin_[i].cell]++;
+    order[k] = static_cast<std::int32_t>(i);
+    renamed[i] = k;
+  }
   auto permute = [&](auto& values) {
     auto copy = values;
     for (std::size_t k = 0; k < order.size(); ++k) values[k] = copy[order[k]];
@@ -527,10 +530,19 @@ void Engine::sort_by_cell() {
   permute(kin_);
   permute(coords_);
   permute(spin_);
+  permute(event_);
   permute(last_collision_);
   permute(burst_);
   permute(id_);
-  rebuild();
+  // The predictions stay valid under new names (predicting afresh would cost a scan per particle),
+  // so the trajectory is the one an unsorted run follows.
+  for (Event& e : event_)
+    if (e.partner >= 0) e.partner = renamed[e.partner];
+  grid_.clear();
+  for (std::size_t i = 0; i < size(); ++i) {
+    grid_.insert(kin_[i].cell, static_cast<std::int32_t>(i));
+    schedule(static_cast<std::int32_t>(i));
+  }
 }
 
 }  // namespace bagnold::ed

@@ -138,7 +138,8 @@ class Engine {
 
   // Multiplies every peculiar velocity and spin by factor (packing keeps its temperature this way).
   void rescale_fluctuations(double factor);
-  // Renumbers particles in cell order so that neighbours are close in memory.
+  // Renumbers particles in cell order so that neighbours are close in memory; the predictions are
+  // kept, so the trajectory is that of an unsorted run.
   void sort_by_cell();
 
  private:

@@ -168,6 +168,29 @@ TEST(Engine, LeesEdwardsImagesConsistentAtEveryBoundaryCrossing) {
   }
 }
 
+// Renumbering keeps every prediction, so a sorted run follows the unsorted one to the last bit.
+TEST(Engine, SortingByCellLeavesTheTrajectoryAlone) {
+  Engine plain = make_engine(1000, 0.5, 0.8, 1.0, 1.0, 7);
+  Engine sorted = make_engine(1000, 0.5, 0.8, 1.0, 1.0, 7);
+  for (int round = 0; round < 5; ++round) {
+    ASSERT_EQ(plain.run(plain.collisions() + 4000, kForever), RunStatus::ok);
+    ASSERT_EQ(sorted.run(sorted.collisions() + 4000, kForever), RunStatus::ok);
+    sorted.sort_by_cell();
+  }
+  ASSERT_EQ(sorted.time(), plain.time());
+  std::vector<std::size_t> where(sorted.size());
+  for (std::size_t k = 0; k < sorted.size(); ++k) where[static_cast<std::size_t>(sorted.id(k))] = k;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    ASSERT_EQ(plain.id(i), static_cast<std::int32_t>(i));
+    const std::size_t k = where[i];
+    for (int axis = 0; axis < 3; ++axis) {
+      ASSERT_EQ(sorted.position(k)[axis], plain.position(i)[axis]) << i;
+      ASSERT_EQ(sorted.velocity(k)[axis], plain.velocity(i)[axis]) << i;
+      ASSERT_EQ(sorted.spin(k)[axis], plain.spin(i)[axis]) << i;
+    }
+  }
+}
+
 namespace {
 
 Engine column_of_three(double e_n, double tc_duration) {
