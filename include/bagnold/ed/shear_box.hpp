@@ -37,8 +37,9 @@ struct ShearBoxResult {
 // Q6 over collision normals (bond_order.hpp): random states measured with this code give 0.017
 // (sheared, φ = 0.5, N = 500), 0.045–0.05 (sheared, φ = 0.56–0.58) and 0.07 (elastic glass at rest,
 // φ = 0.6); the paper's DE values are below 0.025. A crystal's bonds give 0.575 (fcc) and an ordered
-// sheared state of sliding close-packed layers has the same in-plane bonds. The threshold sits
-// between, nearer the random side; it has not been calibrated on an ordered state of this code.
+// sheared state of sliding close-packed layers has the same in-plane bonds. Calibrated on an fcc
+// crystal of this code (φ = 0.60, elastic, at rest: 0.53; test_shear_box.cpp), the threshold calls a
+// state ordered once about 28% of its collisions are crystal-like.
 inline constexpr double kOrderedQ6 = 0.15;
 
 using Progress = std::function<void(const std::string& line)>;

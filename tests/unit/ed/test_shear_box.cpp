@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: MIT
 // Whole shear-box runs against results that do not come from this code: the Carnahan–Starling
 // equation of state and Enskog's collision rate at equilibrium, and an independent event-driven code
-// and the paper's fit (Eq. 6, Table III) under shear.
+// and the paper's fit (Eq. 6, Table III) under shear; and an fcc crystal for the Q6 threshold.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
+#include <random>
 
+#include "bagnold/ed/bond_order.hpp"
+#include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/shear_box.hpp"
 
 using namespace bagnold;
@@ -98,4 +102,55 @@ TEST(ShearBox, BadSpecsNameTheirKey) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("shear_box.phi"), std::string::npos);
   }
+}
+
+namespace {
+
+struct BondRecorder : CollisionObserver {
+  BondOrder bonds;
+  void on_collision(const CollisionRecord& r) override { bonds.add((1.0 / norm(r.separation)) * r.separation); }
+};
+
+}  // namespace
+
+// Calibration of kOrderedQ6 on an ordered state of this code: an fcc crystal of 864 spheres at
+// φ = 0.60 (above melting, 0.545), elastic and smooth at rest, gives Q6 ≈ 0.53 over its collision
+// normals (thermal motion spreads fcc's twelve bonds, 0.575). Q6 is the norm of the mean harmonics,
+// so crystal bonds diluted by isotropic ones give Q6 in proportion to the crystal's share: the
+// threshold 0.15 calls a state ordered once about 28% of its collisions are crystal-like, well above
+// the random states (≤ 0.07, shear_box.hpp).
+TEST(ShearBox, AnFccCrystalCalibratesTheOrderedThreshold) {
+  constexpr int cells = 6;
+  const double a = std::cbrt(4.0 * std::numbers::pi / 6.0 / 0.6);  // four spheres per cubic cell
+  std::vector<Vec3> r;
+  for (int i = 0; i < cells; ++i)
+    for (int j = 0; j < cells; ++j)
+      for (int k = 0; k < cells; ++k)
+        for (const Vec3 b : {Vec3{0, 0, 0}, Vec3{0.5, 0.5, 0}, Vec3{0.5, 0, 0.5}, Vec3{0, 0.5, 0.5}})
+          r.push_back(a * Vec3{i + b.x + 0.25, j + b.y + 0.25, k + b.z + 0.25});
+  const std::size_t n = r.size();
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Vec3> v(n);
+  for (Vec3& u : v) u = {g(rng), g(rng), g(rng)};
+  EngineParams params;
+  params.length = cells * a;
+  Engine engine(params, r, v, std::vector<Vec3>(n));
+  constexpr double forever = std::numeric_limits<double>::infinity();
+  ASSERT_EQ(engine.run(20 * n, forever), RunStatus::ok);
+  BondRecorder crystal;
+  ASSERT_EQ(engine.run(engine.collisions() + 50 * n, forever, &crystal), RunStatus::ok);
+  const double q6 = crystal.bonds.q6();
+  EXPECT_GT(q6, 0.5);
+  EXPECT_LT(q6, 0.575);
+
+  const double share = kOrderedQ6 / q6;
+  EXPECT_NEAR(share, 0.28, 0.02);
+  BondOrder diluted = crystal.bonds;
+  const auto isotropic = static_cast<std::uint64_t>(static_cast<double>(crystal.bonds.bonds()) * (1.0 / share - 1.0));
+  for (std::uint64_t k = 0; k < isotropic; ++k) {
+    const Vec3 u{g(rng), g(rng), g(rng)};
+    diluted.add((1.0 / norm(u)) * u);
+  }
+  EXPECT_NEAR(diluted.q6(), kOrderedQ6, 0.01);
 }
