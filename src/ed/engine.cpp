@@ -169,7 +169,8 @@ void Engine::bring_candidates_to_now() {
          *vz = c.vz.data();
   const std::int32_t* index = c.index.data();
   const int count = c.count;
-  // Whole chunks: the slots past count hold particle indices too (cell blocks hold nothing else).
+  // Whole chunks: the slots past count hold particle indices too (the list starts zeroed and cell
+  // blocks hold nothing else).
   // Each candidate is two aligned vector loads, (x, y, z, t) and (vx, vy, vz, ·), turned into columns.
   for (int m = 0; m < count; m += kLanes) {
     const auto row = [&](int k, std::size_t offset) {
@@ -178,8 +179,8 @@ void Engine::bring_candidates_to_now() {
       return v;
     };
     const auto [rx, ry, rz, t] = transpose(row(0, 0), row(1, 0), row(2, 0), row(3, 0));
-    constexpr std::size_t v = offsetof(Kinematics, v);
-    const auto [ux, uy, uz, unused] = transpose(row(0, v), row(1, v), row(2, v), row(3, v));
+    constexpr std::size_t at_v = offsetof(Kinematics, v);
+    const auto [ux, uy, uz, unused] = transpose(row(0, at_v), row(1, at_v), row(2, at_v), row(3, at_v));
     const Lanes age = now - t;
     store(x + m, rx + age * ux);
     store(y + m, ry + age * uy);
