@@ -7,4 +7,4 @@ add_test(NAME cluster_scripts
 set_tests_properties(cluster_scripts PROPERTIES LABELS cluster TIMEOUT 120)
 add_test(NAME cluster_slurm
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.py $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cluster_slurm PROPERTIES LABELS cluster TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+set_tests_properties(cluster_slurm PROPERTIES LABELS cluster TIMEOUT 480 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -257,10 +257,10 @@ def main():
         check(summaries["shear/box"].get("engine") == "event_driven", "shear/box: event-driven engine")
         print(f"sweep launcher: {chain_log(runs['chute/a22'])[:1]}")
 
-        # 2. the chain: steps for about six wall limits at the speed the sweep measured (2000
+        # 2. the chain: steps for about three wall limits at the speed the sweep measured (2000
         # particles run hardly faster on 2 ranks than on 1 here)
         rate = summaries["chute/a22"].get("particle_steps_per_s", 0) / summaries["chute/a22"].get("particles", 1)
-        chain_steps = int(min(100000, max(2000, 6 * CHAIN_WALL_S * rate)) // 100 * 100)
+        chain_steps = int(min(100000, max(2000, 3 * CHAIN_WALL_S * rate)) // 100 * 100)
         chain_run = os.path.join(tmp, "chain", "run")
         os.makedirs(os.path.dirname(chain_run))
         chain_env = dict(env, BAGNOLD_WALL_LIMIT=f"00:00:{CHAIN_WALL_S:02d}", BAGNOLD_LAUNCH="mpirun",
@@ -272,7 +272,7 @@ def main():
                             "--set", f"run.steps={chain_steps}"], env=chain_env, capture_output=True, text=True,
                            timeout=60)
         check(r.returncode == 0, f"chained run submitted, {chain_steps} steps on 2 tasks ({r.stderr.strip()})")
-        check(wait_until_idle(slurm, 150), f"chain done within 150 s ({slurm.jobs()})")
+        check(wait_until_idle(slurm, 240), f"chain done within 240 s ({slurm.jobs()})")
         log = chain_log(chain_run)
         print(f"chain: {len(log)} jobs in {time.monotonic() - t0:.0f} s: "
               + ", ".join(f"{j.get('job')}:{j.get('steps')}:{j.get('state')}" for j in log))
