@@ -29,6 +29,7 @@ struct VerletList {
   std::vector<std::uint32_t> second;  // local index of the partner
   std::vector<Vec3> u_t;              // empty when the law keeps no tangential history
   std::vector<std::uint8_t> touching;
+  std::vector<std::uint32_t> overlapping;  // the force loop's scratch: entries overlapping now
 
   std::size_t pairs() const { return second.size(); }
 };
