@@ -43,6 +43,9 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
     std::sort(list.second.begin() + list.offset[i], list.second.end());
   }
   list.offset[p.n_owned] = static_cast<std::uint32_t>(list.second.size());
+  list.first.resize(list.pairs());
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    std::fill(list.first.begin() + list.offset[i], list.first.begin() + list.offset[i + 1], i);
   list.touching.assign(list.pairs(), 0);
   if (keep_tangential) list.u_t.assign(list.pairs(), Vec3{});
   else list.u_t.clear();

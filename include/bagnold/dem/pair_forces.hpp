@@ -2,15 +2,16 @@
 // The pair loop: walks the Verlet list, builds each pair's geometry (A1, A2), lets the law
 // evaluate it, and applies the force and torque. The law never sees the list.
 //
-// Two passes. Most entries of a list with a skin are pairs that do not touch, and whether an
-// entry touches is close to a coin toss, so a branch on it would be mispredicted about as often
-// as not. The first pass only measures distances, without such a branch, and collects the
-// entries that overlap; the second evaluates those contacts. Both go through the list in its
-// order, so the forces are summed in the same order as by one pass, to the bit.
+// Two flat passes over the list's pairs, not loops over each first particle's few partners:
+// whether a list entry touches, how many partners a particle has and how many of them it
+// touches are all close to coin tosses, and a branch on any of them is mispredicted about as
+// often as not. The first pass only measures distances and collects the entries that overlap,
+// without such a branch; the second evaluates those contacts, in list order.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "bagnold/contact/laws.hpp"
 #include "bagnold/core/particles.hpp"
@@ -31,22 +32,21 @@ struct ContactCounters {
 template <bool kHistory>
 std::size_t find_overlapping(const Particles& p, neighbor::VerletList& list) {
   constexpr double d2 = kDiameter * kDiameter;
-  list.overlapping.resize(list.pairs());
+  const std::size_t n_pairs = list.pairs();
+  list.overlapping.resize(n_pairs);
   std::uint32_t* const hit = list.overlapping.data();
   std::uint8_t* const touching = list.touching.data();
   std::size_t n_hit = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const Vec3 ri = p.position[i];
-    for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-      // !(>=): a NaN distance counts as a contact, as it always did, so the NaN reaches the forces.
-      const std::uint8_t overlap = !(norm2(ri - p.position[list.second[k]]) >= d2);
-      hit[n_hit] = k;
-      n_hit += overlap;
-      if constexpr (kHistory) {
-        if (touching[k] > overlap) list.u_t[k] = {};  // rare: taken only as a contact ends
-      }
-      touching[k] &= overlap;
+  for (std::uint32_t k = 0; k < n_pairs; ++k) {
+    const Vec3 r_ij = p.position[list.first[k]] - p.position[list.second[k]];
+    // !(>=): a NaN distance counts as a contact, as it always did, so the NaN reaches the forces.
+    const std::uint8_t overlap = !(norm2(r_ij) >= d2);
+    hit[n_hit] = k;
+    n_hit += overlap;
+    if constexpr (kHistory) {
+      if (touching[k] > overlap) list.u_t[k] = {};  // rare: taken only as a contact ends
     }
+    touching[k] &= overlap;
   }
   return n_hit;
 }
@@ -57,63 +57,52 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
                  ContactCounters& counters, Sink sink) {
   constexpr bool observe = !std::is_same_v<Sink, std::nullptr_t>;
   const std::size_t n_hit = find_overlapping<Law::has_tangential>(p, list);
-  const std::uint32_t* const hit = list.overlapping.data();
   Vec3* const force = p.force.data();
   Vec3* const torque = p.torque.data();
-  for (std::size_t i = 0, c = 0; c < n_hit; ++i) {
-    const std::uint32_t end = list.offset[i + 1];
-    if (hit[c] >= end) continue;  // no contact of i as first
-    const Vec3 ri = p.position[i];
-    const Vec3 vi = p.velocity[i];
-    const Vec3 wi = p.spin[i];
-    Vec3 fi{}, ti{};
-    for (; c < n_hit && hit[c] < end; ++c) {
-      const std::uint32_t k = hit[c];
-      const std::uint32_t j = list.second[k];
-      const Vec3 r_ij = ri - p.position[j];
-      contact::PairGeometry g;
-      g.distance = std::sqrt(norm2(r_ij));
-      g.n = (1.0 / g.distance) * r_ij;
-      g.overlap = kDiameter - g.distance;
-      const Vec3 v_rel = vi - p.velocity[j];
-      g.v_n = dot(v_rel, g.n);  // A1
-      Vec3 dummy_u;
-      Vec3& u_t = Law::has_tangential ? list.u_t[k] : dummy_u;
-      if constexpr (Law::has_tangential || observe) {
-        // A2, with the contact point at the middle of the branch. The paper prints
-        // -1/2 r_ij x (w_i + w_j); the surface velocities of the two spheres give
-        // +1/2 r_ij x (w_i + w_j) = -1/2 (w_i + w_j) x r_ij (as in Silbert et al. 2001).
-        g.v_t = v_rel - g.v_n * g.n + (0.5 * g.distance) * cross(g.n, wi + p.spin[j]);
-      }
-      if constexpr (Law::has_tangential) {
-        // The velocities above are predicted for t + dt; the contact points moved with these
-        // less the half kicks (engine.hpp), and that displacement is what loads the spring.
-        const Vec3 dk = p.kick[i] - p.kick[j];
-        const Vec3 moved_t = g.v_t - (dk - dot(dk, g.n) * g.n) -
-                             (0.5 * g.distance) * cross(g.n, p.spin_kick[i] + p.spin_kick[j]);
-        g.slip = dt * moved_t;
-      }
-      const contact::PairForce f = law.evaluate(g, u_t, dt);
-      const Vec3 f_total = f.f_n * g.n + f.f_t;  // A3
-      fi += f_total;
-      force[j] -= f_total;
-      if constexpr (Law::has_tangential) {
-        const Vec3 t = (-0.5 * g.distance) * cross(g.n, f.f_t);
-        ti += t;
-        torque[j] += t;
-      }
-      const bool is_new = !list.touching[k];
-      list.touching[k] = 1;
-      counters.new_contacts += is_new;
-      if (g.overlap > counters.max_overlap) {
-        counters.max_overlap = g.overlap;
-        counters.max_overlap_first = i;
-        counters.max_overlap_second = j;
-      }
-      if constexpr (observe) sink->contact(i, j, r_ij, g, f, is_new);
+  for (std::size_t c = 0; c < n_hit; ++c) {
+    const std::uint32_t k = list.overlapping[c];
+    const std::uint32_t i = list.first[k], j = list.second[k];
+    const Vec3 r_ij = p.position[i] - p.position[j];
+    contact::PairGeometry g;
+    g.distance = std::sqrt(norm2(r_ij));
+    g.n = (1.0 / g.distance) * r_ij;
+    g.overlap = kDiameter - g.distance;
+    const Vec3 v_rel = p.velocity[i] - p.velocity[j];
+    g.v_n = dot(v_rel, g.n);  // A1
+    Vec3 dummy_u;
+    Vec3& u_t = Law::has_tangential ? list.u_t[k] : dummy_u;
+    if constexpr (Law::has_tangential || observe) {
+      // A2, with the contact point at the middle of the branch. The paper prints
+      // -1/2 r_ij x (w_i + w_j); the surface velocities of the two spheres give
+      // +1/2 r_ij x (w_i + w_j) = -1/2 (w_i + w_j) x r_ij (as in Silbert et al. 2001).
+      g.v_t = v_rel - g.v_n * g.n + (0.5 * g.distance) * cross(g.n, p.spin[i] + p.spin[j]);
     }
-    force[i] += fi;
-    if constexpr (Law::has_tangential) torque[i] += ti;
+    if constexpr (Law::has_tangential) {
+      // The velocities above are predicted for t + dt; the contact points moved with these
+      // less the half kicks (engine.hpp), and that displacement is what loads the spring.
+      const Vec3 dk = p.kick[i] - p.kick[j];
+      const Vec3 moved_t = g.v_t - (dk - dot(dk, g.n) * g.n) -
+                           (0.5 * g.distance) * cross(g.n, p.spin_kick[i] + p.spin_kick[j]);
+      g.slip = dt * moved_t;
+    }
+    const contact::PairForce f = law.evaluate(g, u_t, dt);
+    const Vec3 f_total = f.f_n * g.n + f.f_t;  // A3
+    force[i] += f_total;
+    force[j] -= f_total;
+    if constexpr (Law::has_tangential) {
+      const Vec3 t = (-0.5 * g.distance) * cross(g.n, f.f_t);
+      torque[i] += t;
+      torque[j] += t;
+    }
+    const bool is_new = !list.touching[k];
+    list.touching[k] = 1;
+    counters.new_contacts += is_new;
+    if (g.overlap > counters.max_overlap) {
+      counters.max_overlap = g.overlap;
+      counters.max_overlap_first = i;
+      counters.max_overlap_second = j;
+    }
+    if constexpr (observe) sink->contact(i, j, r_ij, g, f, is_new);
   }
 }
 

@@ -26,6 +26,7 @@ namespace bagnold::neighbor {
 
 struct VerletList {
   std::vector<std::uint32_t> offset;  // n_owned + 1; pairs of first i: [offset[i], offset[i+1])
+  std::vector<std::uint32_t> first;   // owned index of the first, per pair (the force loop's)
   std::vector<std::uint32_t> second;  // local index of the partner
   std::vector<Vec3> u_t;              // empty when the law keeps no tangential history
   std::vector<std::uint8_t> touching;
