@@ -20,7 +20,10 @@ import numpy as np
 
 BINARY, INPUT = sys.argv[1], sys.argv[2]
 SCENE = os.path.join(INPUT, "default.toml")
+# The small pile is about 6 d deep: its bulk must lie inside it, or the statistics the tests compare
+# rest on the few particles that a chaotic pour happens to leave above 5 d (or on none).
 SMALL = ["--set", "particles.count=150", "--set", "box.base_x=5", "--set", "box.base_z=5",
+         "--set", "diagnostics.bulk=[1.0, 5.0]",
          "--set", "run.thermo_every=200", "--set", "run.sample_every=20", "--set", "run.initial=\"\""]
 
 
