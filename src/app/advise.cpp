@@ -67,11 +67,12 @@ void integration_part(const config::Scene& scene, double tolerance, std::ostream
   out << "  dt_factor   e_n error   t_c error\n";
   double largest = 0.0;  // below the first step that fails
   bool failed = false;
+  const dem::BinaryCollision reference = dem::reference_collision(scene);
   for (const double f : kDtFactors) {
     config::Scene at = scene;
     at.run.dt_factor = f;
     config::resolve(at);
-    const dem::IntegrationCheck c = dem::integration_check(at);
+    const dem::IntegrationCheck c = dem::integration_check(at, reference);
     const bool ok = std::abs(c.restitution_error()) <= tolerance;
     failed = failed || !ok;
     if (!failed) largest = f;

@@ -47,12 +47,15 @@ BinaryCollision collide(const config::Scene& scene, double v0, double b, Vec3 w0
   return c;
 }
 
-IntegrationCheck integration_check(const config::Scene& scene) {
+BinaryCollision reference_collision(const config::Scene& scene) {
   config::Scene fine = scene;
   fine.run.dt_factor = IntegrationCheck::kReferenceFactor;
   config::resolve(fine);
+  return collide(fine, 1.0);
+}
+
+IntegrationCheck integration_check(const config::Scene& scene, const BinaryCollision& reference) {
   const BinaryCollision at_dt = collide(scene, 1.0);
-  const BinaryCollision reference = collide(fine, 1.0);
   IntegrationCheck check;
   check.dt_factor = scene.run.dt_factor;
   check.restitution = at_dt.restitution;
@@ -60,6 +63,10 @@ IntegrationCheck integration_check(const config::Scene& scene) {
   check.contact_time = at_dt.contact_time;
   check.contact_time_reference = reference.contact_time;
   return check;
+}
+
+IntegrationCheck integration_check(const config::Scene& scene) {
+  return integration_check(scene, reference_collision(scene));
 }
 
 nlohmann::json integration_json(const IntegrationCheck& check) {

@@ -34,6 +34,10 @@ struct IntegrationCheck {
   double contact_time_error() const { return contact_time / contact_time_reference - 1.0; }
 };
 
+// The reference collision alone: it depends on the law, not on the step, so a caller that checks
+// several steps of one scene computes it once.
+BinaryCollision reference_collision(const config::Scene& scene);
+IntegrationCheck integration_check(const config::Scene& scene, const BinaryCollision& reference);
 IntegrationCheck integration_check(const config::Scene& scene);
 nlohmann::json integration_json(const IntegrationCheck& check);
 

@@ -160,10 +160,11 @@ class Engine {
   void advance(std::int32_t i);
   void predict(std::int32_t i);  // afresh: collision and crossing
   // A scan gathers the members of the cells to search into one flat list (collect: one cache line
-  // per cell), then copies them, moved to the present time, into contiguous arrays (four at a time:
-  // two vector loads per candidate, transposed), then tests them all in one loop that vectorises (contact_scan.hpp). Scans
-  // of one list by several particles (window events) copy once. Cells reached through a box face
-  // leave the candidates as they are: the test brings them to the nearest image.
+  // per cell), then copies them, moved to the present time, into contiguous arrays (four at a
+  // time: two vector loads per candidate, transposed), then tests them all in one loop that
+  // vectorises (contact_scan.hpp). Scans of one list by several particles (window events) copy
+  // once. Cells reached through a box face leave the candidates as they are: the test brings them
+  // to the nearest image.
   void begin_scan() { candidates_.count = 0, candidates_.current = false; }
   void collect(const CellWindow& w, int x_lo, int x_hi);
   // Cells around an interior cell (CellGrid::stencil and face_stencil): no images, fixed offsets.
