@@ -35,6 +35,8 @@ target_link_libraries(bagnold_base INTERFACE MPI::MPI_C ${HDF5_LIBRARIES} Eigen3
                       nlohmann_json::nlohmann_json ${METIS_LIBRARY})
 # The C API only: Open MPI's deprecated C++ bindings do not compile warning-free.
 target_compile_definitions(bagnold_base INTERFACE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+# sqrt need not set errno, which would keep it out of SIMD lanes (the pair loop's contact chunks).
+target_compile_options(bagnold_base INTERFACE -fno-math-errno)
 target_compile_options(bagnold_base INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${BAGNOLD_WERROR}>:-Werror>)
 add_library(bagnold_lib INTERFACE)
 

@@ -6,6 +6,7 @@
 // history and applies no torque, and the force loop compiles that work away.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "bagnold/contact/pair.hpp"
@@ -46,6 +47,8 @@ struct Law {
   // u_t is the tangential displacement since the contact began (A5); it is rotated into the
   // current contact plane, advanced by the slip of the last step and, under the Coulomb cap,
   // shortened so that |F_t| <= mu F_n. Returns the force on i.
+  // Branch-free (selects, not ifs): the pair loop runs it over a chunk of contacts in SIMD lanes,
+  // and whether a contact slides is a coin toss that a branch would mispredict.
   PairForce evaluate(const PairGeometry& g, Vec3& u_t, double dt) const {
     PairForce out;
     const double s = Elasticity::scale(g.overlap);
@@ -55,11 +58,9 @@ struct Law {
     if constexpr (has_tangential) {
       // Keep u_t in the contact plane at its length: the pair has rolled since the last step.
       const double u2 = norm2(u_t);
-      if (u2 > 0.0) {
-        u_t -= dot(u_t, g.n) * g.n;
-        const double p2 = norm2(u_t);
-        if (p2 > 0.0) u_t *= std::sqrt(u2 / p2);
-      }
+      u_t -= dot(u_t, g.n) * g.n;
+      const double p2 = norm2(u_t);
+      u_t *= p2 > 0.0 ? std::sqrt(u2 / p2) : 1.0;
       u_t += g.slip;
       const double damping_t = tangential.gamma_t * kEffectiveMass;
       const double k_t = s * tangential.k_t;
@@ -68,15 +69,15 @@ struct Law {
       if constexpr (has_coulomb) {
         const double cap = tangential.mu * std::max(out.f_n, 0.0);
         const double ft2 = norm2(out.f_t);
-        if (ft2 > cap * cap) {
-          // Slip: rescale the force to the cap and the spring to match it (|F_t| = mu F_n).
-          const double ratio = ft2 > 0.0 ? cap / std::sqrt(ft2) : 0.0;
-          const double spring_energy_before = 0.5 * k_t * norm2(u_t);
-          out.f_t *= ratio;
-          u_t = k_t > 0.0 ? (-1.0 / k_t) * (out.f_t + (s * damping_t) * g.v_t) : Vec3{};
-          out.power_slip = (spring_energy_before - 0.5 * k_t * norm2(u_t)) / dt;
-          out.sliding = true;
-        }
+        const bool slides = ft2 > cap * cap;  // then ft2 > 0
+        // Slip: rescale the force to the cap and the spring to match it (|F_t| = mu F_n).
+        const double spring_energy_before = 0.5 * k_t * norm2(u_t);
+        out.f_t *= slides ? cap / std::sqrt(ft2) : 1.0;
+        const double inv_k_t = k_t > 0.0 ? 1.0 / k_t : 0.0;
+        const Vec3 u_slid = -inv_k_t * (out.f_t + (s * damping_t) * g.v_t);
+        u_t = {slides ? u_slid.x : u_t.x, slides ? u_slid.y : u_t.y, slides ? u_slid.z : u_t.z};
+        out.power_slip = slides ? (spring_energy_before - 0.5 * k_t * norm2(u_t)) / dt : 0.0;
+        out.sliding = slides;
       }
     }
     return out;

@@ -2,19 +2,23 @@
 // The pair loop: walks the Verlet list, builds each pair's geometry (A1, A2), lets the law
 // evaluate it, and applies the force and torque. The law never sees the list.
 //
-// Two flat passes over the list's pairs, not loops over each first particle's few partners:
+// Flat passes over the list's pairs, not loops over each first particle's few partners:
 // whether a list entry touches, how many partners a particle has and how many of them it
 // touches are all close to coin tosses, and a branch on any of them is mispredicted about as
 // often as not. The first pass only measures distances and collects the entries that overlap,
-// without such a branch; the second evaluates those contacts, in list order.
+// without such a branch. The contacts are then taken a chunk at a time: gathered into
+// structure-of-arrays form, evaluated in SIMD lanes (the geometry and the law have no branch),
+// and their forces and history scattered back, in list order.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
 
 #include "bagnold/contact/laws.hpp"
 #include "bagnold/core/particles.hpp"
+#include "bagnold/dem/contact_chunk.hpp"
 #include "bagnold/dem/contact_sink.hpp"
 #include "bagnold/neighbor/verlet_list.hpp"
 
@@ -51,6 +55,78 @@ std::size_t find_overlapping(const Particles& p, neighbor::VerletList& list) {
   return n_hit;
 }
 
+// Contacts hit[0, n) of the list into the chunk.
+template <bool kHistory, bool kSpin>
+void gather_contacts(const Particles& p, const neighbor::VerletList& list, const std::uint32_t* hit,
+                     std::size_t n, ContactChunk& chunk) {
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::uint32_t k = hit[c];
+    const std::uint32_t i = list.first[k], j = list.second[k];
+    ContactChunk::store(chunk.r, c, p.position[i] - p.position[j]);
+    ContactChunk::store(chunk.v, c, p.velocity[i] - p.velocity[j]);
+    if constexpr (kSpin) ContactChunk::store(chunk.w, c, p.spin[i] + p.spin[j]);
+    if constexpr (kHistory) {
+      ContactChunk::store(chunk.kick, c, p.kick[i] - p.kick[j]);
+      ContactChunk::store(chunk.spin_kick, c, p.spin_kick[i] + p.spin_kick[j]);
+      ContactChunk::store(chunk.u, c, list.u_t[k]);
+    }
+  }
+}
+
+// The geometry (A1, A2) and the law for contacts [0, n) of the chunk, one per SIMD lane.
+template <class Law, bool kObserve>
+void evaluate_contacts(const Law& law, double dt, std::size_t n, ContactChunk& chunk) {
+  constexpr bool spin = Law::has_tangential || kObserve;
+  using C = ContactChunk;
+  // No `omp simd` here: it turns the law's local structs into per-lane arrays, which GCC 12
+  // then does not vectorise; the plain loop it does (-fopt-info-vec).
+  for (std::size_t c = 0; c < n; ++c) {
+    const Vec3 r_ij = C::load(chunk.r, c);
+    contact::PairGeometry g;
+    g.distance = std::sqrt(norm2(r_ij));
+    g.n = (1.0 / g.distance) * r_ij;
+    g.overlap = kDiameter - g.distance;
+    const Vec3 v_rel = C::load(chunk.v, c);
+    g.v_n = dot(v_rel, g.n);  // A1
+    if constexpr (spin) {
+      // A2, with the contact point at the middle of the branch. The paper prints
+      // -1/2 r_ij x (w_i + w_j); the surface velocities of the two spheres give
+      // +1/2 r_ij x (w_i + w_j) = -1/2 (w_i + w_j) x r_ij (as in Silbert et al. 2001).
+      g.v_t = v_rel - g.v_n * g.n + (0.5 * g.distance) * cross(g.n, C::load(chunk.w, c));
+    }
+    Vec3 u_t;
+    if constexpr (Law::has_tangential) {
+      // The velocities above are predicted for t + dt; the contact points moved with these
+      // less the half kicks (engine.hpp), and that displacement is what loads the spring.
+      const Vec3 dk = C::load(chunk.kick, c);
+      const Vec3 moved_t = g.v_t - (dk - dot(dk, g.n) * g.n) -
+                           (0.5 * g.distance) * cross(g.n, C::load(chunk.spin_kick, c));
+      g.slip = dt * moved_t;
+      u_t = C::load(chunk.u, c);
+    }
+    const contact::PairForce f = law.evaluate(g, u_t, dt);
+    C::store(chunk.force, c, f.f_n * g.n + f.f_t);  // A3
+    chunk.overlap[c] = g.overlap;
+    if constexpr (Law::has_tangential) {
+      C::store(chunk.torque, c, (-0.5 * g.distance) * cross(g.n, f.f_t));
+      C::store(chunk.u, c, u_t);
+    }
+    if constexpr (kObserve) {
+      C::store(chunk.n, c, g.n);
+      C::store(chunk.v_t, c, g.v_t);
+      C::store(chunk.slip, c, g.slip);
+      C::store(chunk.f_t, c, f.f_t);
+      chunk.distance[c] = g.distance;
+      chunk.v_n[c] = g.v_n;
+      chunk.f_n[c] = f.f_n;
+      chunk.power_normal[c] = f.power_normal;
+      chunk.power_tangential[c] = f.power_tangential;
+      chunk.power_slip[c] = f.power_slip;
+      chunk.sliding[c] = f.sliding ? 1.0 : 0.0;
+    }
+  }
+}
+
 // Sink is ContactSink* (sampling steps) or std::nullptr_t (every other step: no observer code).
 template <class Law, class Sink>
 void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, double dt,
@@ -59,50 +135,35 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
   const std::size_t n_hit = find_overlapping<Law::has_tangential>(p, list);
   Vec3* const force = p.force.data();
   Vec3* const torque = p.torque.data();
-  for (std::size_t c = 0; c < n_hit; ++c) {
-    const std::uint32_t k = list.overlapping[c];
-    const std::uint32_t i = list.first[k], j = list.second[k];
-    const Vec3 r_ij = p.position[i] - p.position[j];
-    contact::PairGeometry g;
-    g.distance = std::sqrt(norm2(r_ij));
-    g.n = (1.0 / g.distance) * r_ij;
-    g.overlap = kDiameter - g.distance;
-    const Vec3 v_rel = p.velocity[i] - p.velocity[j];
-    g.v_n = dot(v_rel, g.n);  // A1
-    Vec3 dummy_u;
-    Vec3& u_t = Law::has_tangential ? list.u_t[k] : dummy_u;
-    if constexpr (Law::has_tangential || observe) {
-      // A2, with the contact point at the middle of the branch. The paper prints
-      // -1/2 r_ij x (w_i + w_j); the surface velocities of the two spheres give
-      // +1/2 r_ij x (w_i + w_j) = -1/2 (w_i + w_j) x r_ij (as in Silbert et al. 2001).
-      g.v_t = v_rel - g.v_n * g.n + (0.5 * g.distance) * cross(g.n, p.spin[i] + p.spin[j]);
+  ContactChunk chunk;
+  for (std::size_t begin = 0; begin < n_hit; begin += ContactChunk::kSize) {
+    const std::uint32_t* const hit = list.overlapping.data() + begin;
+    const std::size_t n = std::min(ContactChunk::kSize, n_hit - begin);
+    gather_contacts<Law::has_tangential, Law::has_tangential || observe>(p, list, hit, n, chunk);
+    evaluate_contacts<Law, observe>(law, dt, n, chunk);
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::uint32_t k = hit[c];
+      const std::uint32_t i = list.first[k], j = list.second[k];
+      const Vec3 f = ContactChunk::load(chunk.force, c);
+      force[i] += f;
+      force[j] -= f;
+      if constexpr (Law::has_tangential) {
+        const Vec3 t = ContactChunk::load(chunk.torque, c);
+        torque[i] += t;
+        torque[j] += t;
+        list.u_t[k] = ContactChunk::load(chunk.u, c);
+      }
+      const bool is_new = !list.touching[k];
+      list.touching[k] = 1;
+      counters.new_contacts += is_new;
+      if (chunk.overlap[c] > counters.max_overlap) {
+        counters.max_overlap = chunk.overlap[c];
+        counters.max_overlap_first = i;
+        counters.max_overlap_second = j;
+      }
+      if constexpr (observe)
+        sink->contact(i, j, ContactChunk::load(chunk.r, c), chunk.geometry(c), chunk.pair_force(c), is_new);
     }
-    if constexpr (Law::has_tangential) {
-      // The velocities above are predicted for t + dt; the contact points moved with these
-      // less the half kicks (engine.hpp), and that displacement is what loads the spring.
-      const Vec3 dk = p.kick[i] - p.kick[j];
-      const Vec3 moved_t = g.v_t - (dk - dot(dk, g.n) * g.n) -
-                           (0.5 * g.distance) * cross(g.n, p.spin_kick[i] + p.spin_kick[j]);
-      g.slip = dt * moved_t;
-    }
-    const contact::PairForce f = law.evaluate(g, u_t, dt);
-    const Vec3 f_total = f.f_n * g.n + f.f_t;  // A3
-    force[i] += f_total;
-    force[j] -= f_total;
-    if constexpr (Law::has_tangential) {
-      const Vec3 t = (-0.5 * g.distance) * cross(g.n, f.f_t);
-      torque[i] += t;
-      torque[j] += t;
-    }
-    const bool is_new = !list.touching[k];
-    list.touching[k] = 1;
-    counters.new_contacts += is_new;
-    if (g.overlap > counters.max_overlap) {
-      counters.max_overlap = g.overlap;
-      counters.max_overlap_first = i;
-      counters.max_overlap_second = j;
-    }
-    if constexpr (observe) sink->contact(i, j, r_ij, g, f, is_new);
   }
 }
 
