@@ -171,12 +171,13 @@ void Engine::correct() {
 }
 
 bool Engine::rebuild_needed() const {
+  // Counts every particle that moved more than skin/2 since the build: a sum that vectorises,
+  // cheaper than stopping at the first.
   const Particles& p = s_.particles;
-  const double limit2 = 0.25 * skin_ * skin_;  // moved more than skin/2
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (norm2(p.position[i] - position_at_build_[i]) > limit2) return true;
-  }
-  return false;
+  const double limit2 = 0.25 * skin_ * skin_;
+  std::size_t far = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) far += norm2(p.position[i] - position_at_build_[i]) > limit2;
+  return far > 0;
 }
 
 void Engine::store() {
