@@ -109,5 +109,35 @@ TEST(VerletList, ContactBookSurvivesPermutation) {
   EXPECT_EQ(found, history.size());
 }
 
+// The spatial order is a permutation that runs through the cells with the axis of fewest cells
+// fastest and that of most slowest: on a tall column (y) that is wide in x and narrow in z,
+// the sorted particles' y cell never decreases, and within a y layer neither does the x cell.
+TEST(SpatialOrder, TallestAxisSlowestNarrowestFastest) {
+  std::mt19937_64 rng(11);
+  const Box box{12.0, 3.0};
+  Particles p = random_particles(3000, box, 40.0, rng);
+  const double cell = 1.2;
+  const auto order = neighbor::spatial_order(p, cell);
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::uint32_t> identity(p.n_owned);
+  std::iota(identity.begin(), identity.end(), 0u);
+  ASSERT_EQ(sorted, identity);
+  neighbor::CellGrid grid;
+  grid.build(p.position, p.n_owned, cell);
+  ASSERT_GT(grid.dims()[1], grid.dims()[0]);
+  ASSERT_GT(grid.dims()[0], grid.dims()[2]);
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const auto a = grid.coords_of(p.position[order[k - 1]]), b = grid.coords_of(p.position[order[k]]);
+    ASSERT_LE(a[1], b[1]) << "at " << k;
+    if (a[1] == b[1]) {
+      ASSERT_LE(a[0], b[0]) << "at " << k;
+    }
+    if (a[1] == b[1] && a[0] == b[0]) {
+      ASSERT_LE(a[2], b[2]) << "at " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bagnold
