@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // A chunk of contacts in structure-of-arrays form: the pair loop gathers each contact's relative
 // kinematics into it, evaluates the law over it in SIMD lanes, then scatters the forces. Sized
-// to stay in the L1 cache (about 40 kB with the observer's fields).
+// to stay in the L1 cache (34 kB with the observer's fields).
 #pragma once
 
 #include <cstddef>

@@ -141,6 +141,7 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
     const std::size_t n = std::min(ContactChunk::kSize, n_hit - begin);
     gather_contacts<Law::has_tangential, Law::has_tangential || observe>(p, list, hit, n, chunk);
     evaluate_contacts<Law, observe>(law, dt, n, chunk);
+    // Scatter, in list order: forces and torques, history, contact flags and counters.
     for (std::size_t c = 0; c < n; ++c) {
       const std::uint32_t k = hit[c];
       const std::uint32_t i = list.first[k], j = list.second[k];
