@@ -213,4 +213,7 @@ for k in mean_vx ke_per_particle ke_rot_per_particle; do
     'BEGIN { printf "physics after the same steps: %s start %.6g, bagnold %.6g, LAMMPS %.6g, relative difference %.2e\n",
              k, s, b, l, (b - l) / (l != 0 ? l : 1) }'
 done
+# Each run of bagnold against the LAMMPS run that followed it: the spread of the ratio itself.
+pairs=$(for ((r = 0; r < ${#b_rates[@]}; r++)); do awk -v b="${b_rates[r]}" -v l="${l_rates[r]}" 'BEGIN { printf "%.3f\n", b / l }'; done)
+echo "ratio run by run: $(tr '\n' ' ' <<<"$pairs")(min-max $(minmax <<<"$pairs"), median $(median <<<"$pairs"))"
 awk -v b="$b_med" -v l="$l_med" 'BEGIN { printf "ratio_vs_lammps %.4f\n", b / l }'
