@@ -34,7 +34,8 @@
 #
 # Reported: particle-steps/s per core counting every particle the force loop handles (flowing +
 # base; LAMMPS's atom-steps likewise), LAMMPS from its "Loop time" (setup excluded), bagnold from
-# its step loop (the first step includes its neighbor build); the median and min-max of the runs.
+# its step loop (the first step includes its neighbor build); the median and min-max of the runs,
+# and the ratio of each bagnold run to the LAMMPS run after it.
 # Memory per particle: peak RSS (GNU time %M, else bagnold's getrusage) / particles, and "net":
 # bagnold peak RSS minus its RSS at the start of main, LAMMPS peak RSS minus that of an lmp that
 # reads no data (MPI and libraries only); LAMMPS's own "Per MPI rank memory allocation" too.
