@@ -22,6 +22,8 @@ void CellGrid::build(const std::vector<Vec3>& positions, std::size_t n, double m
     inv[k] = extent > 0.0 ? dims_[k] / extent : 0.0;
   }
   inv_edge_ = {inv[0], inv[1], inv[2]};
+  axis_ = {0, 1, 2};
+  std::stable_sort(axis_.begin(), axis_.end(), [&](int a, int b) { return dims_[a] < dims_[b]; });
 
   const int n_cells = dims_[0] * dims_[1] * dims_[2];
   start_.assign(n_cells + 1, 0);

@@ -2,7 +2,6 @@
 #include "bagnold/neighbor/verlet_list.hpp"
 
 #include <algorithm>
-#include <array>
 #include <numeric>
 
 #include "bagnold/core/reorder.hpp"
@@ -99,25 +98,9 @@ void ContactBook::permute(const std::vector<std::uint32_t>& order) {
 }
 
 std::vector<std::uint32_t> spatial_order(const Particles& p, double cell) {
-  // Cells in lexicographic order with the axis of fewest cells running fastest and that of most
-  // (the chute's height) slowest: a particle's partners then lie within the fewest particles of
-  // it in memory (a window of the two faster axes' cells; 8 x 16 cells, not 16 x 30, on the
-  // 8000-sphere chute).
   CellGrid grid;
   grid.build(p.position, p.n_owned, cell);
-  const auto dims = grid.dims();
-  std::array<int, 3> axis{0, 1, 2};
-  std::stable_sort(axis.begin(), axis.end(), [&](int a, int b) { return dims[a] < dims[b]; });
-  std::vector<std::uint32_t> key(p.n_owned), start(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2] + 1, 0);
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const auto c = grid.coords_of(p.position[i]);
-    key[i] = static_cast<std::uint32_t>((c[axis[2]] * dims[axis[1]] + c[axis[1]]) * dims[axis[0]] + c[axis[0]]);
-    ++start[key[i] + 1];
-  }
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<std::uint32_t> order(p.n_owned);
-  for (std::size_t i = 0; i < p.n_owned; ++i) order[start[key[i]]++] = static_cast<std::uint32_t>(i);
-  return order;
+  return {grid.members().begin(), grid.members().end()};
 }
 
 

@@ -20,7 +20,13 @@ class CellGrid {
   std::array<int, 3> dims() const { return dims_; }
   int cell_of(const Vec3& r) const;
   std::array<int, 3> coords_of(const Vec3& r) const;
-  int index(int cx, int cy, int cz) const { return (cz * dims_[1] + cy) * dims_[0] + cx; }
+  // Cells run with the axis of fewest cells fastest and that of most (the chute's height) slowest:
+  // members() then keep a particle's partners within the fewest particles of it in memory (a
+  // window of the two faster axes' cells: 8 x 16 on the 8000-sphere chute, not 16 x 30).
+  int index(int cx, int cy, int cz) const {
+    const int c[3] = {cx, cy, cz};
+    return (c[axis_[2]] * dims_[axis_[1]] + c[axis_[1]]) * dims_[axis_[0]] + c[axis_[0]];
+  }
   // Particles of cell c: members()[begin(c) .. begin(c+1)).
   std::uint32_t begin(int c) const { return start_[c]; }
   const std::vector<std::uint32_t>& members() const { return members_; }
@@ -29,6 +35,7 @@ class CellGrid {
   Vec3 lo_;
   Vec3 inv_edge_;
   std::array<int, 3> dims_{1, 1, 1};
+  std::array<int, 3> axis_{0, 1, 2};  // fastest to slowest
   std::vector<std::uint32_t> start_;    // size cells + 1
   std::vector<std::uint32_t> members_;  // particle indices sorted by cell
 };
