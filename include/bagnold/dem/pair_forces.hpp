@@ -38,17 +38,23 @@ std::size_t find_overlapping(const Particles& p, neighbor::VerletList& list) {
   constexpr double d2 = kDiameter * kDiameter;
   const std::size_t n_pairs = list.pairs();
   list.overlapping.resize(n_pairs);
+  // Plain pointers, not the vectors: a store to the flags (bytes, which may alias anything) would
+  // otherwise make every vector's data pointer be loaded again for the next entry.
+  const Vec3* const position = p.position.data();
+  const std::uint32_t* const first = list.first.data();
+  const std::uint32_t* const second = list.second.data();
+  Vec3* const u_t = list.u_t.data();
   std::uint32_t* const hit = list.overlapping.data();
   std::uint8_t* const touching = list.touching.data();
   std::size_t n_hit = 0;
   for (std::uint32_t k = 0; k < n_pairs; ++k) {
-    const Vec3 r_ij = p.position[list.first[k]] - p.position[list.second[k]];
+    const Vec3 r_ij = position[first[k]] - position[second[k]];
     // !(>=): a NaN distance counts as a contact, as it always did, so the NaN reaches the forces.
     const std::uint8_t overlap = !(norm2(r_ij) >= d2);
     hit[n_hit] = k;
     n_hit += overlap;
     if constexpr (kHistory) {
-      if (touching[k] > overlap) list.u_t[k] = {};  // rare: taken only as a contact ends
+      if (touching[k] > overlap) u_t[k] = {};  // rare: taken only as a contact ends
     }
     touching[k] &= overlap;
   }
@@ -133,8 +139,16 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
                  ContactCounters& counters, Sink sink) {
   constexpr bool observe = !std::is_same_v<Sink, std::nullptr_t>;
   const std::size_t n_hit = find_overlapping<Law::has_tangential>(p, list);
+  // Plain pointers and local counters, as in find_overlapping: the flag stores alias anything.
   Vec3* const force = p.force.data();
   Vec3* const torque = p.torque.data();
+  const std::uint32_t* const first = list.first.data();
+  const std::uint32_t* const second = list.second.data();
+  Vec3* const u_t = list.u_t.data();
+  std::uint8_t* const touching = list.touching.data();
+  std::uint64_t new_contacts = 0;
+  double max_overlap = counters.max_overlap;
+  std::size_t max_first = counters.max_overlap_first, max_second = counters.max_overlap_second;
   ContactChunk chunk;
   for (std::size_t begin = 0; begin < n_hit; begin += ContactChunk::kSize) {
     const std::uint32_t* const hit = list.overlapping.data() + begin;
@@ -144,7 +158,7 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
     // Scatter, in list order: forces and torques, history, contact flags and counters.
     for (std::size_t c = 0; c < n; ++c) {
       const std::uint32_t k = hit[c];
-      const std::uint32_t i = list.first[k], j = list.second[k];
+      const std::uint32_t i = first[k], j = second[k];
       const Vec3 f = ContactChunk::load(chunk.force, c);
       force[i] += f;
       force[j] -= f;
@@ -152,20 +166,24 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
         const Vec3 t = ContactChunk::load(chunk.torque, c);
         torque[i] += t;
         torque[j] += t;
-        list.u_t[k] = ContactChunk::load(chunk.u, c);
+        u_t[k] = ContactChunk::load(chunk.u, c);
       }
-      const bool is_new = !list.touching[k];
-      list.touching[k] = 1;
-      counters.new_contacts += is_new;
-      if (chunk.overlap[c] > counters.max_overlap) {
-        counters.max_overlap = chunk.overlap[c];
-        counters.max_overlap_first = i;
-        counters.max_overlap_second = j;
+      const bool is_new = !touching[k];
+      touching[k] = 1;
+      new_contacts += is_new;
+      if (chunk.overlap[c] > max_overlap) {
+        max_overlap = chunk.overlap[c];
+        max_first = i;
+        max_second = j;
       }
       if constexpr (observe)
         sink->contact(i, j, ContactChunk::load(chunk.r, c), chunk.geometry(c), chunk.pair_force(c), is_new);
     }
   }
+  counters.new_contacts += new_contacts;
+  counters.max_overlap = max_overlap;
+  counters.max_overlap_first = max_first;
+  counters.max_overlap_second = max_second;
 }
 
 }  // namespace bagnold::dem
