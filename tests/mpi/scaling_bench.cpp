@@ -105,12 +105,21 @@ int main(int argc, char** argv) {
     const double compute = comm.max((t.pair - timers_before.pair) + (t.neighbor - timers_before.neighbor) +
                                     (t.integrate - timers_before.integrate)) / steps;
     const double exchange = comm.max(t.ghosts - timers_before.ghosts) / steps;
+    // The pair loop's work on the busiest rank over the mean: list entries and contacts (the
+    // balance above counts particles, frozen ones included).
+    const auto& list = engine.list();
+    double contacts = 0.0;
+    for (std::size_t k = 0; k < list.pairs(); ++k) contacts += list.touching[k];
+    const auto busiest = [&](double x) { return comm.max(x) / (comm.sum(x) / comm.size()); };
+    const double entries_balance = busiest(static_cast<double>(list.pairs())), contacts_balance = busiest(contacts);
     if (comm.rank() == 0)
       std::printf("ranks %d particles %zu base %.0fx%.0f steps %d wall_s %.4f s_per_step %.6e particle_steps_per_s %.4e "
                   "ghosts_per_rank %.0f bytes_per_step_per_rank %.0f (max %.0f) rebuilds %llu bytes_per_rebuild_per_rank %.0f "
-                  "imbalance %.3f compute_s_per_step %.6e exchange_s_per_step %.6e\n",
+                  "imbalance %.3f entries_balance %.3f contacts_balance %.3f compute_s_per_step %.6e "
+                  "exchange_s_per_step %.6e\n",
                   comm.size(), flowing, scene.box.base_x, scene.box.base_z, steps, wall, wall / steps, static_cast<double>(flowing) * steps / wall,
-                  ghosts, bytes_mean, bytes_max, static_cast<unsigned long long>(rebuilds), build_bytes, imbalance, compute, exchange);
+                  ghosts, bytes_mean, bytes_max, static_cast<unsigned long long>(rebuilds), build_bytes, imbalance,
+                  entries_balance, contacts_balance, compute, exchange);
   }
   MPI_Finalize();
   return 0;
