@@ -456,9 +456,11 @@ RunStatus Engine::run(std::uint64_t until_collisions, double until_time, Collisi
       continue;
     }
     const std::int32_t i = static_cast<std::int32_t>(tree_.top());
+    tree_.prefetch(i);  // every event ends with an update of i (and of j): start those loads now
     const Event& e = event_[i];
     if (e.collision_time <= e.crossing_time) {
       const std::int32_t j = e.partner;
+      tree_.prefetch(j);
       if (kin_[j].count != e.partner_count) {
         ++stats_.stale_events;
         predict(i);

@@ -31,6 +31,10 @@ class EventTree {
   double top_key() const { return node(0).key; }
   double key(std::size_t i) const { return node(first_leaf_ + i).key; }
 
+  // Brings the leaf group of index i towards the cache: an update starts there, and at large N the
+  // leaves are out of cache.
+  void prefetch(std::size_t i) const { __builtin_prefetch(&groups_[(first_leaf_ + i) / 4]); }
+
   void update(std::size_t i, double key) {
     std::size_t c = first_leaf_ + i;
     node(c).key = key;
