@@ -455,11 +455,13 @@ RunStatus Engine::run(std::uint64_t until_collisions, double until_time, Collisi
       pass_window_event();
       continue;
     }
+    // i and its partner j come from the root together, so that the loads of event_[i] and kin_[j]
+    // (the staleness test) overlap; at large N both miss the cache.
     const std::int32_t i = static_cast<std::int32_t>(tree_.top());
+    const std::int32_t j = tree_.top_tag();
     tree_.prefetch(i);  // every event ends with an update of i (and of j): start those loads now
     const Event& e = event_[i];
-    if (e.collision_time <= e.crossing_time) {
-      const std::int32_t j = e.partner;
+    if (j >= 0) {
       tree_.prefetch(j);
       if (kin_[j].count != e.partner_count) {
         ++stats_.stale_events;

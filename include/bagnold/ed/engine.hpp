@@ -181,7 +181,12 @@ class Engine {
   }
   void predict_crossing(std::int32_t i);
   void predict_pair(std::int32_t i, std::int32_t j);  // both afresh, after their collision
-  void schedule(std::int32_t i) { tree_.update(i, std::min(event_[i].collision_time, event_[i].crossing_time)); }
+  // Keyed by the earlier event, tagged with the partner if that is a collision (−1: a crossing).
+  void schedule(std::int32_t i) {
+    const Event& e = event_[i];
+    const bool collision = e.collision_time <= e.crossing_time;
+    tree_.update(i, collision ? e.collision_time : e.crossing_time, collision ? e.partner : -1);
+  }
   void rebuild();  // cells, predictions and tree from the present state
   RunStatus collide(std::int32_t i, std::int32_t j, CollisionObserver* observer);
   void cross(std::int32_t i, CollisionObserver* observer);

@@ -5,6 +5,7 @@
 // stops as soon as a match result is unchanged. Four children of 16 bytes fill one cache line (the
 // nodes are stored in aligned groups of four), so a replay reads one line per level, half the levels
 // of a binary tree. Ties go to the lowest index, as in a binary tree that prefers its left child.
+// Each key carries a tag, copied with it up the tree.
 //
 // Layout: group g holds nodes 4g … 4g+3; the children of node p are group p + 1. The root is node 0
 // (its group-mates are unused), level l starts at first(l) = 4 (first(l−1) + 1) and holds 4^l nodes.
@@ -29,20 +30,24 @@ class EventTree {
 
   std::uint32_t top() const { return node(0).index; }
   double top_key() const { return node(0).key; }
+  // A value that travels with the key (the engine's partner of a collision): read with top(), it
+  // lets the loads that depend on both start together.
+  std::int32_t top_tag() const { return node(0).tag; }
   double key(std::size_t i) const { return node(first_leaf_ + i).key; }
 
   // Brings the leaf group of index i towards the cache: an update starts there, and at large N the
   // leaves are out of cache.
   void prefetch(std::size_t i) const { __builtin_prefetch(&groups_[(first_leaf_ + i) / 4]); }
 
-  void update(std::size_t i, double key) {
+  void update(std::size_t i, double key, std::int32_t tag = -1) {
     std::size_t c = first_leaf_ + i;
     node(c).key = key;
+    node(c).tag = tag;
     while (c > 0) {
       c = c / 4 - 1;
       const Node best = winner(c);
       Node& parent = node(c);
-      if (best.index == parent.index && best.key == parent.key) break;
+      if (best.index == parent.index && best.key == parent.key && best.tag == parent.tag) break;
       parent = best;
     }
   }
@@ -51,6 +56,7 @@ class EventTree {
   struct Node {
     double key = std::numeric_limits<double>::infinity();
     std::uint32_t index = 0;
+    std::int32_t tag = -1;  // fills the padding: a node stays 16 bytes
   };
   struct alignas(64) Group {
     Node node[4];
