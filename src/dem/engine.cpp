@@ -140,33 +140,45 @@ void Engine::predict() {
   // predicted v(t+dt) = v + dt a, so that the dashpots act on the velocity of the same instant as
   // the overlap (with the half-step velocity the restitution is only first order in dt); the
   // tangential spring follows the displacement v + kick that the particles actually made.
+  // Plain pointers and locals: a store through one Vec3 array could otherwise alias the others'
+  // data pointers and dt_, and force them to be loaded again for every particle.
   Particles& p = s_.particles;
   constexpr double inv_m = 1.0 / kMass, inv_i = 1.0 / kInertia;
-  const double half_dt = 0.5 * dt_;
+  const double dt = dt_, half_dt = 0.5 * dt_;
+  const bool spins = has_tangential_;
+  const std::uint8_t* const frozen = p.frozen.data();
+  const Vec3 *const force = p.force.data(), *const torque = p.torque.data();
+  Vec3 *const x = p.position.data(), *const v = p.velocity.data(), *const w = p.spin.data();
+  Vec3 *const kick = p.kick.data(), *const spin_kick = p.spin_kick.data();
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (p.frozen[i]) {
-      p.kick[i] = p.spin_kick[i] = {};  // a particle frozen after moving (the pour) must not slip
+    if (frozen[i]) {
+      kick[i] = spin_kick[i] = {};  // a particle frozen after moving (the pour) must not slip
       continue;
     }
-    p.kick[i] = (half_dt * inv_m) * p.force[i];
-    p.position[i] += dt_ * (p.velocity[i] + p.kick[i]);
-    p.velocity[i] += 2.0 * p.kick[i];
-    if (has_tangential_) {
-      p.spin_kick[i] = (half_dt * inv_i) * p.torque[i];
-      p.spin[i] += 2.0 * p.spin_kick[i];
+    kick[i] = (half_dt * inv_m) * force[i];
+    x[i] += dt * (v[i] + kick[i]);
+    v[i] += 2.0 * kick[i];
+    if (spins) {
+      spin_kick[i] = (half_dt * inv_i) * torque[i];
+      w[i] += 2.0 * spin_kick[i];
     }
   }
 }
 
 void Engine::correct() {
-  // v(t+dt) = v + dt/2 (a(t) + a(t+dt)) = predicted - kick + dt/2 a(t+dt).
+  // v(t+dt) = v + dt/2 (a(t) + a(t+dt)) = predicted - kick + dt/2 a(t+dt). Pointers as in predict.
   Particles& p = s_.particles;
   constexpr double inv_m = 1.0 / kMass, inv_i = 1.0 / kInertia;
   const double half_dt = 0.5 * dt_;
+  const bool spins = has_tangential_;
+  const std::uint8_t* const frozen = p.frozen.data();
+  const Vec3 *const force = p.force.data(), *const torque = p.torque.data();
+  const Vec3 *const kick = p.kick.data(), *const spin_kick = p.spin_kick.data();
+  Vec3 *const v = p.velocity.data(), *const w = p.spin.data();
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (p.frozen[i]) continue;
-    p.velocity[i] += (half_dt * inv_m) * p.force[i] - p.kick[i];
-    if (has_tangential_) p.spin[i] += (half_dt * inv_i) * p.torque[i] - p.spin_kick[i];
+    if (frozen[i]) continue;
+    v[i] += (half_dt * inv_m) * force[i] - kick[i];
+    if (spins) w[i] += (half_dt * inv_i) * torque[i] - spin_kick[i];
   }
 }
 
