@@ -47,4 +47,21 @@ void Particles::add_ghost(std::size_t source, const Vec3& shift) {
   ghost_source.push_back(static_cast<std::int32_t>(source));
 }
 
+void Particles::erase_ghosts(std::size_t first, std::size_t count) {
+  const auto erase = [first, count](auto& field) {
+    const auto at = field.begin() + static_cast<std::ptrdiff_t>(first);
+    field.erase(at, at + static_cast<std::ptrdiff_t>(count));
+  };
+  erase(id);
+  erase(position);
+  erase(velocity);
+  erase(spin);
+  erase(force);
+  erase(torque);
+  erase(kick);
+  erase(spin_kick);
+  erase(frozen);
+  erase(ghost_source);
+}
+
 }  // namespace bagnold

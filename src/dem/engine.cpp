@@ -226,9 +226,12 @@ void Engine::rebuild() {
   if (!failure.empty()) throw NumericalFailure(failure);
   std::vector<parallel::Link> links;  // touching pairs, for a partitioner that weighs them
   if (comm_.size() > 1 && list_built_ && partitioner_->wants_links()) {
-    for (std::size_t i = 0; i < p.n_owned; ++i)
-      for (std::uint32_t k = list_.offset[i]; k < list_.offset[i + 1]; ++k)
-        if (list_.touching[k]) links.push_back({p.position[i], p.position[list_.second[k]]});
+    for (std::size_t k = 0; k < list_.pairs(); ++k) {
+      if (!list_.touching[k]) continue;
+      Vec3 r_j = p.position[list_.second[k]];
+      if (k >= list_.direct) r_j += list_.image_shift[k - list_.direct];
+      links.push_back({p.position[list_.first[k]], r_j});
+    }
   }
   store();
   if (s_.contacts.offset.size() != p.n_owned + 1) s_.contacts.offset.assign(p.n_owned + 1, 0);
@@ -239,11 +242,20 @@ void Engine::rebuild() {
   s_.contacts.permute(order);
   comm_.build_ghosts(p, s_.box, cutoff_, map_, halo_);
   relay_->forget_copies();
-  neighbor::build_verlet_list(p, cutoff_, has_tangential_, grid_, list_);
-  neighbor::unpack_contacts(s_.contacts, p, list_);
+  build_list(cutoff_);
   position_at_build_.assign(p.position.begin(), p.position.begin() + p.n_owned);
   list_built_ = true;
   ++rebuilds_;
+}
+
+void Engine::build_list(double cutoff) {
+  // The periodic images live in the list as shifts of their particles, not in ghost slots:
+  // nothing to copy to them before the forces, nothing to fold back after.
+  Particles& p = s_.particles;
+  const neighbor::ImageSlots images{halo_.receives[0].first, halo_.sends[0].source, halo_.sends[0].shift};
+  neighbor::build_verlet_list(p, cutoff, has_tangential_, grid_, list_, images);
+  parallel::drop_images(p, halo_);
+  neighbor::unpack_contacts(s_.contacts, p, list_);
 }
 
 void Engine::forces(ContactSink* sink) {
@@ -284,8 +296,7 @@ void Engine::resume() {
   const double wide = cutoff_ + skin_;
   comm_.build_ghosts(p, s_.box, wide, map_, halo_, parallel::Wrap::no);
   relay_->forget_copies();
-  neighbor::build_verlet_list(p, wide, has_tangential_, grid_, list_);
-  neighbor::unpack_contacts(s_.contacts, p, list_);
+  build_list(wide);
   position_at_build_ = s_.position_at_build;
   list_built_ = true;
 }

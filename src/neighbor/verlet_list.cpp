@@ -9,16 +9,21 @@
 namespace bagnold::neighbor {
 
 void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, CellGrid& grid,
-                       VerletList& list) {
+                       VerletList& list, const ImageSlots& images) {
   grid.build(p.position, p.size(), cutoff);
   const auto dims = grid.dims();
   const auto& members = grid.members();
   const double cutoff2 = cutoff * cutoff;
+  const auto n_images = static_cast<std::uint32_t>(images.source.size());
+  const std::uint32_t end_image = images.first + n_images;
+  std::vector<std::uint32_t> image_first, image_slot;  // the image entries, kept aside until the end
 
   list.offset.assign(p.n_owned + 1, 0);
+  list.image_offset.assign(p.n_owned + 1, 0);
   list.second.clear();
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     list.offset[i] = static_cast<std::uint32_t>(list.second.size());
+    list.image_offset[i] = static_cast<std::uint32_t>(image_slot.size());
     const Vec3 ri = p.position[i];
     const auto c = grid.coords_of(ri);
     for (int dz = -1; dz <= 1; ++dz) {
@@ -40,12 +45,33 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
       }
     }
     // Ascending partner order makes the force sum independent of the cell traversal.
-    std::sort(list.second.begin() + list.offset[i], list.second.end());
+    const auto begin = list.second.begin() + list.offset[i];
+    std::sort(begin, list.second.end());
+    // The images go aside; the slots after them move down by their count (drop_images).
+    auto kept = begin;
+    for (auto it = begin; it != list.second.end(); ++it) {
+      if (*it >= images.first && *it < end_image) {
+        image_first.push_back(static_cast<std::uint32_t>(i));
+        image_slot.push_back(*it);
+      } else {
+        *kept++ = *it < end_image ? *it : *it - n_images;
+      }
+    }
+    list.second.erase(kept, list.second.end());
   }
-  list.offset[p.n_owned] = static_cast<std::uint32_t>(list.second.size());
-  list.first.resize(list.pairs());
+  list.direct = list.second.size();
+  list.offset[p.n_owned] = static_cast<std::uint32_t>(list.direct);
+  list.image_offset[p.n_owned] = static_cast<std::uint32_t>(image_slot.size());
+  for (auto& o : list.image_offset) o += static_cast<std::uint32_t>(list.direct);
+  list.first.resize(list.direct);
   for (std::size_t i = 0; i < p.n_owned; ++i)
     std::fill(list.first.begin() + list.offset[i], list.first.begin() + list.offset[i + 1], i);
+  list.first.insert(list.first.end(), image_first.begin(), image_first.end());
+  list.image_shift.resize(image_slot.size());
+  for (std::size_t m = 0; m < image_slot.size(); ++m) {
+    list.second.push_back(images.source[image_slot[m] - images.first]);
+    list.image_shift[m] = images.shift[image_slot[m] - images.first];
+  }
   list.touching.assign(list.pairs(), 0);
   if (keep_tangential) list.u_t.assign(list.pairs(), Vec3{});
   else list.u_t.clear();
@@ -55,13 +81,17 @@ ContactBook pack_contacts(const Particles& p, const VerletList& list) {
   ContactBook book;
   book.offset.assign(p.n_owned + 1, 0);
   const bool has_u = !list.u_t.empty();
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    book.offset[i] = static_cast<std::uint32_t>(book.size());
-    for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
+  const auto pack = [&](std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t k = begin; k < end; ++k) {
       if (!list.touching[k]) continue;
       book.partner_id.push_back(p.id[list.second[k]]);
       book.u_t.push_back(has_u ? list.u_t[k] : Vec3{});
     }
+  };
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    book.offset[i] = static_cast<std::uint32_t>(book.size());
+    pack(list.offset[i], list.offset[i + 1]);
+    pack(list.image_offset[i], list.image_offset[i + 1]);
   }
   book.offset[p.n_owned] = static_cast<std::uint32_t>(book.size());
   return book;
@@ -69,16 +99,18 @@ ContactBook pack_contacts(const Particles& p, const VerletList& list) {
 
 void unpack_contacts(const ContactBook& book, const Particles& p, VerletList& list) {
   const bool has_u = !list.u_t.empty();
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    for (std::uint32_t b = book.offset[i]; b < book.offset[i + 1]; ++b) {
-      for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-        if (p.id[list.second[k]] != book.partner_id[b]) continue;
-        list.touching[k] = 1;
-        if (has_u) list.u_t[k] = book.u_t[b];
-        break;
-      }
+  const auto find = [&](std::uint32_t b, std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t k = begin; k < end; ++k) {
+      if (p.id[list.second[k]] != book.partner_id[b]) continue;
+      list.touching[k] = 1;
+      if (has_u) list.u_t[k] = book.u_t[b];
+      return true;
     }
-  }
+    return false;
+  };
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    for (std::uint32_t b = book.offset[i]; b < book.offset[i + 1]; ++b)
+      if (!find(b, list.offset[i], list.offset[i + 1])) find(b, list.image_offset[i], list.image_offset[i + 1]);
 }
 
 void ContactBook::permute(const std::vector<std::uint32_t>& order) {

@@ -259,6 +259,15 @@ void Communicator::reverse_send(const Halo& halo, const std::vector<std::uint32_
   }
 }
 
+void drop_images(Particles& p, Halo& halo) {
+  Halo::Receive& images = halo.receives[0];
+  p.erase_ghosts(images.first, images.count);
+  for (std::size_t m = 1; m < halo.receives.size(); ++m) halo.receives[m].first -= images.count;
+  images.count = 0;
+  halo.sends[0].source.clear();
+  halo.sends[0].shift.clear();
+}
+
 void build_periodic_ghosts(Particles& p, const Box& box, double width, Halo& halo, Wrap wrap) {
   Communicator::serial().build_ghosts(p, box, width, OwnershipMap::single(box.lx), halo, wrap);
 }

@@ -12,8 +12,9 @@
 // On sampling steps a pair whose second is another rank's particle is also reported to the sink
 // on that particle's owner: the evaluating rank sends it the contact as it computed it (force,
 // geometry, is_new), which that rank reports seen from its side (diagnostics contract,
-// chute_statistics.hpp). On one rank the code path is the same and the ghosts are the periodic
-// images only.
+// chute_statistics.hpp). On one rank the code path is the same. Periodic images of a rank's own
+// particles are ghosts only while the list is built; the list then pairs the particles
+// themselves, shifted (neighbor::build_verlet_list), so on one rank no ghost is left.
 #pragma once
 
 #include <cstdint>
@@ -80,6 +81,7 @@ class Engine {
   void correct();
   bool rebuild_needed() const;
   void rebuild();
+  void build_list(double cutoff);  // ghosts built: Verlet list with the images as shifts, history
   void balance(const std::vector<parallel::Link>& links);
   void forces(ContactSink* sink);
   parallel::Fields fields() const { return has_tangential_ ? parallel::Fields::tangential : parallel::Fields::normal; }

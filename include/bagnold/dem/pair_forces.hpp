@@ -30,25 +30,27 @@ struct ContactCounters {
   std::size_t max_overlap_first = 0, max_overlap_second = 0;
 };
 
-// First pass: the entries that overlap now, ascending, into list.overlapping; returns how many.
+// First pass: the entries [begin, end) that overlap now, ascending, into hit; returns how many.
+// kImages: the part of the list past list.direct, whose seconds are displaced by their shifts.
 // A pair that has parted forgets its history here; one that overlaps keeps its touching flag
 // for the second pass to tell a new contact.
-template <bool kHistory>
-std::size_t find_overlapping(const Particles& p, neighbor::VerletList& list) {
+template <bool kHistory, bool kImages>
+std::size_t find_overlapping(const Particles& p, neighbor::VerletList& list, std::uint32_t begin,
+                             std::uint32_t end, std::uint32_t* const hit) {
   constexpr double d2 = kDiameter * kDiameter;
-  const std::size_t n_pairs = list.pairs();
-  list.overlapping.resize(n_pairs);
   // Plain pointers, not the vectors: a store to the flags (bytes, which may alias anything) would
   // otherwise make every vector's data pointer be loaded again for the next entry.
   const Vec3* const position = p.position.data();
   const std::uint32_t* const first = list.first.data();
   const std::uint32_t* const second = list.second.data();
+  const Vec3* const shift = list.image_shift.data();  // kImages: begin is list.direct
   Vec3* const u_t = list.u_t.data();
-  std::uint32_t* const hit = list.overlapping.data();
   std::uint8_t* const touching = list.touching.data();
   std::size_t n_hit = 0;
-  for (std::uint32_t k = 0; k < n_pairs; ++k) {
-    const Vec3 r_ij = position[first[k]] - position[second[k]];
+  for (std::uint32_t k = begin; k < end; ++k) {
+    Vec3 r_j = position[second[k]];
+    if constexpr (kImages) r_j += shift[k - begin];
+    const Vec3 r_ij = position[first[k]] - r_j;
     // !(>=): a NaN distance counts as a contact, as it always did, so the NaN reaches the forces.
     const std::uint8_t overlap = !(norm2(r_ij) >= d2);
     hit[n_hit] = k;
@@ -62,13 +64,15 @@ std::size_t find_overlapping(const Particles& p, neighbor::VerletList& list) {
 }
 
 // Contacts hit[0, n) of the list into the chunk.
-template <bool kHistory, bool kSpin>
+template <bool kHistory, bool kSpin, bool kImages>
 void gather_contacts(const Particles& p, const neighbor::VerletList& list, const std::uint32_t* hit,
                      std::size_t n, ContactChunk& chunk) {
   for (std::size_t c = 0; c < n; ++c) {
     const std::uint32_t k = hit[c];
     const std::uint32_t i = list.first[k], j = list.second[k];
-    ContactChunk::store(chunk.r, c, p.position[i] - p.position[j]);
+    Vec3 r_j = p.position[j];
+    if constexpr (kImages) r_j += list.image_shift[k - list.direct];
+    ContactChunk::store(chunk.r, c, p.position[i] - r_j);
     ContactChunk::store(chunk.v, c, p.velocity[i] - p.velocity[j]);
     if constexpr (kSpin) ContactChunk::store(chunk.w, c, p.spin[i] + p.spin[j]);
     if constexpr (kHistory) {
@@ -133,12 +137,12 @@ void evaluate_contacts(const Law& law, double dt, std::size_t n, ContactChunk& c
   }
 }
 
-// Sink is ContactSink* (sampling steps) or std::nullptr_t (every other step: no observer code).
-template <class Law, class Sink>
-void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, double dt,
-                 ContactCounters& counters, Sink sink) {
+// The contacts hit[0, n_hit) a chunk at a time: gathered, evaluated, and their forces and
+// history scattered back, in list order. kImages: they are entries past list.direct.
+template <class Law, bool kImages, class Sink>
+void chunked_contacts(const Law& law, Particles& p, neighbor::VerletList& list, double dt, const std::uint32_t* hit,
+                      std::size_t n_hit, ContactCounters& counters, Sink sink) {
   constexpr bool observe = !std::is_same_v<Sink, std::nullptr_t>;
-  const std::size_t n_hit = find_overlapping<Law::has_tangential>(p, list);
   // Plain pointers and local counters, as in find_overlapping: the flag stores alias anything.
   Vec3* const force = p.force.data();
   Vec3* const torque = p.torque.data();
@@ -151,13 +155,12 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
   std::size_t max_first = counters.max_overlap_first, max_second = counters.max_overlap_second;
   ContactChunk chunk;
   for (std::size_t begin = 0; begin < n_hit; begin += ContactChunk::kSize) {
-    const std::uint32_t* const hit = list.overlapping.data() + begin;
+    const std::uint32_t* const chunk_hit = hit + begin;
     const std::size_t n = std::min(ContactChunk::kSize, n_hit - begin);
-    gather_contacts<Law::has_tangential, Law::has_tangential || observe>(p, list, hit, n, chunk);
+    gather_contacts<Law::has_tangential, Law::has_tangential || observe, kImages>(p, list, chunk_hit, n, chunk);
     evaluate_contacts<Law, observe>(law, dt, n, chunk);
-    // Scatter, in list order: forces and torques, history, contact flags and counters.
     for (std::size_t c = 0; c < n; ++c) {
-      const std::uint32_t k = hit[c];
+      const std::uint32_t k = chunk_hit[c];
       const std::uint32_t i = first[k], j = second[k];
       const Vec3 f = ContactChunk::load(chunk.force, c);
       force[i] += f;
@@ -184,6 +187,21 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
   counters.max_overlap = max_overlap;
   counters.max_overlap_first = max_first;
   counters.max_overlap_second = max_second;
+}
+
+// Sink is ContactSink* (sampling steps) or std::nullptr_t (every other step: no observer code).
+// The direct entries first, then the images.
+template <class Law, class Sink>
+void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, double dt,
+                 ContactCounters& counters, Sink sink) {
+  constexpr bool history = Law::has_tangential;
+  const auto direct = static_cast<std::uint32_t>(list.direct), end = static_cast<std::uint32_t>(list.pairs());
+  list.overlapping.resize(list.pairs());
+  std::uint32_t* const hit = list.overlapping.data();
+  const std::size_t n_direct = find_overlapping<history, false>(p, list, 0, direct, hit);
+  const std::size_t n_images = find_overlapping<history, true>(p, list, direct, end, hit + n_direct);
+  chunked_contacts<Law, false>(law, p, list, dt, hit, n_direct, counters, sink);
+  chunked_contacts<Law, true>(law, p, list, dt, hit + n_direct, n_images, counters, sink);
 }
 
 }  // namespace bagnold::dem

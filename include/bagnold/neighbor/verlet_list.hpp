@@ -6,6 +6,9 @@
 //            is listed exactly once on the rank that owns its lower-id particle, and is always
 //            evaluated with the same orientation (r_ij = r_first - r_second) whoever computes it.
 //   second   owned or ghost. Forces on a ghost second are folded back to its owner afterwards.
+//   image    an entry whose partner is a periodic image of an owned particle: second is that
+//            particle itself, displaced by the entry's image shift, so that images need no ghost
+//            slots (no copying before the forces, no folding back after).
 //   u_t      tangential displacement of the pair since its contact began (A5), one per list entry.
 //   touching the pair overlapped at the last force evaluation; a pair that overlaps now and did
 //            not then is a new contact ("collision", Sec. V).
@@ -17,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "bagnold/core/particles.hpp"
@@ -24,13 +28,18 @@
 
 namespace bagnold::neighbor {
 
+// Entries [0, direct) pair a first with an owned particle or a ghost; entries [direct, pairs())
+// are images (none unless the build was given image slots). Both parts are grouped by first, ascending.
 struct VerletList {
-  std::vector<std::uint32_t> offset;  // n_owned + 1; pairs of first i: [offset[i], offset[i+1])
-  std::vector<std::uint32_t> first;   // owned index of the first, per pair (the force loop's)
-  std::vector<std::uint32_t> second;  // local index of the partner
-  std::vector<Vec3> u_t;              // empty when the law keeps no tangential history
+  std::vector<std::uint32_t> offset;        // n_owned + 1; direct pairs of first i: [offset[i], offset[i+1])
+  std::vector<std::uint32_t> image_offset;  // n_owned + 1; its images: [image_offset[i], image_offset[i+1])
+  std::vector<std::uint32_t> first;         // owned index of the first, per pair (the force loop's)
+  std::vector<std::uint32_t> second;        // local index of the partner
+  std::vector<Vec3> image_shift;            // entry direct + m: r_second = position[second] + image_shift[m]
+  std::vector<Vec3> u_t;                    // empty when the law keeps no tangential history
   std::vector<std::uint8_t> touching;
   std::vector<std::uint32_t> overlapping;  // the force loop's scratch: entries overlapping now
+  std::size_t direct = 0;
 
   std::size_t pairs() const { return second.size(); }
 };
@@ -46,9 +55,19 @@ struct ContactBook {
   void permute(const std::vector<std::uint32_t>& order);
 };
 
-// All pairs (i owned, j) with id_i < id_j, |r_ij| < cutoff, not both frozen.
+// Ghost slots [first, first + source.size()) that are periodic images: slot first + m images owned
+// particle source[m], shifted by shift[m] (the halo plan's image part).
+struct ImageSlots {
+  std::uint32_t first = 0;
+  std::span<const std::uint32_t> source;
+  std::span<const Vec3> shift;
+};
+
+// All pairs (i owned, j) with id_i < id_j, |r_ij| < cutoff, not both frozen. A pair whose j is one
+// of `images` becomes an image entry of j's particle, and the ghost slots after the images are
+// renumbered down by their count, as if the image slots were gone (parallel::drop_images).
 void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, CellGrid& grid,
-                       VerletList& list);
+                       VerletList& list, const ImageSlots& images = {});
 
 ContactBook pack_contacts(const Particles& p, const VerletList& list);
 void unpack_contacts(const ContactBook& book, const Particles& p, VerletList& list);

@@ -9,6 +9,8 @@
 //
 // Ghost slots, the same for the same owned particles, ownership map and width: images first (by
 // owned index, then shift: z, x, x and z), then copies by sending rank, each in its sender's order.
+// Once the Verlet list has taken the images in as shifts (neighbor::build_verlet_list), drop_images
+// removes their slots: the plan's image part is then empty and only copies remain.
 #pragma once
 
 #include <cstdint>
@@ -47,6 +49,9 @@ enum class Fields { normal, tangential };
 // One rank: wraps the particles into the box (unless told not to: resuming a stored state) and
 // appends every periodic image that lies within `width` of the box faces in x and z. The same
 // code as Communicator::build_ghosts on one rank.
+// Removes the image slots from the particles and from the plan; the copies move down into their place.
+void drop_images(Particles& p, Halo& halo);
+
 void build_periodic_ghosts(Particles& p, const Box& box, double width, Halo& halo, Wrap wrap = Wrap::yes);
 
 }  // namespace bagnold::parallel

@@ -9,6 +9,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <tuple>
 
 #include "bagnold/neighbor/verlet_list.hpp"
 #include "bagnold/parallel/halo.hpp"
@@ -67,6 +68,47 @@ TEST(VerletList, EqualsBruteForceAcrossPeriodicImages) {
     EXPECT_GT(expected.size(), 500u);
     EXPECT_EQ(listed(p, list), expected) << "round " << round;
   }
+}
+
+// Built with the halo's image slots, every pair across a periodic face pairs the imaged particle
+// itself, shifted: the same pairs with the same r_ij, to the bit, as the list over the ghost
+// slots, none of which is referenced any more.
+TEST(VerletList, ImagesBecomeShiftsOfTheirParticles) {
+  std::mt19937_64 rng(5);
+  const Box box{7.0, 5.0, 0.0};
+  const double cutoff = 1.2;
+  Particles p = random_particles(400, box, 6.0, rng);
+  parallel::Halo halo;
+  parallel::build_periodic_ghosts(p, box, cutoff, halo);
+  neighbor::CellGrid grid;
+  neighbor::VerletList plain, shifted;
+  neighbor::build_verlet_list(p, cutoff, true, grid, plain);
+  const neighbor::ImageSlots images{halo.receives[0].first, halo.sends[0].source, halo.sends[0].shift};
+  neighbor::build_verlet_list(p, cutoff, true, grid, shifted, images);
+
+  using Entry = std::tuple<std::uint64_t, std::uint64_t, double, double, double>;
+  const auto entries = [&](const neighbor::VerletList& list, bool folded) {
+    std::multiset<Entry> out;
+    for (std::size_t k = 0; k < list.pairs(); ++k) {
+      Vec3 r_j = p.position[list.second[k]];
+      if (k >= list.direct) {
+        EXPECT_LT(list.second[k], p.n_owned) << "an image entry pairs an owned particle";
+        r_j += list.image_shift[k - list.direct];
+      } else if (folded) {
+        EXPECT_TRUE(list.second[k] < images.first || list.second[k] >= images.first + images.source.size())
+            << "a direct entry still refers to an image slot";
+      }
+      const Vec3 r = p.position[list.first[k]] - r_j;
+      out.insert({p.id[list.first[k]], p.id[list.second[k]], r.x, r.y, r.z});
+    }
+    return out;
+  };
+  EXPECT_EQ(plain.direct, plain.pairs());
+  EXPECT_GT(shifted.pairs() - shifted.direct, 100u);
+  EXPECT_EQ(entries(shifted, true), entries(plain, false));
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    for (std::uint32_t k = shifted.image_offset[i]; k < shifted.image_offset[i + 1]; ++k)
+      EXPECT_EQ(shifted.first[k], i);
 }
 
 TEST(VerletList, ContactBookSurvivesPermutation) {
