@@ -194,7 +194,7 @@ bool Engine::rebuild_needed() const {
 
 void Engine::store() {
   if (!list_built_) return;
-  s_.contacts = neighbor::pack_contacts(s_.particles, list_);
+  neighbor::pack_contacts(s_.particles, list_, s_.contacts);
   s_.position_at_build = position_at_build_;
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 #include "bagnold/core/reorder.hpp"
 
@@ -77,9 +78,10 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
   else list.u_t.clear();
 }
 
-ContactBook pack_contacts(const Particles& p, const VerletList& list) {
-  ContactBook book;
+void pack_contacts(const Particles& p, const VerletList& list, ContactBook& book) {
   book.offset.assign(p.n_owned + 1, 0);
+  book.partner_id.clear();
+  book.u_t.clear();
   const bool has_u = !list.u_t.empty();
   const auto pack = [&](std::uint32_t begin, std::uint32_t end) {
     for (std::uint32_t k = begin; k < end; ++k) {
@@ -94,7 +96,6 @@ ContactBook pack_contacts(const Particles& p, const VerletList& list) {
     pack(list.image_offset[i], list.image_offset[i + 1]);
   }
   book.offset[p.n_owned] = static_cast<std::uint32_t>(book.size());
-  return book;
 }
 
 void unpack_contacts(const ContactBook& book, const Particles& p, VerletList& list) {
@@ -114,10 +115,11 @@ void unpack_contacts(const ContactBook& book, const Particles& p, VerletList& li
 }
 
 void ContactBook::permute(const std::vector<std::uint32_t>& order) {
-  ContactBook out;
+  // A scratch that trades buffers with this book, as in reorder(): no fresh memory at every build.
+  static thread_local ContactBook out;
   out.offset.assign(order.size() + 1, 0);
-  out.partner_id.reserve(size());
-  out.u_t.reserve(size());
+  out.partner_id.clear();
+  out.u_t.clear();
   for (std::size_t k = 0; k < order.size(); ++k) {
     out.offset[k] = static_cast<std::uint32_t>(out.size());
     for (std::uint32_t b = offset[order[k]]; b < offset[order[k] + 1]; ++b) {
@@ -126,7 +128,7 @@ void ContactBook::permute(const std::vector<std::uint32_t>& order) {
     }
   }
   out.offset[order.size()] = static_cast<std::uint32_t>(out.size());
-  *this = std::move(out);
+  std::swap(*this, out);
 }
 
 std::vector<std::uint32_t> spatial_order(const Particles& p, double cell) {

@@ -69,7 +69,8 @@ struct ImageSlots {
 void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, CellGrid& grid,
                        VerletList& list, const ImageSlots& images = {});
 
-ContactBook pack_contacts(const Particles& p, const VerletList& list);
+// Into `book`, whose buffers are reused.
+void pack_contacts(const Particles& p, const VerletList& list, ContactBook& book);
 void unpack_contacts(const ContactBook& book, const Particles& p, VerletList& list);
 
 // A permutation of the owned particles that sorts them by cell (better cache use in the force

@@ -129,7 +129,8 @@ TEST(VerletList, ContactBookSurvivesPermutation) {
         list.u_t[k] = {u(rng), u(rng), u(rng)};
         history[{p.id[i], p.id[list.second[k]]}] = list.u_t[k];
       }
-  auto book = neighbor::pack_contacts(p, list);
+  neighbor::ContactBook book;
+  neighbor::pack_contacts(p, list, book);
   std::vector<std::uint32_t> order(p.n_owned);
   std::iota(order.begin(), order.end(), 0u);
   std::shuffle(order.begin(), order.end(), rng);
