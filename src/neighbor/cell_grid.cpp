@@ -32,6 +32,7 @@ void CellGrid::build(const std::vector<Vec3>& positions, std::size_t n, double m
     cell[i] = cell_of(positions[i]);
     ++start_[cell[i] + 1];
   }
+  fullest_ = *std::max_element(start_.begin(), start_.end());
   for (int c = 0; c < n_cells; ++c) start_[c + 1] += start_[c];
   members_.resize(n);
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);

@@ -13,64 +13,83 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
                        VerletList& list, const ImageSlots& images) {
   grid.build(p.position, p.size(), cutoff);
   const auto dims = grid.dims();
-  const auto& members = grid.members();
+  const auto [fast, middle, slow] = grid.axes();
   const double cutoff2 = cutoff * cutoff;
   const auto n_images = static_cast<std::uint32_t>(images.source.size());
   const std::uint32_t end_image = images.first + n_images;
+  // Plain pointers and branch-free scans: a push_back may alias any vector's data pointer, and
+  // whether a candidate is kept (lower id? both frozen? within the cutoff?) is close to a coin toss.
+  const std::uint64_t* const id = p.id.data();
+  const Vec3* const position = p.position.data();
+  const std::uint8_t* const frozen = p.frozen.data();
+  const std::uint32_t* const member = grid.members().data();
+  const std::size_t most = 27 * static_cast<std::size_t>(grid.fullest());  // one particle's candidates
+  std::vector<std::uint32_t>& second = list.second;
   std::vector<std::uint32_t> image_first, image_slot;  // the image entries, kept aside until the end
+  std::size_t count = 0, n_aside = 0;
 
   list.offset.assign(p.n_owned + 1, 0);
   list.image_offset.assign(p.n_owned + 1, 0);
-  list.second.clear();
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    list.offset[i] = static_cast<std::uint32_t>(list.second.size());
-    list.image_offset[i] = static_cast<std::uint32_t>(image_slot.size());
-    const Vec3 ri = p.position[i];
+    list.offset[i] = static_cast<std::uint32_t>(count);
+    list.image_offset[i] = static_cast<std::uint32_t>(n_aside);
+    if (second.size() < count + most) second.resize(2 * (count + most));
+    if (image_slot.size() < n_aside + most) {
+      image_first.resize(2 * (n_aside + most));
+      image_slot.resize(2 * (n_aside + most));
+    }
+    std::uint32_t* const out = second.data() + count;
+    std::size_t n = 0;
+    const Vec3 ri = position[i];
+    const std::uint64_t id_i = id[i];
+    const bool frozen_i = frozen[i] != 0;
     const auto c = grid.coords_of(ri);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int cz = c[2] + dz;
-      if (cz < 0 || cz >= dims[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int cy = c[1] + dy;
-        if (cy < 0 || cy >= dims[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int cx = c[0] + dx;
-          if (cx < 0 || cx >= dims[0]) continue;
-          const int cell = grid.index(cx, cy, cz);
-          for (std::uint32_t m = grid.begin(cell); m < grid.begin(cell + 1); ++m) {
-            const std::uint32_t j = members[m];
-            if (p.id[j] <= p.id[i] || (p.frozen[i] && p.frozen[j])) continue;
-            if (norm2(ri - p.position[j]) < cutoff2) list.second.push_back(j);
-          }
+    // The neighbour cells as 9 runs of up to 3 along the fastest axis.
+    std::array<int, 3> at = c;
+    at[fast] = std::max(c[fast] - 1, 0);
+    const int run = std::min(c[fast] + 1, dims[fast] - 1) - at[fast];
+    for (int ds = -1; ds <= 1; ++ds) {
+      at[slow] = c[slow] + ds;
+      if (at[slow] < 0 || at[slow] >= dims[slow]) continue;
+      for (int dm = -1; dm <= 1; ++dm) {
+        at[middle] = c[middle] + dm;
+        if (at[middle] < 0 || at[middle] >= dims[middle]) continue;
+        const int first_cell = grid.index(at[0], at[1], at[2]);
+        for (std::uint32_t m = grid.begin(first_cell); m < grid.begin(first_cell + run + 1); ++m) {
+          const std::uint32_t j = member[m];
+          const bool keep = (id[j] > id_i) & !(frozen_i & (frozen[j] != 0)) & (norm2(ri - position[j]) < cutoff2);
+          out[n] = j;
+          n += keep;
         }
       }
     }
     // Ascending partner order makes the force sum independent of the cell traversal.
-    const auto begin = list.second.begin() + list.offset[i];
-    std::sort(begin, list.second.end());
+    std::sort(out, out + n);
     // The images go aside; the slots after them move down by their count (drop_images).
-    auto kept = begin;
-    for (auto it = begin; it != list.second.end(); ++it) {
-      if (*it >= images.first && *it < end_image) {
-        image_first.push_back(static_cast<std::uint32_t>(i));
-        image_slot.push_back(*it);
-      } else {
-        *kept++ = *it < end_image ? *it : *it - n_images;
-      }
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t j = out[k];
+      const bool image = j - images.first < n_images;  // unsigned: false below first too
+      image_first[n_aside] = static_cast<std::uint32_t>(i);
+      image_slot[n_aside] = j;
+      n_aside += image;
+      out[kept] = j < end_image ? j : j - n_images;
+      kept += !image;
     }
-    list.second.erase(kept, list.second.end());
+    count += kept;
   }
-  list.direct = list.second.size();
-  list.offset[p.n_owned] = static_cast<std::uint32_t>(list.direct);
-  list.image_offset[p.n_owned] = static_cast<std::uint32_t>(image_slot.size());
-  for (auto& o : list.image_offset) o += static_cast<std::uint32_t>(list.direct);
-  list.first.resize(list.direct);
+  second.resize(count);
+  list.direct = count;
+  list.offset[p.n_owned] = static_cast<std::uint32_t>(count);
+  list.image_offset[p.n_owned] = static_cast<std::uint32_t>(n_aside);
+  for (auto& o : list.image_offset) o += static_cast<std::uint32_t>(count);
+  list.first.resize(count);
   for (std::size_t i = 0; i < p.n_owned; ++i)
     std::fill(list.first.begin() + list.offset[i], list.first.begin() + list.offset[i + 1], i);
-  list.first.insert(list.first.end(), image_first.begin(), image_first.end());
-  list.image_shift.resize(image_slot.size());
-  for (std::size_t m = 0; m < image_slot.size(); ++m) {
-    list.second.push_back(images.source[image_slot[m] - images.first]);
+  list.first.insert(list.first.end(), image_first.begin(), image_first.begin() + static_cast<std::ptrdiff_t>(n_aside));
+  list.image_shift.resize(n_aside);
+  for (std::size_t m = 0; m < n_aside; ++m) {
+    second.push_back(images.source[image_slot[m] - images.first]);
     list.image_shift[m] = images.shift[image_slot[m] - images.first];
   }
   list.touching.assign(list.pairs(), 0);

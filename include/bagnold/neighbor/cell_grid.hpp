@@ -27,6 +27,11 @@ class CellGrid {
     const int c[3] = {cx, cy, cz};
     return (c[axis_[2]] * dims_[axis_[1]] + c[axis_[1]]) * dims_[axis_[0]] + c[axis_[0]];
   }
+  // The axes from fastest to slowest: cells that differ only along axes()[0] are consecutive, so
+  // a run of them holds one consecutive range of members().
+  const std::array<int, 3>& axes() const { return axis_; }
+  // The most particles any cell holds.
+  std::uint32_t fullest() const { return fullest_; }
   // Particles of cell c: members()[begin(c) .. begin(c+1)).
   std::uint32_t begin(int c) const { return start_[c]; }
   const std::vector<std::uint32_t>& members() const { return members_; }
@@ -38,6 +43,7 @@ class CellGrid {
   std::array<int, 3> axis_{0, 1, 2};  // fastest to slowest
   std::vector<std::uint32_t> start_;    // size cells + 1
   std::vector<std::uint32_t> members_;  // particle indices sorted by cell
+  std::uint32_t fullest_ = 0;
 };
 
 }  // namespace bagnold::neighbor
