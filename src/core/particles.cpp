@@ -47,21 +47,12 @@ void Particles::add_ghost(std::size_t source, const Vec3& shift) {
   ghost_source.push_back(static_cast<std::int32_t>(source));
 }
 
-void Particles::erase_ghosts(std::size_t first, std::size_t count) {
-  const auto erase = [first, count](auto& field) {
-    const auto at = field.begin() + static_cast<std::ptrdiff_t>(first);
-    field.erase(at, at + static_cast<std::ptrdiff_t>(count));
-  };
-  erase(id);
-  erase(position);
-  erase(velocity);
-  erase(spin);
-  erase(force);
-  erase(torque);
-  erase(kick);
-  erase(spin_kick);
-  erase(frozen);
-  erase(ghost_source);
+void Particles::resize_ghosts(std::size_t n_ghost) {
+  const std::size_t n = n_owned + n_ghost;
+  for (auto* field : {&position, &velocity, &spin, &force, &torque, &kick, &spin_kick}) field->resize(n);
+  id.resize(n);
+  frozen.resize(n);
+  ghost_source.resize(n);
 }
 
 }  // namespace bagnold

@@ -16,7 +16,6 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
   const auto [fast, middle, slow] = grid.axes();
   const double cutoff2 = cutoff * cutoff;
   const auto n_images = static_cast<std::uint32_t>(images.source.size());
-  const std::uint32_t end_image = images.first + n_images;
   // Plain pointers and branch-free scans: a push_back may alias any vector's data pointer, and
   // whether a candidate is kept (lower id? both frozen? within the cutoff?) is close to a coin toss.
   const std::uint64_t* const id = p.id.data();
@@ -25,7 +24,7 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
   const std::uint32_t* const member = grid.members().data();
   const std::size_t most = 27 * static_cast<std::size_t>(grid.fullest());  // one particle's candidates
   std::vector<std::uint32_t>& second = list.second;
-  std::vector<std::uint32_t> image_first, image_slot;  // the image entries, kept aside until the end
+  std::vector<std::uint32_t> image_slot;  // the image entries' partners, kept aside until the end
   std::size_t count = 0, n_aside = 0;
 
   list.offset.assign(p.n_owned + 1, 0);
@@ -34,10 +33,7 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
     list.offset[i] = static_cast<std::uint32_t>(count);
     list.image_offset[i] = static_cast<std::uint32_t>(n_aside);
     if (second.size() < count + most) second.resize(2 * (count + most));
-    if (image_slot.size() < n_aside + most) {
-      image_first.resize(2 * (n_aside + most));
-      image_slot.resize(2 * (n_aside + most));
-    }
+    if (image_slot.size() < n_aside + most) image_slot.resize(2 * (n_aside + most));
     std::uint32_t* const out = second.data() + count;
     std::size_t n = 0;
     const Vec3 ri = position[i];
@@ -65,15 +61,14 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
     }
     // Ascending partner order makes the force sum independent of the cell traversal.
     std::sort(out, out + n);
-    // The images go aside; the slots after them move down by their count (drop_images).
+    // The images go aside.
     std::size_t kept = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t j = out[k];
       const bool image = j - images.first < n_images;  // unsigned: false below first too
-      image_first[n_aside] = static_cast<std::uint32_t>(i);
       image_slot[n_aside] = j;
       n_aside += image;
-      out[kept] = j < end_image ? j : j - n_images;
+      out[kept] = j;
       kept += !image;
     }
     count += kept;
@@ -83,10 +78,11 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
   list.offset[p.n_owned] = static_cast<std::uint32_t>(count);
   list.image_offset[p.n_owned] = static_cast<std::uint32_t>(n_aside);
   for (auto& o : list.image_offset) o += static_cast<std::uint32_t>(count);
-  list.first.resize(count);
-  for (std::size_t i = 0; i < p.n_owned; ++i)
+  list.first.resize(count + n_aside);
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
     std::fill(list.first.begin() + list.offset[i], list.first.begin() + list.offset[i + 1], i);
-  list.first.insert(list.first.end(), image_first.begin(), image_first.begin() + static_cast<std::ptrdiff_t>(n_aside));
+    std::fill(list.first.begin() + list.image_offset[i], list.first.begin() + list.image_offset[i + 1], i);
+  }
   list.image_shift.resize(n_aside);
   for (std::size_t m = 0; m < n_aside; ++m) {
     second.push_back(images.source[image_slot[m] - images.first]);

@@ -76,10 +76,8 @@ void Communicator::build_ghosts(Particles& p, const Box& box, double width, cons
   }
 
   halo = {};
-  Halo::Send& images = by_rank[rank_];
-  for (std::size_t k = 0; k < images.source.size(); ++k) p.add_ghost(images.source[k], images.shift[k]);
-  halo.sends.push_back(std::move(images));
-  halo.receives.push_back({rank_, static_cast<std::uint32_t>(p.n_owned), static_cast<std::uint32_t>(p.n_ghost())});
+  halo.sends.push_back(std::move(by_rank[rank_]));  // the images, placed after the copies
+  halo.receives.push_back({rank_, 0, 0});
 
   std::vector<std::vector<std::byte>> out(size_);
   for (int r = 0; r < size_; ++r) {
@@ -103,6 +101,10 @@ void Communicator::build_ghosts(Particles& p, const Box& box, double width, cons
     while (!reader.done()) append_copy(p, reader);
     halo.receives.push_back({r, first, static_cast<std::uint32_t>(p.size()) - first});
   }
+  // The images last, so that dropping them (drop_images) leaves every copy in its slot.
+  const Halo::Send& images = halo.sends[0];
+  halo.receives[0] = {rank_, static_cast<std::uint32_t>(p.size()), static_cast<std::uint32_t>(images.source.size())};
+  for (std::size_t k = 0; k < images.source.size(); ++k) p.add_ghost(images.source[k], images.shift[k]);
 }
 
 void Communicator::update_ghosts(Particles& p, const Halo& halo, Fields fields) {
@@ -261,8 +263,7 @@ void Communicator::reverse_send(const Halo& halo, const std::vector<std::uint32_
 
 void drop_images(Particles& p, Halo& halo) {
   Halo::Receive& images = halo.receives[0];
-  p.erase_ghosts(images.first, images.count);
-  for (std::size_t m = 1; m < halo.receives.size(); ++m) halo.receives[m].first -= images.count;
+  p.resize_ghosts(p.n_ghost() - images.count);
   images.count = 0;
   halo.sends[0].source.clear();
   halo.sends[0].shift.clear();

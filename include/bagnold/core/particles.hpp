@@ -42,8 +42,8 @@ struct Particles {
   void clear_ghosts();
   // Appends a ghost: a copy of particle `source` displaced by `shift`.
   void add_ghost(std::size_t source, const Vec3& shift);
-  // Removes ghost slots [first, first + count); the later ghosts move down.
-  void erase_ghosts(std::size_t first, std::size_t count);
+  // Keeps the first n_ghost ghosts and drops the rest.
+  void resize_ghosts(std::size_t n_ghost);
   void resize_owned(std::size_t n);
 };
 

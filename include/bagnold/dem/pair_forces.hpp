@@ -43,13 +43,14 @@ std::size_t find_overlapping(const Particles& p, neighbor::VerletList& list, std
   const Vec3* const position = p.position.data();
   const std::uint32_t* const first = list.first.data();
   const std::uint32_t* const second = list.second.data();
-  const Vec3* const shift = list.image_shift.data();  // kImages: begin is list.direct
+  const Vec3* const shift = list.image_shift.data();
+  const std::size_t direct = list.direct;
   Vec3* const u_t = list.u_t.data();
   std::uint8_t* const touching = list.touching.data();
   std::size_t n_hit = 0;
   for (std::uint32_t k = begin; k < end; ++k) {
     Vec3 r_j = position[second[k]];
-    if constexpr (kImages) r_j += shift[k - begin];
+    if constexpr (kImages) r_j += shift[k - direct];
     const Vec3 r_ij = position[first[k]] - r_j;
     // !(>=): a NaN distance counts as a contact, as it always did, so the NaN reaches the forces.
     const std::uint8_t overlap = !(norm2(r_ij) >= d2);

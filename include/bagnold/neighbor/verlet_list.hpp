@@ -64,8 +64,8 @@ struct ImageSlots {
 };
 
 // All pairs (i owned, j) with id_i < id_j, |r_ij| < cutoff, not both frozen. A pair whose j is one
-// of `images` becomes an image entry of j's particle, and the ghost slots after the images are
-// renumbered down by their count, as if the image slots were gone (parallel::drop_images).
+// of `images` becomes an image entry of j's particle, so the list never refers to those slots
+// (parallel::drop_images removes them).
 void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, CellGrid& grid,
                        VerletList& list, const ImageSlots& images = {});
 

@@ -7,10 +7,10 @@
 //          (ghost_source = the particle's index); on one rank the only kind of ghost.
 //   copy   a ghost of another rank's particle (ghost_source = -1), possibly shifted too.
 //
-// Ghost slots, the same for the same owned particles, ownership map and width: images first (by
-// owned index, then shift: z, x, x and z), then copies by sending rank, each in its sender's order.
-// Once the Verlet list has taken the images in as shifts (neighbor::build_verlet_list), drop_images
-// removes their slots: the plan's image part is then empty and only copies remain.
+// Ghost slots, the same for the same owned particles, ownership map and width: copies by sending
+// rank, each in its sender's order, then images (by owned index, then shift: z, x, x and z). Once
+// the Verlet list has taken the images in as shifts (neighbor::build_verlet_list), drop_images
+// removes their slots, the last ones: the plan's image part is then empty and only copies remain.
 #pragma once
 
 #include <cstdint>
@@ -35,7 +35,7 @@ struct Halo {
     std::uint32_t first = 0, count = 0;
   };
   std::vector<Send> sends;        // this rank first (images), then the others, ascending
-  std::vector<Receive> receives;  // in the same order: images, then copies by sender
+  std::vector<Receive> receives;  // in the same order: images (the last slots), then copies by sender
 };
 
 enum class Wrap { yes, no };
@@ -49,7 +49,7 @@ enum class Fields { normal, tangential };
 // One rank: wraps the particles into the box (unless told not to: resuming a stored state) and
 // appends every periodic image that lies within `width` of the box faces in x and z. The same
 // code as Communicator::build_ghosts on one rank.
-// Removes the image slots from the particles and from the plan; the copies move down into their place.
+// Removes the image slots, the last ghost slots, from the particles and from the plan.
 void drop_images(Particles& p, Halo& halo);
 
 void build_periodic_ghosts(Particles& p, const Box& box, double width, Halo& halo, Wrap wrap = Wrap::yes);
