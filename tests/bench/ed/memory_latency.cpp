@@ -28,9 +28,14 @@ volatile std::size_t sink;  // where the chase ends: kept, so the loads are too
 
 // Nanoseconds per load of a chase through `bytes`, in pages of 2 MB if `huge`.
 double chase(std::size_t bytes, bool huge, std::size_t loads) {
-  void* memory = std::aligned_alloc(kHuge, bytes);
-  if (!memory) return -1.0;
-  madvise(memory, bytes, huge ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
+  // aligned_alloc wants a whole number of alignments; the chase uses the first `bytes` of it.
+  const std::size_t allocated = (bytes + kHuge - 1) / kHuge * kHuge;
+  void* memory = std::aligned_alloc(kHuge, allocated);
+  if (!memory) {
+    std::fprintf(stderr, "memory_latency: cannot allocate %zu bytes\n", allocated);
+    std::exit(1);
+  }
+  madvise(memory, allocated, huge ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
   auto* next = static_cast<std::size_t*>(memory);
   const std::size_t lines = bytes / kLine, stride = kLine / sizeof(std::size_t);
   std::vector<std::size_t> order(lines);
@@ -38,7 +43,7 @@ double chase(std::size_t bytes, bool huge, std::size_t loads) {
   std::shuffle(order.begin(), order.end(), std::mt19937_64(1));
   for (std::size_t k = 0; k < lines; ++k) next[order[k] * stride] = order[(k + 1) % lines] * stride;
   std::size_t at = 0;
-  for (std::size_t k = 0; k < lines; ++k) at = next[at];  // touch every page once
+  for (std::size_t k = 0; k < lines; ++k) at = next[at];  // one lap first: the timed ones start warm
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < loads; ++k) at = next[at];
   const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
