@@ -4,7 +4,7 @@
 configuration (own munge socket and key, free ports, state under a temporary folder), then
   1. a job-array sweep (cluster/slurm/sweep.sh) over two tiny chutes (22 and 24 degrees, 1000 steps,
      1 task each, srun when it offers pmix, else mpirun) and one tiny event-driven shear box;
-  2. one chained run on 2 tasks (mpirun) whose wall limit is about a sixth of its stepping time, so it
+  2. one chained run on 2 tasks (mpirun) whose wall limit is a few times shorter than its stepping time, so it
      checkpoints, submits its successor and continues until run.steps;
   3. the same sweep again, which finds every run done and only says so;
 then cluster/collect.py, and checks: every run has a summary.json, the chained run reached its
@@ -32,6 +32,7 @@ CHUTE_STEPS = 1000
 SWEEP_SETS = [f"run.steps={CHUTE_STEPS}", "shear_box.count=100", "shear_box.collisions_per_particle=200",
               "shear_box.equilibrate_collisions_per_particle=200"]
 CHAIN_WALL_S = 2  # run.wall_limit of each chained job; bagnold stops 5 % before it
+CHAIN_WALLS = 10  # the chain's steps, in wall limits at the sweep's speed
 
 
 class CannotStart(Exception):
@@ -257,10 +258,11 @@ def main():
         check(summaries["shear/box"].get("engine") == "event_driven", "shear/box: event-driven engine")
         print(f"sweep launcher: {chain_log(runs['chute/a22'])[:1]}")
 
-        # 2. the chain: steps for about three wall limits at the speed the sweep measured (2000
-        # particles run hardly faster on 2 ranks than on 1 here)
+        # 2. the chain: steps for about ten wall limits at the speed the sweep measured. Ten, not
+        # three: the sweep's 1000-step runs share the two cores and include their start, so the
+        # 2-rank chain has run up to three times faster than that rate, and once finished in one job.
         rate = summaries["chute/a22"].get("particle_steps_per_s", 0) / summaries["chute/a22"].get("particles", 1)
-        chain_steps = int(min(100000, max(2000, 3 * CHAIN_WALL_S * rate)) // 100 * 100)
+        chain_steps = int(min(200000, max(2000, CHAIN_WALLS * CHAIN_WALL_S * rate)) // 100 * 100)
         chain_run = os.path.join(tmp, "chain", "run")
         os.makedirs(os.path.dirname(chain_run))
         chain_env = dict(env, BAGNOLD_WALL_LIMIT=f"00:00:{CHAIN_WALL_S:02d}", BAGNOLD_LAUNCH="mpirun",
