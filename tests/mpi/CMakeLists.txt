@@ -42,3 +42,9 @@ add_test(NAME scaling_bench_smoke_np2
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${bagnold_mpiexec_flags} ${MPIEXEC_PREFLAGS}
                  $<TARGET_FILE:scaling_bench> --particles 2000 --steps 20 ${MPIEXEC_POSTFLAGS})
 set_tests_properties(scaling_bench_smoke_np2 PROPERTIES LABELS "mpi;bench" PROCESSORS 2 TIMEOUT 120)
+# The ceiling run: a chute per rank, no halo between them.
+add_test(NAME scaling_bench_independent_smoke_np2
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${bagnold_mpiexec_flags} ${MPIEXEC_PREFLAGS}
+                 $<TARGET_FILE:scaling_bench> --particles 2000 --steps 20 --independent --per-rank ${MPIEXEC_POSTFLAGS})
+set_tests_properties(scaling_bench_independent_smoke_np2 PROPERTIES LABELS "mpi;bench" PROCESSORS 2 TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "ranks 2 independent particles 2000 .* ghosts_per_rank 0 .*rank 1 pair")

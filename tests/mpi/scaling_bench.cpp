@@ -3,7 +3,12 @@
 // size on however many ranks it is started with. tests/bench/mpi_scaling.sh runs it on 1 and 2 ranks for
 // 16 000 and 64 000 particles and prints the speedups.
 //
-//   mpiexec -n R scaling_bench [--particles N] [--steps S] [--warmup W]
+//   mpiexec -n R scaling_bench [--particles N] [--steps S] [--warmup W] [--independent] [--per-rank]
+//
+// --independent: each rank steps a chute of its own, N/R particles on one rank, all at once; the
+// time per step is the slowest rank's. That is what the same cores give without any halo, the
+// ceiling of the R-rank speedup on this machine (shared caches, memory bandwidth, a hypervisor
+// that slows one core down). --per-rank: each rank's pair, list, integration and ghost times.
 //
 // The chute is built without a pour (a pour of 64 000 spheres takes hours): a simple cubic
 // lattice of touching spheres (jittered by 1e-4 d in x and z), on a base 2:1 in x:z sized for a
@@ -19,6 +24,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "bagnold/config/load.hpp"
 #include "bagnold/dem/engine.hpp"
@@ -63,13 +69,21 @@ double argument(int argc, char** argv, const char* name, double fallback) {
   return fallback;
 }
 
+bool flag(int argc, char** argv, const char* name) {
+  for (int k = 1; k < argc; ++k)
+    if (std::strcmp(argv[k], name) == 0) return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
   {
     auto comm = parallel::Communicator::world();
-    const auto flowing = static_cast<std::size_t>(argument(argc, argv, "--particles", 16000));
+    const bool independent = flag(argc, argv, "--independent");
+    const auto total = static_cast<std::size_t>(argument(argc, argv, "--particles", 16000));
+    const std::size_t flowing = independent ? total / comm.size() : total;
     const int steps = static_cast<int>(argument(argc, argv, "--steps", 500));
     const int warmup = static_cast<int>(argument(argc, argv, "--warmup", 300));
     config::Scene scene;
@@ -80,8 +94,8 @@ int main(int argc, char** argv) {
     scene.contact.mu = 0.5;
     config::resolve(scene);
     dem::State state = lattice_chute(scene, flowing);
-    keep_block(state, comm.rank(), comm.size());
-    dem::Engine engine(scene, state, comm);
+    if (!independent) keep_block(state, comm.rank(), comm.size());
+    dem::Engine engine(scene, state, independent ? parallel::Communicator::serial() : comm);
     for (int n = 0; n < warmup; ++n) engine.step();
     const parallel::Traffic before = engine.communicator().traffic();
     const auto rebuilds_before = engine.rebuilds();
@@ -90,7 +104,8 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     for (int n = 0; n < steps; ++n) engine.step();
     MPI_Barrier(MPI_COMM_WORLD);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Independent runs end at different times: the slowest one's.
+    const double wall = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     const parallel::Traffic& after = engine.communicator().traffic();
     const double per_step = static_cast<double>(after.per_step() - before.per_step()) / steps;
     const double at_builds = static_cast<double>((after.migrate - before.migrate) + (after.build_ghosts - before.build_ghosts));
@@ -113,13 +128,23 @@ int main(int argc, char** argv) {
     const auto busiest = [&](double x) { return comm.max(x) / (comm.sum(x) / comm.size()); };
     const double entries_balance = busiest(static_cast<double>(list.pairs())), contacts_balance = busiest(contacts);
     if (comm.rank() == 0)
-      std::printf("ranks %d particles %zu base %.0fx%.0f steps %d wall_s %.4f s_per_step %.6e particle_steps_per_s %.4e "
+      std::printf("ranks %d%s particles %zu base %.0fx%.0f steps %d wall_s %.4f s_per_step %.6e particle_steps_per_s %.4e "
                   "ghosts_per_rank %.0f bytes_per_step_per_rank %.0f (max %.0f) rebuilds %llu bytes_per_rebuild_per_rank %.0f "
                   "imbalance %.3f entries_balance %.3f contacts_balance %.3f compute_s_per_step %.6e "
                   "exchange_s_per_step %.6e\n",
-                  comm.size(), flowing, scene.box.base_x, scene.box.base_z, steps, wall, wall / steps, static_cast<double>(flowing) * steps / wall,
+                  comm.size(), independent ? " independent" : "", total, scene.box.base_x, scene.box.base_z, steps, wall,
+                  wall / steps, static_cast<double>(total) * steps / wall,
                   ghosts, bytes_mean, bytes_max, static_cast<unsigned long long>(rebuilds), build_bytes, imbalance,
                   entries_balance, contacts_balance, compute, exchange);
+    // Each rank's seconds per step: pair loop, lists, integration, ghost verbs (exchange and waits).
+    const double mine[4] = {(t.pair - timers_before.pair) / steps, (t.neighbor - timers_before.neighbor) / steps,
+                            (t.integrate - timers_before.integrate) / steps, (t.ghosts - timers_before.ghosts) / steps};
+    std::vector<double> all(4 * static_cast<std::size_t>(comm.size()));
+    MPI_Gather(mine, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    if (comm.rank() == 0 && flag(argc, argv, "--per-rank"))
+      for (std::size_t r = 0; r < static_cast<std::size_t>(comm.size()); ++r)
+        std::printf("  rank %zu pair %.3e neighbor %.3e integrate %.3e ghosts %.3e\n", r, all[4 * r], all[4 * r + 1],
+                    all[4 * r + 2], all[4 * r + 3]);
   }
   MPI_Finalize();
   return 0;
