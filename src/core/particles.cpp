@@ -19,17 +19,9 @@ void Particles::add_owned(std::uint64_t gid, Vec3 r, Vec3 v, Vec3 w, bool is_fro
 }
 
 void Particles::resize_owned(std::size_t n) {
-  id.resize(n);
-  position.resize(n);
-  velocity.resize(n);
-  spin.resize(n);
-  force.resize(n);
-  torque.resize(n);
-  kick.resize(n);
-  spin_kick.resize(n);
-  frozen.resize(n);
-  ghost_source.assign(n, -1);
   n_owned = n;
+  resize_ghosts(0);
+  ghost_source.assign(n, -1);
 }
 
 void Particles::clear_ghosts() { resize_owned(n_owned); }

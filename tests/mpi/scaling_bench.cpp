@@ -114,12 +114,15 @@ int main(int argc, char** argv) {
     const double bytes_mean = comm.sum(per_step) / comm.size(), bytes_max = comm.max(per_step);
     const double build_bytes = comm.sum(at_builds) / comm.size() / std::max<double>(1.0, static_cast<double>(rebuilds));
     const double imbalance = parallel::imbalance(state.particles.n_owned, comm);
+    // This rank's seconds per step: pair loop, lists, integration, ghost verbs (exchange and waits).
+    const dem::Timers& t = engine.timers();
+    const std::vector<double> mine = {(t.pair - timers_before.pair) / steps, (t.neighbor - timers_before.neighbor) / steps,
+                                      (t.integrate - timers_before.integrate) / steps,
+                                      (t.ghosts - timers_before.ghosts) / steps};
     // Compute (pair loop, lists, integration) apart from exchange and waiting (ghost verbs), the
     // busiest rank's: on a loaded machine the waits grow, the compute share does not.
-    const dem::Timers& t = engine.timers();
-    const double compute = comm.max((t.pair - timers_before.pair) + (t.neighbor - timers_before.neighbor) +
-                                    (t.integrate - timers_before.integrate)) / steps;
-    const double exchange = comm.max(t.ghosts - timers_before.ghosts) / steps;
+    const double compute = comm.max(mine[0] + mine[1] + mine[2]);
+    const double exchange = comm.max(mine[3]);
     // The pair loop's work on the busiest rank over the mean: list entries and contacts (the
     // balance above counts particles, frozen ones included).
     const auto& list = engine.list();
@@ -136,15 +139,12 @@ int main(int argc, char** argv) {
                   wall / steps, static_cast<double>(total) * steps / wall,
                   ghosts, bytes_mean, bytes_max, static_cast<unsigned long long>(rebuilds), build_bytes, imbalance,
                   entries_balance, contacts_balance, compute, exchange);
-    // Each rank's seconds per step: pair loop, lists, integration, ghost verbs (exchange and waits).
-    const double mine[4] = {(t.pair - timers_before.pair) / steps, (t.neighbor - timers_before.neighbor) / steps,
-                            (t.integrate - timers_before.integrate) / steps, (t.ghosts - timers_before.ghosts) / steps};
-    std::vector<double> all(4 * static_cast<std::size_t>(comm.size()));
-    MPI_Gather(mine, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-    if (comm.rank() == 0 && flag(argc, argv, "--per-rank"))
-      for (std::size_t r = 0; r < static_cast<std::size_t>(comm.size()); ++r)
-        std::printf("  rank %zu pair %.3e neighbor %.3e integrate %.3e ghosts %.3e\n", r, all[4 * r], all[4 * r + 1],
-                    all[4 * r + 2], all[4 * r + 3]);
+    if (flag(argc, argv, "--per-rank")) {
+      const std::vector<double> all = comm.gather(mine);  // on rank 0: 4 per rank, in rank order
+      for (std::size_t k = 0; k + 3 < all.size(); k += 4)
+        std::printf("  rank %zu pair %.3e neighbor %.3e integrate %.3e ghosts %.3e\n", k / 4, all[k], all[k + 1],
+                    all[k + 2], all[k + 3]);
+    }
   }
   MPI_Finalize();
   return 0;
