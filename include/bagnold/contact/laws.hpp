@@ -71,12 +71,14 @@ struct Law {
         const double ft2 = norm2(out.f_t);
         const bool slides = ft2 > cap * cap;  // then ft2 > 0
         // Slip: rescale the force to the cap and the spring to match it (|F_t| = mu F_n).
-        const double spring_energy_before = 0.5 * k_t * norm2(u_t);
-        out.f_t *= slides ? cap / std::sqrt(ft2) : 1.0;
+        const double ft = std::sqrt(ft2);
+        out.f_t *= slides ? cap / ft : 1.0;
         const double inv_k_t = k_t > 0.0 ? 1.0 / k_t : 0.0;
         const Vec3 u_slid = -inv_k_t * (out.f_t + (s * damping_t) * g.v_t);
         u_t = {slides ? u_slid.x : u_t.x, slides ? u_slid.y : u_t.y, slides ? u_slid.z : u_t.z};
-        out.power_slip = slides ? (spring_energy_before - 0.5 * k_t * norm2(u_t)) / dt : 0.0;
+        // Coulomb work: the cap times the distance slid, |u_trial - u_slid| = (|F_trial| - cap)/k_t
+        // (both along F_trial). The drop in spring energy would add 1/2 k_t |slid|^2 per step.
+        out.power_slip = slides ? cap * (ft - cap) * inv_k_t / dt : 0.0;
         out.sliding = slides;
       }
     }

@@ -21,7 +21,7 @@ struct PairForce {
   double f_n = 0.0;  // normal force on i along n (positive = repulsive)
   Vec3 f_t;          // tangential force on i
   // Power dissipated by this contact (for the diagnostics): normal and tangential dashpots, and
-  // the elastic energy lost per unit time when the Coulomb cap makes the spring slip.
+  // the Coulomb work per unit time while the cap makes it slide (mu F_n x distance slid / dt).
   double power_normal = 0.0;
   double power_tangential = 0.0;
   double power_slip = 0.0;

@@ -65,5 +65,38 @@ TEST(Friction, WithoutCapTheSpringIsUnbounded) {
   EXPECT_EQ(contact::tangential_kind(capped), contact::Tangential::coulomb);
 }
 
+// One contact held at a fixed overlap and dragged at a constant tangential speed v: once the
+// spring has reached the cap every step slides, and the Coulomb work per unit time is
+// mu F_n v exactly. (The drop in spring energy, the earlier estimate, adds 1/2 k_t (v dt)^2 per
+// step: 2.9 % here.) Over the whole drag the work is mu F_n (distance - the cap's spring length).
+TEST(Friction, CoulombWorkOfOneSlidingContact) {
+  using Law = contact::Law<contact::Linear, contact::Tangential::coulomb>;
+  Law law;
+  law.normal = {2e5, 0.0};
+  law.tangential = {2e5 * 2.0 / 7.0, 0.0, 0.5};
+  const double dt = 1e-4, v = 1.0, overlap = 1e-3;
+  contact::PairGeometry g{};
+  g.n = {0, 1, 0};
+  g.distance = kDiameter - overlap;
+  g.overlap = overlap;
+  g.v_t = {v, 0, 0};
+  g.slip = {v * dt, 0, 0};
+  const double cap = 0.5 * 2e5 * overlap;
+  Vec3 u_t;
+  double work = 0.0;
+  int sliding = 0;
+  const int steps = 400;  // the spring reaches the cap (u = 1.75e-3) in the 18th step
+  for (int k = 0; k < steps; ++k) {
+    const contact::PairForce f = law.evaluate(g, u_t, dt);
+    work += f.power_slip * dt;
+    if (f.sliding && sliding++ > 0) {  // the first sliding step slides only part of v dt
+      EXPECT_NEAR(f.power_slip, cap * v, 1e-9 * cap * v) << "step " << k;
+    }
+  }
+  EXPECT_GT(sliding, steps - 20);
+  const double spring_at_cap = cap / law.tangential.k_t;
+  EXPECT_NEAR(work, cap * (steps * v * dt - spring_at_cap), 1e-9 * cap * steps * v * dt);
+}
+
 }  // namespace
 }  // namespace bagnold
