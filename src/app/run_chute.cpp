@@ -18,6 +18,7 @@
 #include "bagnold/diagnostics/bins.hpp"
 #include "bagnold/diagnostics/bulk.hpp"
 #include "bagnold/diagnostics/chute_statistics.hpp"
+#include "bagnold/diagnostics/energy_balance.hpp"
 #include "bagnold/diagnostics/flow_state.hpp"
 #include "bagnold/diagnostics/profile_file.hpp"
 #include "bagnold/io/json_file.hpp"
@@ -125,11 +126,13 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     summary["rebuilds"] = engine.rebuilds();
     if (stats.samples() > 0) {
       const diagnostics::Reduced reduced = stats.reduce(sum_all);
+      summary["error_convention"] = diagnostics::kErrorConvention;
       summary["bulk"] = diagnostics::bulk_json(reduced);
+      summary["energy_balance"] = diagnostics::energy_balance_json(reduced);
       summary["diagnostics"] = diagnostics::sampling_json(reduced);
       const auto verdict = diagnostics::flow_state_test(reduced);
       summary["flow_state"] = verdict.verdict;
-      summary["flow_state_test"] = diagnostics::flow_state_json(verdict);
+      summary["drifts"] = diagnostics::drifts_json(verdict);
       // Collective (MPI-IO): every rank passes the same reduced profiles.
       io::write_profiles(out + "/profiles.h5", diagnostics::profile_file(reduced, config::to_toml(scene)));
     }

@@ -89,7 +89,7 @@ std::vector<double> bulk_values(const BinSums& sums, const BinSpec& bins, double
   return out;
 }
 
-double block_error(const std::vector<double>& values) { return 2.0 * mean_std(values)[1]; }
+double block_error(const std::vector<double>& values) { return mean_std(values)[1]; }
 
 std::vector<BulkStatistic> bulk_statistics(const Reduced& r) {
   const std::vector<double> mean = bulk_values(r.total(), r.bins, r.dt, r.bulk);

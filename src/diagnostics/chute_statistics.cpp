@@ -59,6 +59,9 @@ void ChuteStatistics::contact(std::size_t i, std::size_t j, const Vec3& r_ij,
     for (std::size_t k = 0; k < 9; ++k) open_.at(b, field::contact_stress + k) += weight * fraction * rf[k];
   });
 
+  open_.whole_bed(bed::dissipation + 0) += weight * f.power_normal;
+  open_.whole_bed(bed::dissipation + 1) += weight * f.power_tangential;
+  open_.whole_bed(bed::dissipation + 2) += weight * f.power_slip;
   const std::size_t b = bin_of(bins_, 0.5 * (y_i + y_j));  // the contact point
   if (b < bins_.count) {
     open_.at(b, field::dissipation + 0) += weight * f.power_normal;
@@ -90,15 +93,23 @@ void ChuteStatistics::end_sample(const dem::State& state) {
     flowing += 1.0;
     point.kinetic_energy += 0.5 * kMass * norm2(u) + 0.5 * kInertia * norm2(w);
     point.mass_flux += kMass * u.x;
+    const double gravity_power = kMass * dot(state.gravity, u);
+    open_.whole_bed(bed::gravity) += gravity_power;
 
     const double uu[6] = {u.x * u.x, u.y * u.y, u.z * u.z, u.x * u.y, u.x * u.z, u.y * u.z};
     const double ww[6] = {w.x * w.x, w.y * w.y, w.z * w.z, w.x * w.y, w.x * w.z, w.y * w.z};
     for_each_sphere_bin(bins_, y, [&](std::size_t b, double fraction) {
       const double mw = kMass * fraction;
+      const double eta = y - bins_.centre(b);
       open_.at(b, field::mass) += mw;
+      open_.at(b, field::eta) += mw * eta;
+      open_.at(b, field::eta + 1) += mw * eta * eta;
+      open_.at(b, field::gravity) += fraction * gravity_power;
       for (int k = 0; k < 3; ++k) {
         open_.at(b, field::momentum + k) += mw * u[k];
         open_.at(b, field::spin + k) += mw * w[k];
+        open_.at(b, field::momentum_eta + k) += mw * u[k] * eta;
+        open_.at(b, field::spin_eta + k) += mw * w[k] * eta;
       }
       for (int k = 0; k < 6; ++k) {
         open_.at(b, field::velocity2 + k) += mw * uu[k];
@@ -213,6 +224,7 @@ Reduced ChuteStatistics::reduce(const SumAll& sum_all) const {
   for (std::size_t k = 0; k < n; ++k, next += 3) {
     const double flowing = next[2];
     r.series[k] = {series_[k].time, flowing > 0.0 ? next[0] / flowing : 0.0, next[1]};
+    r.flowing = flowing;
   }
   return r;
 }

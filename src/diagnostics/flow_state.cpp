@@ -1,25 +1,44 @@
 // SPDX-License-Identifier: MIT
 #include "bagnold/diagnostics/flow_state.hpp"
 
-#include <array>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 namespace bagnold::diagnostics {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kMinSamples = 16;
+constexpr std::size_t kMaxBatches = 16, kMinBatches = 6;
+constexpr double kBatchOverTau = 5.0;  // a batch spans at least 5 correlation times
+constexpr double kSokalWindow = 5.0;   // sum the autocorrelation out to 5 tau
+
+// Integrated autocorrelation time of r (mean zero), in samples: 1/2 + sum_k rho_k, summed out to
+// the first window M >= 5 tau(M) (Sokal); NaN when that window passes a fifth of the series.
+double autocorrelation_time(const std::vector<double>& r) {
+  const std::size_t n = r.size();
+  double c0 = 0.0;
+  for (double v : r) c0 += v * v;
+  if (!(c0 > 0.0)) return 0.5;
+  double tau = 0.5;
+  for (std::size_t m = 1; m < n; ++m) {
+    double c = 0.0;
+    for (std::size_t k = 0; k + m < n; ++k) c += r[k] * r[k + m];
+    tau += c / c0;
+    if (static_cast<double>(m) >= kSokalWindow * tau) break;
+    if (static_cast<double>(5 * m) > static_cast<double>(n)) return kNaN;
+  }
+  return std::max(tau, 0.5);
+}
 
 struct Line {
   double slope = kNaN, slope_err = kNaN, mean = kNaN;
 };
 
-// Least-squares line through (t_k, x_k); slope_err from the residuals (NaN for < 3 points).
+// Least-squares line through (t_k, x_k); slope_err from the residuals.
 Line fit(const std::vector<double>& t, const std::vector<double>& x) {
   const double n = static_cast<double>(t.size());
-  if (t.size() < 2) return {};
   double tm = 0.0, xm = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) tm += t[k] / n, xm += x[k] / n;
   double stt = 0.0, stx = 0.0;
@@ -29,65 +48,87 @@ Line fit(const std::vector<double>& t, const std::vector<double>& x) {
   }
   Line line;
   line.mean = xm;
-  line.slope = stt > 0.0 ? stx / stt : kNaN;
-  if (t.size() >= 3 && stt > 0.0) {
-    double ss = 0.0;
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      const double res = x[k] - (xm + line.slope * (t[k] - tm));
-      ss += res * res;
-    }
-    line.slope_err = std::sqrt(ss / (n - 2.0) / stt);
+  if (!(stt > 0.0) || t.size() < 3) return line;
+  line.slope = stx / stt;
+  double ss = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double res = x[k] - (xm + line.slope * (t[k] - tm));
+    ss += res * res;
   }
+  line.slope_err = std::sqrt(ss / (n - 2.0) / stt);
   return line;
-}
-
-// drift and its error for one member of the series.
-template <class Get>
-std::array<double, 2> drift(const Reduced& r, Get get) {
-  std::vector<double> t, x, bt, bx;
-  for (const SeriesPoint& p : r.series) t.push_back(p.time), x.push_back(get(p));
-  std::size_t start = 0;
-  for (std::size_t end : r.block_ends) {
-    double tsum = 0.0, xsum = 0.0;
-    for (std::size_t k = start; k < end; ++k) tsum += t[k], xsum += x[k];
-    if (end > start) bt.push_back(tsum / (end - start)), bx.push_back(xsum / (end - start));
-    start = end;
-  }
-  const double duration = t.back() - t.front();
-  const Line all = fit(t, x), blocks = fit(bt, bx);
-  const double scale = duration / std::abs(all.mean);
-  return {all.slope * scale, blocks.slope_err * scale};
 }
 
 }  // namespace
 
+Drift drift(const std::vector<double>& t, const std::vector<double>& x) {
+  const std::size_t n = t.size();
+  if (n < kMinSamples) return {kNaN, kNaN, kNaN};
+  const Line all = fit(t, x);
+  if (!std::isfinite(all.slope) || all.mean == 0.0) return {kNaN, kNaN, kNaN};
+  std::vector<double> residual(n);
+  double tm = 0.0;
+  for (double v : t) tm += v / static_cast<double>(n);
+  for (std::size_t k = 0; k < n; ++k) residual[k] = x[k] - (all.mean + all.slope * (t[k] - tm));
+  Drift d;
+  d.tau = autocorrelation_time(residual);
+  const double scale = (t.back() - t.front()) / std::abs(all.mean);
+  d.slope = all.slope * scale;
+  // Batch means: equal batches of >= 5 tau are nearly independent, and the line through their
+  // means has an honest slope error (M - 2 degrees of freedom).
+  const std::size_t batches = std::isfinite(d.tau)
+      ? std::min(kMaxBatches, static_cast<std::size_t>(static_cast<double>(n) / (kBatchOverTau * d.tau)))
+      : 0;
+  if (batches < kMinBatches) {
+    d.err = kNaN;
+    return d;
+  }
+  std::vector<double> bt, bx;
+  for (std::size_t b = 0; b < batches; ++b) {
+    const std::size_t lo = n * b / batches, hi = n * (b + 1) / batches;
+    double ts = 0.0, xs = 0.0;
+    for (std::size_t k = lo; k < hi; ++k) ts += t[k], xs += x[k];
+    bt.push_back(ts / static_cast<double>(hi - lo));
+    bx.push_back(xs / static_cast<double>(hi - lo));
+  }
+  d.err = fit(bt, bx).slope_err * scale;
+  return d;
+}
+
 FlowStateTest flow_state_test(const Reduced& r) {
   FlowStateTest test;
-  const std::size_t nb = r.block_ends.size();
-  if (nb < 3 || r.series.size() < 8) return test;
-  double e = 0.0;
-  const std::size_t first = r.block_ends[nb - 2], last = r.block_ends[nb - 1];
-  for (std::size_t k = first; k < last; ++k) e += r.series[k].kinetic_energy;
-  test.energy_last_block = last > first ? e / (last - first) : kNaN;
-  const auto [ed, ed_err] = drift(r, [](const SeriesPoint& p) { return p.kinetic_energy; });
-  const auto [qd, qd_err] = drift(r, [](const SeriesPoint& p) { return p.mass_flux; });
-  test.energy_drift = ed, test.energy_drift_err = ed_err;
-  test.flux_drift = qd, test.flux_drift_err = qd_err;
-  if (test.energy_last_block < kArrestedEnergy)
+  const std::size_t n = r.series.size();
+  if (n < kMinSamples) return test;
+  std::vector<double> t, e, q;
+  for (const SeriesPoint& p : r.series) t.push_back(p.time), e.push_back(p.kinetic_energy), q.push_back(p.mass_flux);
+  double last = 0.0;
+  for (std::size_t k = n - n / 4; k < n; ++k) last += e[k] / static_cast<double>(n / 4);
+  test.energy_last_quarter = last;
+  test.energy = drift(t, e);
+  test.flux = drift(t, q);
+  const bool known = std::isfinite(test.energy.err) && std::isfinite(test.flux.err);
+  const auto bounded = [](const Drift& d) { return std::abs(d.slope) + 2.0 * d.err <= kDriftTolerance; };
+  const Drift& leading = test.energy.significant() ? test.energy : test.flux;
+  if (last < kArrestedEnergy)
     test.verdict = "arrested";
-  else if (ed > kDriftTolerance && ed > 2.0 * ed_err)
-    test.verdict = "accelerating";
-  else if (std::abs(ed) <= kDriftTolerance && std::abs(qd) <= kDriftTolerance)
+  else if (known && leading.significant())
+    test.verdict = leading.slope > 0.0 ? "accelerating" : "decelerating";
+  else if (known && bounded(test.energy) && bounded(test.flux))
     test.verdict = "steady";
   return test;
 }
 
-nlohmann::json flow_state_json(const FlowStateTest& t) {
+nlohmann::json drifts_json(const FlowStateTest& t) {
   auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return {{"verdict", t.verdict},
-          {"kinetic_energy_last_block", number(t.energy_last_block)},
-          {"kinetic_energy_drift", {{"mean", number(t.energy_drift)}, {"err", number(t.energy_drift_err)}}},
-          {"mass_flux_drift", {{"mean", number(t.flux_drift)}, {"err", number(t.flux_drift_err)}}},
+  auto entry = [&](const Drift& d) {
+    return nlohmann::json{{"slope", number(d.slope)}, {"err", number(d.err)}, {"tau_samples", number(d.tau)}};
+  };
+  return {{"kinetic_energy", entry(t.energy)},
+          {"mass_flux", entry(t.flux)},
+          {"kinetic_energy_last_quarter", number(t.energy_last_quarter)},
+          {"definition", "slope = relative change over the production (least squares); err = its standard "
+                         "error from the means of up to 16 batches of >= 5 autocorrelation times tau; significant "
+                         "when |slope| > 3 err; steady when neither is and |slope| + 2 err <= tolerance"},
           {"tolerance", kDriftTolerance},
           {"arrested_energy", kArrestedEnergy}};
 }

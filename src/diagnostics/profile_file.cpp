@@ -51,7 +51,8 @@ io::ProfileFile profile_file(const Reduced& r, const std::string& scene_toml) {
   add("D", {n}, p.dissipation, "dissipation rate per volume, all contacts");
   add("dissipation_normal", {n}, column(p.dissipation_parts, 0), "normal dashpot");
   add("dissipation_tangential", {n}, column(p.dissipation_parts, 1), "tangential dashpot");
-  add("dissipation_slip", {n}, column(p.dissipation_parts, 2), "Coulomb sliding");
+  add("dissipation_slip", {n}, column(p.dissipation_parts, 2), "Coulomb sliding: mu F_n x distance slid");
+  add("gravity_work", {n}, p.gravity_power, "rho g.u: work of gravity per volume and time");
   add("coordination", {n}, p.coordination, "contacts per flowing particle (centre in bin)");
   add("Z", {n, 4}, flatten(p.z), "fractions of particles with 0, 1, 2, >= 3 contacts");
   add("force_ratio", {n}, p.force_ratio, "<|F_2|/|F_1|> over particles with >= 2 contacts");

@@ -41,6 +41,7 @@ Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt) {
   p.sigma_contact.resize(n);
   p.dissipation_parts.resize(n);
   p.dissipation.resize(n);
+  p.gravity_power.resize(n);
   p.coordination.resize(n);
   p.z.resize(n);
   p.force_ratio.resize(n);
@@ -57,17 +58,32 @@ Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt) {
     p.number[b] = samples > 0.0 ? number / samples : kNaN;
     p.phi[b] = samples > 0.0 ? number * kSphereVolume / volume : kNaN;
 
-    std::array<double, 6> kin_u{}, kin_w{};  // sum m v'_a v'_b about the local means
+    // Fluctuations about the mean flow at each particle's own height (Eq. 5): within the bin the
+    // mean is the mass-weighted least-squares line A + B eta through the velocities, eta the
+    // centre's height above the bin centre. Taken about the bin's mean instead, a shear rate
+    // gammadot adds gammadot^2 Var(eta) (w^2/12 + d^2/20 for bins of width w) to <u'_x^2>.
+    // sum m (u_a - A_a - B_a eta)(u_b - A_b - B_b eta) = C_ab - B_a B_b V, with C_ab the sums
+    // about the bin means and V = sum m (eta - mean eta)^2.
+    const double eta_var = filled ? sums.at(b, field::eta + 1) - sums.at(b, field::eta) * sums.at(b, field::eta) / mass : 0.0;
+    std::array<double, 3> slope_u{}, slope_w{};  // B_a of the velocity and the spin
     for (int k = 0; k < 3; ++k) {
       p.velocity[b][k] = ratio(sums.at(b, field::momentum + k), mass);
       p.spin[b][k] = ratio(sums.at(b, field::spin + k), mass);
+      if (eta_var > 0.0) {
+        const double eta_mean = sums.at(b, field::eta) / mass;
+        slope_u[k] = (sums.at(b, field::momentum_eta + k) - sums.at(b, field::momentum + k) * eta_mean) / eta_var;
+        slope_w[k] = (sums.at(b, field::spin_eta + k) - sums.at(b, field::spin + k) * eta_mean) / eta_var;
+      }
     }
+    std::array<double, 6> kin_u{}, kin_w{};  // sum m v'_a v'_b about the local mean flow
     static constexpr int kA[6] = {0, 1, 2, 0, 0, 1}, kB[6] = {0, 1, 2, 1, 2, 2};
     for (int k = 0; k < 6; ++k) {
       const double pu_a = sums.at(b, field::momentum + kA[k]), pu_b = sums.at(b, field::momentum + kB[k]);
       const double pw_a = sums.at(b, field::spin + kA[k]), pw_b = sums.at(b, field::spin + kB[k]);
-      kin_u[k] = filled ? sums.at(b, field::velocity2 + k) - pu_a * pu_b / mass : 0.0;
-      kin_w[k] = filled ? (kInertia / kMass) * (sums.at(b, field::spin2 + k) - pw_a * pw_b / mass) : 0.0;
+      const double shear_u = slope_u[kA[k]] * slope_u[kB[k]] * eta_var;
+      const double shear_w = slope_w[kA[k]] * slope_w[kB[k]] * eta_var;
+      kin_u[k] = filled ? sums.at(b, field::velocity2 + k) - pu_a * pu_b / mass - shear_u : 0.0;
+      kin_w[k] = filled ? (kInertia / kMass) * (sums.at(b, field::spin2 + k) - pw_a * pw_b / mass - shear_w) : 0.0;
     }
     // Eq. 5: 6T = <m u'^2 + I w'^2> per particle.
     const double six_t = kin_u[xx] + kin_u[yy] + kin_u[zz] + kin_w[xx] + kin_w[yy] + kin_w[zz];
@@ -90,6 +106,7 @@ Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt) {
       dissipation += p.dissipation_parts[b][k];
     }
     p.dissipation[b] = dissipation;
+    p.gravity_power[b] = samples > 0.0 ? sums.at(b, field::gravity) / volume : kNaN;
 
     const double particles = sums.at(b, field::particles);
     p.coordination[b] = ratio(sums.at(b, field::contacts), particles);

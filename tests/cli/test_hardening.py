@@ -162,8 +162,8 @@ class Verdicts(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             with open(os.path.join(tmp, "out", "summary.json")) as f:
                 s = json.load(f)
-            self.assertEqual(s["flow_state"], "accelerating", s["flow_state_test"])
-            self.assertGreater(s["flow_state_test"]["kinetic_energy_drift"]["mean"], 0.1)
+            self.assertEqual(s["flow_state"], "accelerating", s["drifts"])
+            self.assertGreater(s["drifts"]["kinetic_energy"]["slope"], 0.1)
 
 
 if __name__ == "__main__":

@@ -46,7 +46,7 @@ class DefaultChute(unittest.TestCase):
         self.assertLess(abs(abs(ratio) / 0.5 - 1.0), 0.10, ratio)
 
     def test_steady_with_error_bars(self):
-        self.assertEqual(self.summary["flow_state"], "steady", self.summary["flow_state_test"])
+        self.assertEqual(self.summary["flow_state"], "steady", self.summary["drifts"])
         for key in ("phi", "coordination", "T_star", "B_yy", "tan_theta_measured"):
             entry = self.summary["bulk"][key]
             self.assertGreater(entry["err"], 0.0, key)

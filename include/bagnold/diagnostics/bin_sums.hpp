@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The sums one rank accumulates per height bin over the samples of one block, in one flat array
 // of doubles (so a reduction across ranks is one element-wise sum). Layout: bin b, field f at
-// values[b * kFields + f]; the sample count is the last element.
+// values[b * kFields + f]; then the whole bed's sums (bed::, every flowing particle and every
+// contact, binned or not: the energy balance); the sample count is the last element.
 //
 // Particle sums carry the sphere-slab weight w (bins.hpp); contact statistics of a particle go
 // to the bin of its centre; contact sums (stress, dissipation, collisions) are pair sums.
@@ -21,34 +22,50 @@ inline constexpr double kRawWidth = 0.005;
 enum Sym : std::size_t { xx, yy, zz, xy, xz, yz };
 
 namespace field {
+// eta = y - y_c is a particle centre's height above its bin's centre: the eta moments let the
+// profiles subtract the mean flow at each particle's own height (a linear fit within the bin),
+// not the bin's mean, from the fluctuations (Eq. 5).
 inline constexpr std::size_t mass = 0;      // sum w m
 inline constexpr std::size_t momentum = 1;  // sum w m u (3)
 inline constexpr std::size_t velocity2 = 4; // sum w m u_a u_b (6, Sym order)
 inline constexpr std::size_t spin = 10;     // sum w m omega (3)
 inline constexpr std::size_t spin2 = 13;    // sum w m omega_a omega_b (6)
-inline constexpr std::size_t particles = 19;// particles with their centre in the bin
-inline constexpr std::size_t contacts = 20; // their contacts
-inline constexpr std::size_t z = 21;        // of them with 0, 1, 2, >= 3 contacts (4)
-inline constexpr std::size_t multi = 25;    // of them with >= 2 contacts
-inline constexpr std::size_t force_ratio = 26;// sum |F_2| / |F_1| over those
-inline constexpr std::size_t force_cosine = 27;// sum F_1.F_2 / (|F_1| |F_2|) over those
-inline constexpr std::size_t q6_particles = 28;// of them with >= 1 contact
-inline constexpr std::size_t q6 = 29;       // sum of their mean Y_6m, m = 0..6, (re, im) (14)
-inline constexpr std::size_t contact_stress = 43;// sum r_ij,a F_ij,b, branch part in bin (9)
-inline constexpr std::size_t dissipation = 52;// power: normal, tangential dashpot, slip (3)
-inline constexpr std::size_t collisions = 55;// new contacts, at the contact point
-inline constexpr std::size_t wn = 56;       // their w_n histogram (kRawBins + 1)
+inline constexpr std::size_t eta = 19;      // sum w m eta, sum w m eta^2 (2)
+inline constexpr std::size_t momentum_eta = 21;// sum w m u eta (3)
+inline constexpr std::size_t spin_eta = 24; // sum w m omega eta (3)
+inline constexpr std::size_t gravity = 27;  // sum w m g.u: the power of gravity
+inline constexpr std::size_t particles = 28;// particles with their centre in the bin
+inline constexpr std::size_t contacts = 29; // their contacts
+inline constexpr std::size_t z = 30;        // of them with 0, 1, 2, >= 3 contacts (4)
+inline constexpr std::size_t multi = 34;    // of them with >= 2 contacts
+inline constexpr std::size_t force_ratio = 35;// sum |F_2| / |F_1| over those
+inline constexpr std::size_t force_cosine = 36;// sum F_1.F_2 / (|F_1| |F_2|) over those
+inline constexpr std::size_t q6_particles = 37;// of them with >= 1 contact
+inline constexpr std::size_t q6 = 38;       // sum of their mean Y_6m, m = 0..6, (re, im) (14)
+inline constexpr std::size_t contact_stress = 52;// sum r_ij,a F_ij,b, branch part in bin (9)
+inline constexpr std::size_t dissipation = 61;// power: normal, tangential dashpot, slip (3)
+inline constexpr std::size_t collisions = 64;// new contacts, at the contact point
+inline constexpr std::size_t wn = 65;       // their w_n histogram (kRawBins + 1)
 inline constexpr std::size_t count = wn + kRawBins + 1;
 }  // namespace field
+
+// Whole-bed sums, after the bins.
+namespace bed {
+inline constexpr std::size_t gravity = 0;      // sum m g.u over the flowing particles
+inline constexpr std::size_t dissipation = 1;  // power of every contact: normal, tangential, slip (3)
+inline constexpr std::size_t count = 4;
+}  // namespace bed
 
 class BinSums {
  public:
   BinSums() = default;
-  explicit BinSums(std::size_t bins) : bins_(bins), values_(bins * field::count + 1, 0.0) {}
+  explicit BinSums(std::size_t bins) : bins_(bins), values_(bins * field::count + bed::count + 1, 0.0) {}
 
   std::size_t bins() const { return bins_; }
   double& at(std::size_t bin, std::size_t f) { return values_[bin * field::count + f]; }
   double at(std::size_t bin, std::size_t f) const { return values_[bin * field::count + f]; }
+  double& whole_bed(std::size_t f) { return values_[bins_ * field::count + f]; }
+  double whole_bed(std::size_t f) const { return values_[bins_ * field::count + f]; }
   double& samples() { return values_.back(); }
   double samples() const { return values_.back(); }
 

@@ -6,9 +6,9 @@
 // anisotropy) are formed per bin and then averaged over the bins; phi is the bin mean and
 // phi_spread the standard deviation over the bins (Sec. VI).
 //
-// Each value is {"mean", "err"}: mean from all samples, err = 2 standard deviations of the
-// values of the closed blocks (the paper: 4 equal production intervals, bar = 2 standard
-// deviations), the sample standard deviation (n - 1); null with fewer than 2 blocks.
+// Each value is {"mean", "err"}: mean from all samples, err = one sample standard deviation
+// (n - 1) of the values of the closed blocks; null with fewer than 2 blocks. The paper's bars
+// (4 equal production intervals) have length 2 standard deviations: mean +- err is its bar.
 #pragma once
 
 #include <array>
@@ -55,8 +55,12 @@ struct BulkStatistic {
 // Mean from all samples, err from the closed blocks, in the order of bulk_values().
 std::vector<BulkStatistic> bulk_statistics(const Reduced& r);
 
-// 2 x the sample standard deviation of the values (NaN for fewer than 2 finite ones).
+// The sample standard deviation of the block values (NaN for fewer than 2 finite ones).
 double block_error(const std::vector<double>& values);
+
+// summary.json "error_convention".
+inline constexpr const char* kErrorConvention =
+    "err = one standard deviation of the block means (the paper's bar is mean ± err)";
 
 // The summary.json "bulk" block: every value of kBulkNames as {"mean", "err"}, Z as a list of
 // 4 and the anisotropy ratios as an object (u_x, u_y, u_z, omega_x, omega_y, omega_z).

@@ -20,7 +20,7 @@
 // f(w_n) histogram.
 //
 // Blocks: the app calls close_block() at the end of each of the (4) equal production intervals;
-// error bars are 2 standard deviations of the block values (bulk.hpp).
+// error bars are one standard deviation of the block values (bulk.hpp).
 #pragma once
 
 #include <array>
@@ -56,6 +56,7 @@ struct Reduced {
   BinSums open;                  // samples after the last close_block()
   std::vector<SeriesPoint> series;
   std::vector<std::size_t> block_ends;  // series index one past each closed block
+  double flowing = 0.0;                 // flowing particles at the last sample
 
   BinSums total() const;  // all samples, closed blocks and open
 };

@@ -33,6 +33,7 @@ struct Profiles {
   std::vector<Tensor> sigma, sigma_kinetic, sigma_contact;
   std::vector<std::array<double, 3>> dissipation_parts;  // normal, tangential dashpot, slip
   std::vector<double> dissipation;           // D, energy per volume and time
+  std::vector<double> gravity_power;         // rho g.u, the work of gravity per volume and time
   std::vector<double> coordination;          // contacts per particle (Sec. III.A)
   std::vector<std::array<double, 4>> z;      // Z_0, Z_1, Z_2, Z_>=3
   std::vector<double> force_ratio;           // <|F_2|/|F_1|>, particles with >= 2 contacts

@@ -4,9 +4,9 @@
 // Omega_z/gammadot, T (Eq. 5), the anisotropy ratios (Fig. 15) and the kinetic stress
 // (sigma_yx/sigma_yy = c, so tan_theta_measured = -c).
 //
-// Within a bin the mean flow itself varies, so the fluctuation about the bin mean has
-// <u'_x^2> = s_u^2 + gammadot^2 Var(y), where y is distributed as a bin-wide uniform plus a
-// sphere's volume profile: Var(y) = w^2/12 + (d/2)^2/5.
+// Within a bin the mean flow itself varies: fluctuations are taken about the mean flow at each
+// particle's own height, so T does not depend on the bin width (0.25 to 2 d, within 0.5 %), while
+// fluctuations about the bin's mean would add gammadot^2 Var(y) = gammadot^2 (w^2/12 + d^2/20).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,9 +53,7 @@ TEST(Kinematics, PrescribedShearFlowComesBack) {
   const Reduced r = stats.reduce([](std::vector<double>&) {});
   const auto v = bulk_values(r.total(), r.bins, r.dt, r.bulk);
 
-  const double var_y = 1.0 / 12.0 + 0.25 / 5.0;
-  const double ux2 =
-      kSpreadU * kSpreadU * (1.0 + kCorrelation * kCorrelation) + kGammadot * kGammadot * var_y;
+  const double ux2 = kSpreadU * kSpreadU * (1.0 + kCorrelation * kCorrelation);
   const double uy2 = kSpreadU * kSpreadU, w2 = kInertia * kSpreadW * kSpreadW;
   const double temperature = (ux2 + 2.0 * uy2 + 3.0 * w2) / 6.0;  // Eq. 5
 
@@ -78,12 +76,42 @@ TEST(Kinematics, PrescribedShearFlowComesBack) {
     EXPECT_NEAR(p.gammadot[b], kGammadot, 0.03 * kGammadot) << "bin " << b;
   }
 
-  // Block errors: finite, of the size of the sampling noise; converged() follows them.
+  // Block errors: one standard deviation of the block values, of the size of the sampling noise;
+  // converged() follows them.
   const auto stats4 = bulk_statistics(r);
   EXPECT_GT(stats4[bulk_index("T_star")].err, 0.0);
   EXPECT_LT(stats4[bulk_index("T_star")].err, 0.03 * stats4[bulk_index("T_star")].mean);
   EXPECT_TRUE(converged(r, 0.1));
   EXPECT_FALSE(converged(r, 1e-6));
+}
+
+// The same flow binned at widths from 0.25 to 2 d: T (Eq. 5) and its anisotropy are the thermal
+// ones within 0.5 % at every width. About the bins' means T would read 3 % (0.25 d) to 15 % (2 d) high.
+TEST(Kinematics, TemperatureDoesNotDependOnTheBinWidth) {
+  const double ux2 = kSpreadU * kSpreadU * (1.0 + kCorrelation * kCorrelation);
+  const double uy2 = kSpreadU * kSpreadU, w2 = kInertia * kSpreadW * kSpreadW;
+  const double temperature = (ux2 + 2.0 * uy2 + 3.0 * w2) / 6.0;
+  for (const double width : {0.25, 0.5, 1.0, 2.0}) {
+    config::Scene scene = test::linear_scene(2e5, 0.8);
+    scene.diagnostics.bulk = {3.0, 37.0};
+    dem::State s = test::state_with(std::vector<Vec3>(kCount), kLx, kLz);
+    ChuteStatistics stats(scene, BinSpec{0.0, width, static_cast<std::size_t>(kHeight / width), kLx, kLz});
+    std::mt19937_64 rng(11);
+    for (int k = 0; k < 200; ++k) {
+      fill_sample(s, rng);
+      stats.begin_sample(s);
+      stats.end_sample(s);
+    }
+    const Reduced r = stats.reduce([](std::vector<double>&) {});
+    const auto v = bulk_values(r.total(), r.bins, r.dt, r.bulk);
+    const Profiles p = compute_profiles(r.total(), r.bins, r.dt);
+    const auto [first, last] = bulk_bins(r.bins, r.bulk);
+    double t = 0.0;
+    for (std::size_t b = first; b < last; ++b) t += p.temperature[b] / static_cast<double>(last - first);
+    EXPECT_NEAR(t, temperature, 0.005 * temperature) << "width " << width;
+    EXPECT_NEAR(v[bulk_index("aniso_u_x")], ux2 / temperature, 0.005 * ux2 / temperature) << "width " << width;
+    EXPECT_NEAR(v[bulk_index("aniso_u_y")], uy2 / temperature, 0.005 * uy2 / temperature) << "width " << width;
+  }
 }
 
 }  // namespace
