@@ -129,6 +129,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
       summary["error_convention"] = diagnostics::kErrorConvention;
       summary["bulk"] = diagnostics::bulk_json(reduced);
       summary["energy_balance"] = diagnostics::energy_balance_json(reduced);
+      summary["force_variants"] = diagnostics::force_variants_json(reduced);
       summary["diagnostics"] = diagnostics::sampling_json(reduced);
       const auto verdict = diagnostics::flow_state_test(reduced);
       summary["flow_state"] = verdict.verdict;

@@ -122,6 +122,48 @@ nlohmann::json bulk_json(const Reduced& r) {
   return bulk;
 }
 
+namespace {
+
+// Per variant: ratio, cosine, ratio of means, fraction with >= 2 contacts, of the bulk's particles.
+std::vector<double> force_variant_values(const BinSums& sums, const BinSpec& bins, const std::array<double, 2>& range) {
+  const auto [first, last] = bulk_bins(bins, range);
+  std::vector<double> pooled(kForceVariants * kForceVariantFields, 0.0);
+  double particles = 0.0;
+  for (std::size_t b = first; b < last; ++b) {
+    particles += sums.at(b, field::particles);
+    for (std::size_t k = 0; k < pooled.size(); ++k) pooled[k] += sums.at(b, field::force_variants + k);
+  }
+  std::vector<double> out;
+  for (std::size_t v = 0; v < kForceVariants; ++v) {
+    const double* f = &pooled[kForceVariantFields * v];
+    const double multi = f[0];
+    out.insert(out.end(), {multi > 0.0 ? f[1] / multi : kNaN, multi > 0.0 ? f[2] / multi : kNaN,
+                           f[3] > 0.0 ? f[4] / f[3] : kNaN, particles > 0.0 ? multi / particles : kNaN});
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json force_variants_json(const Reduced& r) {
+  const std::vector<double> mean = force_variant_values(r.total(), r.bins, r.bulk);
+  std::vector<std::vector<double>> per_block(mean.size());
+  for (const BinSums& block : r.blocks) {
+    const std::vector<double> v = force_variant_values(block, r.bins, r.bulk);
+    for (std::size_t k = 0; k < v.size(); ++k) per_block[k].push_back(v[k]);
+  }
+  static constexpr const char* kNames[kForceVariants] = {"total_force", "normal_force", "flowing_contacts",
+                                                         "compressive_contacts"};
+  static constexpr const char* kValues[4] = {"ratio", "cosine", "ratio_of_means", "multi"};
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t v = 0; v < kForceVariants; ++v)
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::size_t at = 4 * v + k;
+      out[kNames[v]][kValues[k]] = {{"mean", number(mean[at])}, {"err", number(block_error(per_block[at]))}};
+    }
+  return out;
+}
+
 nlohmann::json sampling_json(const Reduced& r) {
   const auto [first, last] = bulk_bins(r.bins, r.bulk);
   return {{"bulk_range", {r.bulk[0], r.bulk[1]}}, {"bins_in_bulk", last - first},

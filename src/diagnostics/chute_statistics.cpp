@@ -17,20 +17,30 @@ void ChuteStatistics::begin_sample(const dem::State& state) {
   scratch_ready_ = false;
 }
 
-void ChuteStatistics::add_particle_contact(std::size_t k, const Vec3& force, const Harmonics6& y) {
+void ChuteStatistics::LargestTwo::add(const Vec3& force) {
+  ++contacts;
+  const double magnitude = norm(force);
+  if (magnitude > f1) {
+    f2 = f1;
+    f2_vec = f1_vec;
+    f1 = magnitude;
+    f1_vec = force;
+  } else if (magnitude > f2) {
+    f2 = magnitude;
+    f2_vec = force;
+  }
+}
+
+void ChuteStatistics::add_particle_contact(std::size_t k, const Vec3& force, double f_n, const Vec3& normal,
+                                           bool with_base, const Harmonics6& y) {
   Scratch& s = scratch_[k];
   ++s.contacts;
   for (std::size_t m = 0; m < y.size(); ++m) s.q[m] += y[m];
-  const double magnitude = norm(force);
-  if (magnitude > s.f1) {
-    s.f2 = s.f1;
-    s.f2_vec = s.f1_vec;
-    s.f1 = magnitude;
-    s.f1_vec = force;
-  } else if (magnitude > s.f2) {
-    s.f2 = magnitude;
-    s.f2_vec = force;
-  }
+  s.forces.add(force);
+  s.variants[total_force].add(force);
+  s.variants[normal_force].add(f_n * normal);
+  if (!with_base) s.variants[flowing_contacts].add(force);
+  if (f_n > 0.0) s.variants[compressive_contacts].add(force);
 }
 
 void ChuteStatistics::contact(std::size_t i, std::size_t j, const Vec3& r_ij,
@@ -76,8 +86,9 @@ void ChuteStatistics::contact(std::size_t i, std::size_t j, const Vec3& r_ij,
   }
 
   const Harmonics6 y = harmonics6(g.n);  // Eq. 4; the same for -n (l even)
-  if (!p.frozen[i]) add_particle_contact(i, force, y);
-  if (j_local && !p.frozen[j_source]) add_particle_contact(j_source, -1.0 * force, y);
+  const bool with_base = p.frozen[i] || p.frozen[j];
+  if (!p.frozen[i]) add_particle_contact(i, force, f.f_n, g.n, with_base, y);
+  if (j_local && !p.frozen[j_source]) add_particle_contact(j_source, -1.0 * force, f.f_n, -1.0 * g.n, with_base, y);
 }
 
 void ChuteStatistics::end_sample(const dem::State& state) {
@@ -124,9 +135,20 @@ void ChuteStatistics::end_sample(const dem::State& state) {
     open_.at(b, field::contacts) += s.contacts;
     open_.at(b, field::z + std::min(s.contacts, 3)) += 1.0;
     if (s.contacts >= 2) {
+      const LargestTwo& f = s.forces;
       open_.at(b, field::multi) += 1.0;
-      open_.at(b, field::force_ratio) += s.f1 > 0.0 ? s.f2 / s.f1 : 0.0;  // Sec. III.A, Fig. 5
-      if (s.f2 > 0.0) open_.at(b, field::force_cosine) += dot(s.f1_vec, s.f2_vec) / (s.f1 * s.f2);  // Fig. 8
+      open_.at(b, field::force_ratio) += f.f1 > 0.0 ? f.f2 / f.f1 : 0.0;  // Sec. III.A, Fig. 5
+      if (f.f2 > 0.0) open_.at(b, field::force_cosine) += dot(f.f1_vec, f.f2_vec) / (f.f1 * f.f2);  // Fig. 8
+    }
+    for (std::size_t v = 0; v < kForceVariants; ++v) {
+      const LargestTwo& f = s.variants[v];
+      if (f.contacts < 2) continue;
+      const std::size_t at = field::force_variants + kForceVariantFields * v;
+      open_.at(b, at) += 1.0;
+      open_.at(b, at + 1) += f.f1 > 0.0 ? f.f2 / f.f1 : 0.0;
+      if (f.f2 > 0.0) open_.at(b, at + 2) += dot(f.f1_vec, f.f2_vec) / (f.f1 * f.f2);
+      open_.at(b, at + 3) += f.f1;
+      open_.at(b, at + 4) += f.f2;
     }
     if (s.contacts >= 1) {
       open_.at(b, field::q6_particles) += 1.0;

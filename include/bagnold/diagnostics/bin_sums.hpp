@@ -18,6 +18,13 @@ namespace bagnold::diagnostics {
 inline constexpr std::size_t kRawBins = 800;
 inline constexpr double kRawWidth = 0.005;
 
+// What counts as a contact force in the force-ratio variants: the total contact force of every
+// contact (what bulk.force_ratio reports), its normal part alone, the total force of contacts
+// between flowing particles only (base contacts out), and of compressive contacts only (F_n > 0:
+// the tensile end of a damped contact out).
+enum ForceVariant : std::size_t { total_force, normal_force, flowing_contacts, compressive_contacts };
+inline constexpr std::size_t kForceVariants = 4, kForceVariantFields = 5;
+
 // Symmetric 3x3 components in this order.
 enum Sym : std::size_t { xx, yy, zz, xy, xz, yz };
 
@@ -42,10 +49,13 @@ inline constexpr std::size_t force_ratio = 35;// sum |F_2| / |F_1| over those
 inline constexpr std::size_t force_cosine = 36;// sum F_1.F_2 / (|F_1| |F_2|) over those
 inline constexpr std::size_t q6_particles = 37;// of them with >= 1 contact
 inline constexpr std::size_t q6 = 38;       // sum of their mean Y_6m, m = 0..6, (re, im) (14)
-inline constexpr std::size_t contact_stress = 52;// sum r_ij,a F_ij,b, branch part in bin (9)
-inline constexpr std::size_t dissipation = 61;// power: normal, tangential dashpot, slip (3)
-inline constexpr std::size_t collisions = 64;// new contacts, at the contact point
-inline constexpr std::size_t wn = 65;       // their w_n histogram (kRawBins + 1)
+// The force ratio and cosine as a reader of Sec. III might take them (ForceVariant): per variant
+// the particles with >= 2 counted contacts, sum |F_2|/|F_1|, sum cos, sum |F_1|, sum |F_2| (5 each).
+inline constexpr std::size_t force_variants = 52;
+inline constexpr std::size_t contact_stress = 72;// sum r_ij,a F_ij,b, branch part in bin (9)
+inline constexpr std::size_t dissipation = 81;// power: normal, tangential dashpot, slip (3)
+inline constexpr std::size_t collisions = 84;// new contacts, at the contact point
+inline constexpr std::size_t wn = 85;       // their w_n histogram (kRawBins + 1)
 inline constexpr std::size_t count = wn + kRawBins + 1;
 }  // namespace field
 

@@ -66,6 +66,12 @@ inline constexpr const char* kErrorConvention =
 // 4 and the anisotropy ratios as an object (u_x, u_y, u_z, omega_x, omega_y, omega_z).
 nlohmann::json bulk_json(const Reduced& r);
 
+// summary.json "force_variants": the force ratio and cosine of Sec. III in the readings of
+// ForceVariant (bin_sums.hpp), pooled over the bulk's particles, each {"mean", "err"}: ratio
+// <|F_2|/|F_1|>, cosine, ratio_of_means <|F_2|>/<|F_1|>, and multi, the fraction of particles
+// with >= 2 counted contacts. bulk.force_ratio and bulk.force_cosine are "total_force".
+nlohmann::json force_variants_json(const Reduced& r);
+
 // How the bulk values were taken: bulk range, bins in it, bin width, base top, samples, blocks.
 nlohmann::json sampling_json(const Reduced& r);
 

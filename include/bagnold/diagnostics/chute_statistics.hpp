@@ -84,14 +84,22 @@ class ChuteStatistics final : public dem::ContactSink {
   Reduced reduce(const SumAll& sum_all) const;
 
  private:
+  // The two largest of a particle's contact forces.
+  struct LargestTwo {
+    int contacts = 0;
+    double f1 = 0.0, f2 = 0.0;
+    Vec3 f1_vec, f2_vec;
+    void add(const Vec3& force);
+  };
   // One owned particle's contacts during the current sample.
   struct Scratch {
     int contacts = 0;
-    double f1 = 0.0, f2 = 0.0;  // the two largest contact-force magnitudes
-    Vec3 f1_vec, f2_vec;
+    LargestTwo forces;  // total contact forces, all contacts (bulk.force_ratio)
+    std::array<LargestTwo, kForceVariants> variants;
     Harmonics6 q{};
   };
-  void add_particle_contact(std::size_t k, const Vec3& force, const Harmonics6& y);
+  void add_particle_contact(std::size_t k, const Vec3& force, double f_n, const Vec3& normal, bool with_base,
+                            const Harmonics6& y);
 
   BinSpec bins_;
   double dt_;
