@@ -77,6 +77,16 @@ io::ProfileFile profile_file(const Reduced& r, const std::string& scene_toml) {
     for (std::size_t k = 0; k <= kRawBins; ++k) raw.push_back(total.at(b, field::wn + k));
   add("collisions/raw_counts", {n, kRawBins + 1}, raw, "new contacts per bin and w_n bin; last = overflow");
 
+  std::vector<double> time, energy, flux;
+  for (const SeriesPoint& point : r.series) {
+    time.push_back(point.time);
+    energy.push_back(point.kinetic_energy);
+    flux.push_back(point.mass_flux);
+  }
+  add("series/time", {time.size()}, time, "time of each production sample [sqrt(d/g)]");
+  add("series/kinetic_energy", {energy.size()}, energy, "kinetic energy per flowing particle, with rotation [m g d]");
+  add("series/mass_flux", {flux.size()}, flux, "sum m u_x / (lx lz) over the flowing particles");
+
   file.attributes = {
       {"scene", scene_toml},
       {"units", "d = m = g = 1"},
