@@ -3,7 +3,9 @@
 """The default chute from its shipped steady state (input/default_steady.h5, made by
 input/make_default_state.sh): the bulk obeys the momentum balance of Eq. 2, -sigma_xy/sigma_yy =
 tan(theta), within 3 %, the spin is half the vorticity, |Omega_z/gammadot| = 0.5 within 10 %,
-and the flow is judged steady. Reference run: input/default.toml as shipped, 200 000 steps.
+the flow is judged steady, and the contacts dissipate what gravity puts in: over the whole bed,
+dissipation / (work of gravity - kinetic energy stored) = 1 within 1 % (measured 0.9957 +- 0.0045
+at the default dt = 0.02 t_c; before the slip dissipation was the Coulomb work it read 1.05). Reference run: input/default.toml as shipped, 200 000 steps.
 Usage: test_default_chute.py BAGNOLD_BINARY INPUT_DIR"""
 import json
 import math
@@ -44,6 +46,12 @@ class DefaultChute(unittest.TestCase):
     def test_spin_is_half_the_vorticity(self):
         ratio = self.summary["bulk"]["omega_ratio"]["mean"]
         self.assertLess(abs(abs(ratio) / 0.5 - 1.0), 0.10, ratio)
+
+    def test_energy_balance_over_the_bed(self):
+        bed = self.summary["energy_balance"]["bed"]
+        self.assertLess(abs(bed["ratio_with_storage"]["mean"] - 1.0), 0.01, bed)
+        self.assertLess(abs(bed["ratio"]["mean"] - 1.0), 3 * bed["ratio"]["err"] + 0.01, bed)
+        self.assertGreater(bed["dissipation"]["slip"]["mean"], bed["dissipation"]["normal"]["mean"], bed)
 
     def test_steady_with_error_bars(self):
         self.assertEqual(self.summary["flow_state"], "steady", self.summary["drifts"])
