@@ -91,6 +91,19 @@ void ChuteStatistics::contact(std::size_t i, std::size_t j, const Vec3& r_ij,
   if (j_local && !p.frozen[j_source]) add_particle_contact(j_source, -1.0 * force, f.f_n, -1.0 * g.n, with_base, y);
 }
 
+// Counted on sampling steps only, as collisions are: a contact that ends at a sampling step ended
+// within the last dt, so released / dt estimates the power lost this way without bias.
+void ChuteStatistics::contact_ended(std::size_t i, std::size_t j, const Vec3& r_ij, double released) {
+  if (released == 0.0) return;
+  const Particles& p = state_->particles;
+  const bool j_local = j < p.n_owned || p.ghost_source[j] >= 0;
+  const double power = (j_local ? 1.0 : 0.5) * released / dt_;
+  open_.whole_bed(bed::dissipation + 3) += power;
+  const double y_i = p.position[i].y - bins_.y_base;
+  const std::size_t b = bin_of(bins_, y_i - 0.5 * r_ij.y);
+  if (b < bins_.count) open_.at(b, field::dissipation + 3) += power;
+}
+
 void ChuteStatistics::end_sample(const dem::State& state) {
   const Particles& p = state.particles;
   if (!scratch_ready_) scratch_.assign(p.n_owned, Scratch{});

@@ -25,7 +25,7 @@ std::vector<double> energy_balance_values(const BinSums& sums, const BinSpec& bi
   std::vector<double> out;
   double bed_dissipation = 0.0;
   out.push_back(sums.whole_bed(bed::gravity) * per_area);
-  for (std::size_t k = 0; k < 3; ++k) {
+  for (std::size_t k = 0; k < kDissipationChannels; ++k) {
     out.push_back(sums.whole_bed(bed::dissipation + k) * per_area);
     bed_dissipation += out.back();
   }
@@ -38,15 +38,16 @@ std::vector<double> energy_balance_values(const BinSums& sums, const BinSpec& bi
   const Profiles p = compute_profiles(sums, bins, dt);
   const auto [first, last] = bulk_bins(bins, bulk);
   double gravity = 0.0, shear = 0.0, dissipation = 0.0;
-  std::array<double, 3> parts{};
+  std::array<double, kDissipationChannels> parts{};
   for (std::size_t b = first; b < last; ++b) {
     gravity += p.gravity_power[b] * bins.width;
     shear += p.sigma[b][3] * p.gammadot[b] * bins.width;  // sigma_yx dU/dy, the stress power
-    for (std::size_t k = 0; k < 3; ++k) parts[k] += p.dissipation_parts[b][k] * bins.width;
+    for (std::size_t k = 0; k < kDissipationChannels; ++k) parts[k] += p.dissipation_parts[b][k] * bins.width;
   }
   for (double part : parts) dissipation += part;
-  out.insert(out.end(), {gravity, shear, parts[0], parts[1], parts[2], dissipation, ratio(dissipation, gravity),
-                         ratio(dissipation, shear)});
+  out.insert(out.end(), {gravity, shear});
+  out.insert(out.end(), parts.begin(), parts.end());
+  out.insert(out.end(), {dissipation, ratio(dissipation, gravity), ratio(dissipation, shear)});
   return out;
 }
 
@@ -71,21 +72,22 @@ nlohmann::json energy_balance_json(const Reduced& r) {
     return nlohmann::json{{"mean", number(mean[k])}, {"err", number(block_error(per_block[k]))}};
   };
   auto channels = [&](std::size_t k) {
-    return nlohmann::json{{"normal", entry(k)}, {"tangential", entry(k + 1)}, {"slip", entry(k + 2)}, {"total", entry(k + 3)}};
+    return nlohmann::json{{"normal", entry(k)},   {"tangential", entry(k + 1)}, {"slip", entry(k + 2)},
+                          {"released", entry(k + 3)}, {"total", entry(k + 4)}};
   };
   return {{"units", "power per unit base area [m g^(3/2) d^(-1/2)]"},
           {"bed",
            {{"gravity_work", entry(0)},
             {"dissipation", channels(1)},
-            {"ratio", entry(5)},
-            {"storage", entry(6)},
-            {"ratio_with_storage", entry(7)}}},
+            {"ratio", entry(6)},
+            {"storage", entry(7)},
+            {"ratio_with_storage", entry(8)}}},
           {"bulk",
-           {{"gravity_work", entry(8)},
-            {"shear_work", entry(9)},
-            {"dissipation", channels(10)},
-            {"ratio", entry(14)},
-            {"ratio_to_shear_work", entry(15)}}},
+           {{"gravity_work", entry(9)},
+            {"shear_work", entry(10)},
+            {"dissipation", channels(11)},
+            {"ratio", entry(16)},
+            {"ratio_to_shear_work", entry(17)}}},
           {"ratio", "dissipation / work of gravity: 1 over the whole bed in a steady flow; "
                     "ratio_with_storage = dissipation / (work of gravity - dE_kinetic/dt): 1 in any flow"}};
 }

@@ -18,7 +18,8 @@ std::vector<double> flatten(const std::vector<std::array<double, K>>& rows) {
   return out;
 }
 
-std::vector<double> column(const std::vector<std::array<double, 3>>& rows, std::size_t k) {
+template <std::size_t K>
+std::vector<double> column(const std::vector<std::array<double, K>>& rows, std::size_t k) {
   std::vector<double> out;
   for (const auto& row : rows) out.push_back(row[k]);
   return out;
@@ -52,6 +53,8 @@ io::ProfileFile profile_file(const Reduced& r, const std::string& scene_toml) {
   add("dissipation_normal", {n}, column(p.dissipation_parts, 0), "normal dashpot");
   add("dissipation_tangential", {n}, column(p.dissipation_parts, 1), "tangential dashpot");
   add("dissipation_slip", {n}, column(p.dissipation_parts, 2), "Coulomb sliding: mu F_n x distance slid");
+  add("dissipation_released", {n}, column(p.dissipation_parts, 3),
+      "tangential spring energy dropped with the history of contacts that end");
   add("gravity_work", {n}, p.gravity_power, "rho g.u: work of gravity per volume and time");
   add("coordination", {n}, p.coordination, "contacts per flowing particle (centre in bin)");
   add("Z", {n, 4}, flatten(p.z), "fractions of particles with 0, 1, 2, >= 3 contacts");

@@ -101,7 +101,7 @@ Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt) {
     }
 
     double dissipation = 0.0;
-    for (int k = 0; k < 3; ++k) {
+    for (std::size_t k = 0; k < kDissipationChannels; ++k) {
       p.dissipation_parts[b][k] = samples > 0.0 ? sums.at(b, field::dissipation + k) / volume : kNaN;
       dissipation += p.dissipation_parts[b][k];
     }

@@ -84,6 +84,13 @@ struct Law {
     }
     return out;
   }
+
+  // The energy the tangential spring holds as the contact ends at zero overlap, lost with its
+  // history: 1/2 k_t |u_t|^2 for the linear law; nothing for Hertz, whose k_t delta^1/2 vanishes.
+  double released_energy(const Vec3& u_t) const {
+    if constexpr (has_tangential) return 0.5 * Elasticity::scale(0.0) * tangential.k_t * norm2(u_t);
+    return 0.0;
+  }
 };
 
 }  // namespace bagnold::contact

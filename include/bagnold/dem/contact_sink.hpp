@@ -17,6 +17,9 @@ class ContactSink {
   // precollisional normal relative velocity (no force of this pair has acted yet).
   virtual void contact(std::size_t i, std::size_t j, const Vec3& r_ij,
                        const contact::PairGeometry& g, const contact::PairForce& f, bool is_new) = 0;
+  // A pair that touched at the previous step and has parted: its tangential spring still held
+  // `released` (energy), which is lost with its history (the law's released_energy).
+  virtual void contact_ended(std::size_t /*i*/, std::size_t /*j*/, const Vec3& /*r_ij*/, double /*released*/) {}
 };
 
 }  // namespace bagnold::dem

@@ -32,11 +32,13 @@ struct ContactCounters {
 
 // First pass: the entries [begin, end) that overlap now, ascending, into hit; returns how many.
 // kImages: the part of the list past list.direct, whose seconds are displaced by their shifts.
-// A pair that has parted forgets its history here; one that overlaps keeps its touching flag
-// for the second pass to tell a new contact.
-template <bool kHistory, bool kImages>
-std::size_t find_overlapping(const Particles& p, neighbor::VerletList& list, std::uint32_t begin,
-                             std::uint32_t end, std::uint32_t* const hit) {
+// A pair that has parted forgets its history here (and tells the sink, on sampling steps, the
+// spring energy lost with it); one that overlaps keeps its touching flag for the second pass to
+// tell a new contact.
+template <bool kHistory, bool kImages, class Law, class Sink>
+std::size_t find_overlapping(const Law& law, const Particles& p, neighbor::VerletList& list, std::uint32_t begin,
+                             std::uint32_t end, std::uint32_t* const hit, Sink sink) {
+  constexpr bool observe = !std::is_same_v<Sink, std::nullptr_t>;
   constexpr double d2 = kDiameter * kDiameter;
   // Plain pointers, not the vectors: a store to the flags (bytes, which may alias anything) would
   // otherwise make every vector's data pointer be loaded again for the next entry.
@@ -57,7 +59,10 @@ std::size_t find_overlapping(const Particles& p, neighbor::VerletList& list, std
     hit[n_hit] = k;
     n_hit += overlap;
     if constexpr (kHistory) {
-      if (touching[k] > overlap) u_t[k] = {};  // rare: taken only as a contact ends
+      if (touching[k] > overlap) {  // rare: taken only as a contact ends
+        if constexpr (observe) sink->contact_ended(first[k], second[k], r_ij, law.released_energy(u_t[k]));
+        u_t[k] = {};
+      }
     }
     touching[k] &= overlap;
   }
@@ -199,8 +204,8 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
   const auto direct = static_cast<std::uint32_t>(list.direct), end = static_cast<std::uint32_t>(list.pairs());
   list.overlapping.resize(list.pairs());
   std::uint32_t* const hit = list.overlapping.data();
-  const std::size_t n_direct = find_overlapping<history, false>(p, list, 0, direct, hit);
-  const std::size_t n_images = find_overlapping<history, true>(p, list, direct, end, hit + n_direct);
+  const std::size_t n_direct = find_overlapping<history, false>(law, p, list, 0, direct, hit, sink);
+  const std::size_t n_images = find_overlapping<history, true>(law, p, list, direct, end, hit + n_direct, sink);
   chunked_contacts<Law, false>(law, p, list, dt, hit, n_direct, counters, sink);
   chunked_contacts<Law, true>(law, p, list, dt, hit + n_direct, n_images, counters, sink);
 }

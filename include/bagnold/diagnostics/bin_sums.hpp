@@ -25,6 +25,10 @@ inline constexpr double kRawWidth = 0.005;
 enum ForceVariant : std::size_t { total_force, normal_force, flowing_contacts, compressive_contacts };
 inline constexpr std::size_t kForceVariants = 4, kForceVariantFields = 5;
 
+// The channels of the dissipation: normal dashpot, tangential dashpot, Coulomb slip, and the
+// tangential spring's energy released when a contact ends (its history is dropped).
+inline constexpr std::size_t kDissipationChannels = 4;
+
 // Symmetric 3x3 components in this order.
 enum Sym : std::size_t { xx, yy, zz, xy, xz, yz };
 
@@ -53,17 +57,17 @@ inline constexpr std::size_t q6 = 38;       // sum of their mean Y_6m, m = 0..6,
 // the particles with >= 2 counted contacts, sum |F_2|/|F_1|, sum cos, sum |F_1|, sum |F_2| (5 each).
 inline constexpr std::size_t force_variants = 52;
 inline constexpr std::size_t contact_stress = 72;// sum r_ij,a F_ij,b, branch part in bin (9)
-inline constexpr std::size_t dissipation = 81;// power: normal, tangential dashpot, slip (3)
-inline constexpr std::size_t collisions = 84;// new contacts, at the contact point
-inline constexpr std::size_t wn = 85;       // their w_n histogram (kRawBins + 1)
+inline constexpr std::size_t dissipation = 81;// power: normal, tangential dashpot, slip, released (4)
+inline constexpr std::size_t collisions = 85;// new contacts, at the contact point
+inline constexpr std::size_t wn = 86;       // their w_n histogram (kRawBins + 1)
 inline constexpr std::size_t count = wn + kRawBins + 1;
 }  // namespace field
 
 // Whole-bed sums, after the bins.
 namespace bed {
 inline constexpr std::size_t gravity = 0;      // sum m g.u over the flowing particles
-inline constexpr std::size_t dissipation = 1;  // power of every contact: normal, tangential, slip (3)
-inline constexpr std::size_t count = 4;
+inline constexpr std::size_t dissipation = 1;  // power of every contact: the 4 channels
+inline constexpr std::size_t count = 5;
 }  // namespace bed
 
 class BinSums {

@@ -68,6 +68,7 @@ class ChuteStatistics final : public dem::ContactSink {
   void begin_sample(const dem::State& state);
   void contact(std::size_t i, std::size_t j, const Vec3& r_ij, const contact::PairGeometry& g,
                const contact::PairForce& f, bool is_new) override;
+  void contact_ended(std::size_t i, std::size_t j, const Vec3& r_ij, double released) override;
   void end_sample(const dem::State& state);
   void close_block();
 

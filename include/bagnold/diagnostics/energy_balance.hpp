@@ -2,6 +2,9 @@
 // Energy balance of a chute (summary.json "energy_balance"): the work of gravity against the
 // energy the contacts dissipate, both per unit base area and time [m g^3/2 d^-1/2].
 //
+// Dissipation channels: normal and tangential dashpots, Coulomb slip, and the tangential spring
+// energy a contact still holds when it ends (its history is dropped: without a Coulomb cap that
+// is most of the frictionless linear model's dissipation in a dense flow).
 // Whole bed: every flowing particle and every contact, the base's included. The base is frozen,
 // so it does no work, and in a steady flow the kinetic and elastic energy do not drift:
 // dissipation / work of gravity = 1 (what a correct dissipation estimator must give).
@@ -26,8 +29,8 @@ namespace bagnold::diagnostics {
 
 // The balance's numbers for one set of samples whose kinetic energy changes at `storage` per
 // unit base area and time, in this order:
-// bed: gravity, normal, tangential, slip, dissipation, ratio, storage, ratio with storage;
-// bulk: gravity, shear, normal, tangential, slip, dissipation, ratio, ratio to the shear work.
+// bed: gravity, the 4 channels (bin_sums.hpp), dissipation, ratio, storage, ratio with storage;
+// bulk: gravity, shear, the 4 channels, dissipation, ratio, ratio to the shear work.
 std::vector<double> energy_balance_values(const BinSums& sums, const BinSpec& bins, double dt,
                                           const std::array<double, 2>& bulk, double storage);
 

@@ -31,7 +31,7 @@ struct Profiles {
   std::vector<double> temperature;           // T of Eq. 5 (translational + rotational)
   std::vector<std::array<double, 6>> anisotropy;  // m<u'_a^2>/T, I<w'_a^2>/T, a = x,y,z (Fig. 15)
   std::vector<Tensor> sigma, sigma_kinetic, sigma_contact;
-  std::vector<std::array<double, 3>> dissipation_parts;  // normal, tangential dashpot, slip
+  std::vector<std::array<double, 4>> dissipation_parts;  // normal, tangential dashpot, slip, released
   std::vector<double> dissipation;           // D, energy per volume and time
   std::vector<double> gravity_power;         // rho g.u, the work of gravity per volume and time
   std::vector<double> coordination;          // contacts per particle (Sec. III.A)

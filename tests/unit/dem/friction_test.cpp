@@ -3,6 +3,7 @@
 // |F_t| < mu F_n; a grazing impact slides, a steep one sticks for part of the contact.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "../support/test_scene.hpp"
@@ -96,6 +97,63 @@ TEST(Friction, CoulombWorkOfOneSlidingContact) {
   EXPECT_GT(sliding, steps - 20);
   const double spring_at_cap = cap / law.tangential.k_t;
   EXPECT_NEAR(work, cap * (steps * v * dt - spring_at_cap), 1e-9 * cap * steps * v * dt);
+}
+
+// Without a cap the tangential spring still holds energy when a contact ends, and that energy
+// is lost with the history: in an oblique impact, the kinetic energy lost is the normal dashpot's
+// work plus what the spring held at separation, which the sink is told (contact_ended). With
+// k_t = k_n (not 2/7, which makes the tangential period match the contact time) that is a good
+// part of the loss. The balance closes to first order in dt: the contact ends somewhere inside
+// its last step, where the spring still changes at the rate F_t.v_t (measured: 0.37 % of the
+// loss at 0.001 t_c, 1.5 % at 0.004, 9 % at 0.02).
+struct EnergyLedger final : dem::ContactSink {
+  double dt, dashpot = 0.0, released = 0.0;
+  int ended = 0;
+  explicit EnergyLedger(double step) : dt(step) {}
+  void contact(std::size_t, std::size_t, const Vec3&, const contact::PairGeometry&, const contact::PairForce& f,
+               bool) override {
+    dashpot += (f.power_normal + f.power_tangential + f.power_slip) * dt;
+  }
+  void contact_ended(std::size_t, std::size_t, const Vec3&, double e) override {
+    released += e;
+    ++ended;
+  }
+};
+
+double kinetic_energy(const dem::State& s) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < s.particles.n_owned; ++i)
+    e += 0.5 * kMass * norm2(s.particles.velocity[i]) + 0.5 * kInertia * norm2(s.particles.spin[i]);
+  return e;
+}
+
+// The kinetic energy lost, and the dashpot's work + the spring energy released, in one impact.
+std::array<double, 3> oblique_impact_ledger(double dt_factor) {
+  auto scene = test::linear_scene(2e5, 0.8, std::nullopt, dt_factor);
+  scene.contact.kt_over_kn = 1.0;
+  config::resolve(scene);
+  dem::State s;
+  s.box.lx = s.box.lz = 50.0;
+  s.gravity = {};
+  const double a = 60.0 * M_PI / 180.0;
+  s.particles.add_owned(0, {20, 20, 20});
+  s.particles.add_owned(1, {21.0001, 20, 20}, {-std::cos(a), std::sin(a), 0});
+  dem::Engine engine(scene, s);
+  EnergyLedger ledger(scene.resolved.dt);
+  const double before = kinetic_energy(s);
+  while (ledger.ended == 0 && s.step < 100000) engine.step(&ledger);
+  EXPECT_EQ(ledger.ended, 1);
+  return {before - kinetic_energy(s), ledger.dashpot, ledger.released};
+}
+
+TEST(Friction, SpringEnergyAtSeparationIsLostAndCounted) {
+  const auto [lost, dashpot, released] = oblique_impact_ledger(0.001);
+  EXPECT_GT(released, 0.2 * lost);
+  EXPECT_NEAR(dashpot + released, lost, 5e-3 * lost);
+  const auto coarse = oblique_impact_ledger(0.004);  // first order: 4 times the step, ~4 times the error
+  const double error_ratio = (coarse[1] + coarse[2] - coarse[0]) / (dashpot + released - lost);
+  EXPECT_GT(error_ratio, 3.0);
+  EXPECT_LT(error_ratio, 5.5);
 }
 
 }  // namespace
