@@ -1,0 +1,801 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""A campaign of chute series that survives sessions: runs each series stage by stage on the
+local cores, chained by checkpoint, resumes after an interruption without redoing finished work,
+and writes each result with its provenance as it finishes.
+
+  cluster/campaign.py run LIST... [--jobs J] [--background] [--root ROOT] [--results DIR]
+                                  [--bagnold BIN] [--series GLOB] [--dry-run] [--slurm]
+  cluster/campaign.py status LIST... [--root ROOT] [--bagnold BIN] [--series GLOB]
+  cluster/campaign.py stop [--root ROOT] [--no-wait]
+
+  LIST       a campaign list (TOML, or JSON for a Python older than 3.11): cluster/campaign/*.toml
+  --root     where the runs go (default /work/campaign): ROOT/table2/<series>/<stage>/
+  --results  where results land (default tests/regression/table2 of this checkout)
+  --jobs J   at most J bagnold processes at once, 1 rank each (default 1)
+  --background  detach (new session, stdin closed); the queue writes ROOT/campaign.pid and
+             appends its log to ROOT/campaign.log; `stop` ends it
+  --bagnold  the binary (default $BAGNOLD, else build/release/bagnold of this checkout)
+  --series   only the series whose name matches GLOB (fnmatch)
+  --dry-run  print what would be launched now, launch nothing
+  --slurm    not yet (exit 2): a relax stage's next segment depends on the verdict of the last
+             one, so a series cannot be one dependency chain of fixed jobs; run the queue on a node
+
+A series is (family, e_n, theta), named <family>_e<e_n>_theta<theta>. Its stages, in order:
+  develop            the first stiffness of the list from the pour
+  k<K>_relax01, 02…  K in the list's order: from the previous stage's final state (run.initial =
+                     its checkpoint.h5: develop for the first K, the previous K's produce after),
+                     one segment at a time, each a new run, until a segment's flow_state is one
+                     of relax.accept (default "steady": the relative drifts of kinetic energy and
+                     mass flux over the segment are within 0.1). Relaxation time = the sum of the
+                     segments' lengths (the relaxation is known to within one segment). At
+                     relax.cap without that verdict the stiffness is "not relaxed"; then
+                     relax.not_relaxed = "produce" (default: go on, the row says relaxed=false)
+                     or "stop" (the series ends there). A segment that is "arrested" (and not
+                     accepted) ends the series: an arrested bed does not start again by itself.
+  k<K>_produce       production from the last segment's state (4 blocks for the error bars)
+  k<K>_ed            (ed = true) the event-driven shear box at the produce's bulk phi
+                     (bulk.phi.mean), the series' e_n, e_t = 1: only after a produce whose
+                     flow_state is one of ed_run.accept (default "steady");
+                     it does not hold up the next stiffness. It has no checkpoint: an
+                     interrupted one is run again.
+Lengths in the list are in sqrt(d/g) and become steps with the scene's dt (`bagnold check`,
+[resolved] dt): sample_every = round(sample/dt), steps = length/dt rounded up to a multiple of
+4 sample_every, checkpoint_every = round(checkpoint/dt); `steps` instead of `length` gives the
+steps as they are. Every chute stage is `bagnold run SCENE --out DIR --set ...` (the list's
+`set`, then the stage's run.* and output.checkpoint_every, then the stage's own `set`: the last
+--set wins); a stage is done when cluster/slurm/run_state.py says so, and continues with
+--restart DIR/checkpoint.h5 when it says resumable, so folders made by hand with the same
+settings (develop.sh's) are taken over as they are. A folder that a bagnold process not started
+by this queue has as --out is left alone ("running elsewhere") until that process ends.
+
+The queue starts the ready stages of all series, lowest stiffness first (the whole table at
+2e5, then at 2e6, ...: cheap rows land first), then the list's order; a series advances one
+stage at a time, independent series and ED stages run beside it up to J. SIGTERM or SIGINT to
+the queue (what `stop` sends) is passed on as SIGTERM to every bagnold it runs, which writes its
+checkpoint and exits 0; the queue waits for them and exits. Running `run` again continues: done
+stages are not touched, resumable ones go on by --restart. A stage that exited non-zero is not
+started again by the same queue (status: failed, with the last line of its run.log); the next
+`run` tries it once more, unless summary.json records a numerical failure.
+
+Every launch appends two lines (start, end) to ROOT/table2/<series>/campaign.jsonl: host, binary
+and its sha256, argv, steps before and after, exit code, wall time, and CPU time (user + system,
+from the child's rusage: os.wait4). A stage's wall and CPU times are the sums over its launches
+(launches not made by this tool, such as develop.sh's, are counted in "unmeasured_launches").
+
+Results: when a produce or ed stage is done, DIR/<series>/<stage>.json (summary excerpt,
+relaxation, provenance) and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed),
+replaced if there; see tests/regression/table2/README.md for the columns. Raw snapshots and
+checkpoints are never copied there.
+
+Exit: 0 done or stopped, 1 some stage failed, 2 bad list or command line."""
+import argparse
+import csv
+import datetime
+import fcntl
+import fnmatch
+import hashlib
+import json
+import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CHECKOUT = os.path.dirname(HERE)
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path[:0] = [HERE, os.path.join(HERE, "slurm")]
+import collect  # noqa: E402  (flatten)
+import run_state  # noqa: E402  (run_state, scene_keys)
+
+HOST = socket.gethostname()
+RUN_STATES = ("new", "resumable")
+
+
+def now():
+    return datetime.datetime.now(datetime.timezone.utc).astimezone().isoformat(timespec="seconds")
+
+
+def fmt(value):
+    """0.8 -> '0.8', 23 or 23.0 -> '23', '2e5' stays."""
+    return value if isinstance(value, str) else "%g" % value
+
+
+def sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def write_atomic(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def read_json(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+# --- the campaign list --------------------------------------------------------------------
+def load_list(path):
+    """The campaign list as a dict, paths made absolute (relative ones: to this checkout)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if path.endswith(".json"):
+        spec = json.loads(data)
+    else:
+        import tomllib  # Python >= 3.11; JSON lists work everywhere
+        spec = tomllib.loads(data.decode())
+    for key in ("family", "scene", "e_n", "theta", "stiffness", "develop", "relax", "produce"):
+        if key not in spec:
+            raise ValueError(f"{path}: no '{key}'")
+    absolute = lambda p: p if os.path.isabs(p) else os.path.join(CHECKOUT, p)  # noqa: E731
+    spec["scene"] = absolute(spec["scene"])
+    if spec.get("ed"):
+        spec.setdefault("ed_run", {})
+        spec["ed_run"]["scene"] = absolute(spec["ed_run"].get("scene", "input/shear_box.toml"))
+        spec["ed_run"].setdefault("accept", ["steady"])
+    relax = spec["relax"]
+    relax.setdefault("accept", ["steady"])
+    relax.setdefault("not_relaxed", "produce")
+    if relax["not_relaxed"] not in ("produce", "stop"):
+        raise ValueError(f"{path}: relax.not_relaxed is 'produce' or 'stop'")
+    for name in ("develop", "relax", "produce"):
+        stage = spec[name]
+        if ("length" in stage) == ("steps" in stage) and name != "relax":
+            raise ValueError(f"{path}: [{name}] needs exactly one of length, steps")
+    if "segment" not in relax or "cap" not in relax:
+        raise ValueError(f"{path}: [relax] needs segment and cap")
+    spec["path"] = os.path.abspath(path)
+    return spec
+
+
+class Series:
+    def __init__(self, spec, e, theta):
+        self.spec, self.e, self.theta = spec, e, theta
+        self.family = spec["family"]
+        self.name = f"{self.family}_e{fmt(e)}_theta{fmt(theta)}"
+        self.stiffness = [fmt(k) for k in spec["stiffness"]]
+
+    def scene(self, k):
+        return self.spec["scene"].format(k=k, e=fmt(self.e), theta=fmt(self.theta))
+
+
+def all_series(lists, pattern):
+    out = []
+    for spec in lists:
+        for e in spec["e_n"]:
+            for theta in spec["theta"]:
+                s = Series(spec, e, theta)
+                if fnmatch.fnmatch(s.name, pattern or "*"):
+                    out.append(s)
+    return out
+
+
+# --- the campaign's view of the runs --------------------------------------------------------
+class Stage:
+    def __init__(self, series, name, kind, k, rank, scene, sets, out):
+        self.series, self.name, self.kind, self.k, self.rank = series, name, kind, k, rank
+        self.scene, self.sets, self.out = scene, sets, out
+        self.state, self.steps, self.target, self.dt = "new", 0, 0, None
+        self.summary, self.note, self.relax, self.source = None, "", None, None
+
+    @property
+    def key(self):
+        return (self.series.name, self.name)
+
+    def argv(self, bagnold):
+        argv = [bagnold, "run", self.scene, "--out", self.out]
+        for s in self.sets:
+            argv += ["--set", s]
+        if self.state == "resumable":
+            argv += ["--restart", os.path.join(self.out, "checkpoint.h5")]
+        return argv
+
+    def checkpoint(self):
+        return os.path.join(self.out, "checkpoint.h5")
+
+
+class Campaign:
+    def __init__(self, args, lists, writable):
+        self.root, self.bagnold = os.path.abspath(args.root), os.path.abspath(args.bagnold)
+        self.results = os.path.abspath(args.results) if getattr(args, "results", None) else None
+        self.lists, self.writable = lists, writable
+        self.series = all_series(lists, args.series)
+        self.running = {}      # pid -> (stage, start time, steps before)
+        self.failed_here = {}  # stage key -> exit code, in this queue's lifetime
+        self.cache_path = os.path.join(self.root, ".campaign-check-cache.json")
+        self.cache = read_json(self.cache_path) or {}
+        self.cache_dirty = False
+        self.binary_sha = sha256(self.bagnold)
+        self._version = None
+
+    # bagnold check, remembered across sessions (each call costs an MPI start)
+    def check(self, scene, sets):
+        with open(scene, "rb") as f:
+            scene_sha = hashlib.sha256(f.read()).hexdigest()
+        key = hashlib.sha256(json.dumps([self.binary_sha, scene, scene_sha, sets]).encode()).hexdigest()
+        if key not in self.cache:
+            argv = [self.bagnold, "check", scene] + [w for s in sets for w in ("--set", s)]
+            r = subprocess.run(argv, capture_output=True, text=True, env=child_env())
+            if r.returncode != 0:
+                raise ValueError(f"{' '.join(argv)}: exit {r.returncode}: {r.stderr.strip() or r.stdout.strip()}")
+            self.cache[key] = run_state.scene_keys(r.stdout)
+            self.cache_dirty = True
+        return self.cache[key]
+
+    def save_cache(self):
+        if self.writable and self.cache_dirty:
+            write_atomic(self.cache_path, json.dumps(self.cache))
+            self.cache_dirty = False
+
+    def version(self):
+        if self._version is None:
+            r = subprocess.run([self.bagnold, "--version"], capture_output=True, text=True, env=child_env())
+            self._version = r.stdout.strip()
+        return self._version
+
+    def journal_path(self, series):
+        return os.path.join(self.root, "table2", series.name, "campaign.jsonl")
+
+    def journal(self, series):
+        events = []
+        try:
+            with open(self.journal_path(series)) as f:
+                for line in f:
+                    try:
+                        events.append(json.loads(line))
+                    except ValueError:
+                        pass  # a line cut short by a crash
+        except OSError:
+            pass
+        return events
+
+    def log_event(self, series, event):
+        path = self.journal_path(series)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "a") as f:
+            f.write(json.dumps(event) + "\n")
+
+    # --- one series, walked from its start to the first stage that is not done ---------------
+    def chute_stage(self, series, name, kind, k, rank, length_spec, initial):
+        scene = series.scene(k)
+        out = os.path.join(self.root, "table2", series.name, name)
+        base = list(series.spec.get("set", []))
+        try:
+            dt = float(self.check(scene, base)["resolved"]["dt"])
+        except (OSError, ValueError, KeyError) as e:  # e.g. no scene for this stiffness: not a crash
+            stage = Stage(series, name, kind, k, rank, scene, base, out)
+            stage.state, stage.note = "failed", str(e)[:300]
+            return stage
+        sets = list(base)
+        if "steps" in length_spec:
+            steps = int(length_spec["steps"])
+        else:
+            sample = max(1, round(length_spec["sample"] / dt)) if "sample" in length_spec else None
+            block = 4 * (sample or 1)
+            steps = block * math.ceil(round(length_spec["length"] / dt, 6) / block)
+            if sample:
+                sets.append(f"run.sample_every={sample}")
+        sets.insert(len(base), f"run.steps={steps}")
+        if "checkpoint" in length_spec:
+            sets.append(f"output.checkpoint_every={max(1, round(length_spec['checkpoint'] / dt))}")
+        if "thermo" in length_spec:
+            sets.append(f"run.thermo_every={max(1, round(length_spec['thermo'] / dt))}")
+        if initial:
+            sets.append(f'run.initial="{initial}"')
+        sets += list(length_spec.get("set", []))
+        stage = Stage(series, name, kind, k, rank, scene, sets, out)
+        stage.dt = dt
+        self.evaluate(stage)
+        return stage
+
+    def evaluate(self, stage):
+        try:
+            resolved = self.check(stage.scene, stage.sets)
+        except (OSError, ValueError) as e:
+            stage.state, stage.note = "failed", str(e)[:300]
+            return
+        state, stage.steps, stage.target = run_state.run_state(stage.out, resolved)
+        stage.summary = read_json(os.path.join(stage.out, "summary.json"))
+        if stage.kind == "ed" and stage.summary:
+            stage.steps = stage.summary.get("collisions", 0)
+        mine = [pid for pid, (s, _, _) in self.running.items() if s.key == stage.key]
+        other = None if mine else running_elsewhere(stage.out)
+        if mine or other:
+            state = "running"
+            stage.note = "" if mine else f"running elsewhere (pid {other})"
+        elif state in RUN_STATES:
+            ends = [e for e in self.journal(stage.series) if e.get("stage") == stage.name and e["event"] == "end"]
+            # A queue retries, once, what failed before it started; status shows the last verdict.
+            if stage.key in self.failed_here or (not self.writable and ends and failed_launch(ends[-1])):
+                rc = self.failed_here.get(stage.key, ends[-1]["rc"] if ends else "?")
+                state, stage.note = "failed", f"exit {rc}: {last_line(stage.out)}"
+        elif state == "failed":
+            stage.note = str((stage.summary or {}).get("failure", ""))[:200]
+        stage.state = state
+
+    def walk(self, series):
+        """The series' stages in order, up to the first one that is not done (ED stages do not
+        hold the walk up)."""
+        spec = series.spec
+        relax = spec["relax"]
+        develop = self.chute_stage(series, "develop", "develop", series.stiffness[0], -1, spec["develop"], None)
+        stages = [develop]
+        if develop.state != "done":
+            return stages
+        previous = develop
+        for rank, k in enumerate(series.stiffness):
+            segments = []
+            while True:
+                seg = self.chute_stage(series, f"k{k}_relax{len(segments) + 1:02d}", "relax", k, rank,
+                                       {"length": relax["segment"], **relax}, previous.checkpoint())
+                stages.append(seg)
+                if seg.state != "done":
+                    return stages
+                segments.append(seg)
+                previous = seg
+                verdict = (seg.summary or {}).get("flow_state", "unknown")
+                relax_time = sum(s.steps * s.dt for s in segments)
+                if verdict in relax["accept"]:
+                    relaxed = True
+                    break
+                if verdict == "arrested":
+                    seg.state, seg.note = "arrested", "arrested: the series ends here"
+                    return stages
+                if len(segments) * relax["segment"] >= relax["cap"] * (1 - 1e-9):  # nominal lengths
+                    relaxed = False
+                    seg.state = "not relaxed"
+                    seg.note = f"no {'/'.join(relax['accept'])} verdict in {relax_time:.4g} sqrt(d/g)"
+                    break
+            if not relaxed and relax["not_relaxed"] == "stop":
+                return stages
+            produce = self.chute_stage(series, f"k{k}_produce", "produce", k, rank, spec["produce"],
+                                       previous.checkpoint())
+            produce.relax = {"relaxed": relaxed, "time": relax_time, "segments": len(segments),
+                             "segment_length": relax["segment"], "cap": relax["cap"],
+                             "verdicts": [(s.summary or {}).get("flow_state") for s in segments],
+                             "stages": [s.name for s in segments]}
+            stages.append(produce)
+            if produce.state != "done":
+                return stages
+            previous = produce
+            if spec.get("ed") and (produce.summary or {}).get("flow_state") in spec["ed_run"]["accept"]:
+                stages.append(self.ed_stage(series, k, rank, produce))
+        return stages
+
+    def ed_stage(self, series, k, rank, produce):
+        ed = series.spec["ed_run"]
+        phi = produce.summary["bulk"]["phi"]["mean"]
+        sets = [f"shear_box.phi={phi!r}", f"shear_box.e_n={fmt(series.e)}", "shear_box.e_t=1.0"]
+        sets += list(ed.get("set", []))
+        stage = Stage(series, f"k{k}_ed", "ed", k, rank, ed["scene"], sets,
+                      os.path.join(self.root, "table2", series.name, f"k{k}_ed"))
+        stage.source = produce
+        self.evaluate(stage)
+        return stage
+
+    # --- results ----------------------------------------------------------------------------
+    def times(self, series, names):
+        """Wall and CPU seconds summed over the journaled launches of the named stages, the
+        hosts, the binaries, and how many launches went unjournaled (runs this tool took over)."""
+        wall = cpu = 0.0
+        hosts, binaries = set(), set()
+        for e in self.journal(series):
+            if e.get("stage") in names and e["event"] == "end":
+                wall += e["wall_s"]
+                cpu += e["cpu_s"]
+                hosts.add(e["host"])
+            if e.get("stage") in names and e["event"] == "start":
+                binaries.add(f"{e['bagnold']} sha256:{e['bagnold_sha256']}")
+        journaled = {e["stage"] for e in self.journal(series) if e["event"] == "end"}
+        unmeasured = sorted(n for n in names if n not in journaled)
+        return {"wall_s": wall, "cpu_s": cpu, "hosts": sorted(hosts), "binaries": sorted(binaries),
+                "unmeasured_launches": unmeasured}
+
+    def provenance(self, stage, chain_names, series_names):
+        git = subprocess.run(["git", "-C", CHECKOUT, "rev-parse", "HEAD"], capture_output=True, text=True)
+        dirty = subprocess.run(["git", "-C", CHECKOUT, "status", "--porcelain", "--", ".",
+                                ":!tests/regression/table2"], capture_output=True, text=True)
+        own = self.times(stage.series, [stage.name])
+        version = self.version()
+        commit = [line.split()[-1] for line in version.splitlines() if "commit" in line.lower()]
+        return {"bagnold_version": version.splitlines()[0] if version else "",
+                "bagnold_commit": commit[0] if commit else None,
+                "bagnold": self.bagnold, "bagnold_sha256": self.binary_sha,
+                "binaries_used": own["binaries"],
+                "checkout": CHECKOUT,
+                "checkout_commit": (git.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")) or None,
+                "campaign_list": stage.series.spec["path"],
+                "scene": stage.scene, "set": stage.sets, "out": stage.out,
+                "host": HOST, "hosts": own["hosts"], "date": now(),
+                "wall_s": own["wall_s"], "cpu_s": own["cpu_s"],
+                "chain": {"stages": chain_names, **self.times(stage.series, chain_names)},
+                "series_so_far": {"stages": series_names, **self.times(stage.series, series_names)}}
+
+    def write_results(self, stage, stages):
+        if not self.results or not self.writable:
+            return
+        s = stage.summary
+        names = [x.name for x in stages[: stages.index(stage) + 1]]
+        produce = stage.source if stage.kind == "ed" else stage
+        chain = (produce.relax["stages"] if produce.relax else []) + [produce.name]
+        if stage.kind == "ed":
+            chain = [stage.name]
+        record = {"series": stage.series.name, "stage": stage.name, "family": stage.series.family,
+                  "e_n": stage.series.e, "theta_deg": stage.series.theta, "k_n": float(stage.k),
+                  "summary": {key: s[key] for key in ("engine", "steps", "particles", "collisions", "sim_time",
+                                                      "flow_state", "flow_state_test", "drifts", "energy_balance",
+                                                      "error_convention", "diagnostics", "bulk", "start",
+                                                      "integration", "wall_s") if key in s},
+                  "resolved": (s.get("scene") or {}).get("resolved"),
+                  "relaxation": produce.relax,
+                  "provenance": self.provenance(stage, chain, names)}
+        if stage.kind == "ed":
+            record["chute"] = {"stage": produce.name, "bulk": produce.summary["bulk"],
+                               "flow_state": produce.summary["flow_state"]}
+        write_atomic(os.path.join(self.results, stage.series.name, stage.name + ".json"),
+                     json.dumps(record, indent=1, sort_keys=False) + "\n")
+        row = {"series": stage.series.name, "stage": stage.name, "family": stage.series.family,
+               "e_n": stage.series.e, "theta_deg": stage.series.theta, "k_n": float(stage.k),
+               "flow_state": s.get("flow_state")}
+        p = record["provenance"]
+        if stage.kind == "produce":
+            row.update({"relaxed": produce.relax["relaxed"], "relax_time": produce.relax["time"],
+                        "relax_segments": produce.relax["segments"], "production_time": s["steps"] * stage.dt,
+                        "steps": s["steps"], "dt": stage.dt, "particles": s.get("particles")})
+            for name in ("kinetic_energy", "mass_flux"):  # summary "drifts", or the older "flow_state_test"
+                drift = (s.get("drifts") or {}).get(name) or (s.get("flow_state_test") or {}).get(f"{name}_drift") or {}
+                row[f"drift.{name}.slope"] = drift.get("slope", drift.get("mean"))
+                row[f"drift.{name}.err"] = drift.get("err")
+        else:
+            row.update({"phi": produce.summary["bulk"]["phi"]["mean"], "collisions": s.get("collisions"),
+                        "particles": s.get("particles")})
+            for name in ("phi", "T_star", "nu_star", "coordination"):
+                collect.flatten(produce.summary["bulk"].get(name), f"chute.{name}", row)
+        row.update({"wall_s": p["wall_s"], "cpu_s": p["cpu_s"], "chain_cpu_s": p["chain"]["cpu_s"],
+                    "series_cpu_s": p["series_so_far"]["cpu_s"],
+                    "unmeasured": " ".join(p["series_so_far"]["unmeasured_launches"]),
+                    "host": " ".join(p["hosts"]) or HOST, "date": p["date"], "bagnold": p["bagnold_version"],
+                    "bagnold_sha256": p["bagnold_sha256"], "checkout_commit": p["checkout_commit"]})
+        collect.flatten(s.get("bulk"), "bulk", row)
+        collect.flatten(s.get("energy_balance"), "energy_balance", row)
+        table = "ed_matched.csv" if stage.kind == "ed" else f"{stage.series.family}.csv"
+        replace_row(os.path.join(self.results, table), row)
+
+    def ensure_results(self, stages):
+        for stage in stages:
+            if stage.kind in ("produce", "ed") and stage.state == "done" and self.results:
+                path = os.path.join(self.results, stage.series.name, stage.name + ".json")
+                old = read_json(path)
+                if not old or (old.get("summary") or {}).get("wall_s") != stage.summary.get("wall_s"):
+                    self.write_results(stage, stages)
+                    print(f"{now()} results: {stage.series.name} {stage.name} -> {path}", flush=True)
+
+    # --- the queue --------------------------------------------------------------------------
+    def ready(self):
+        """(stages ready to start, lowest stiffness first, all walked stages, any failed)."""
+        ready, walked, failed = [], {}, False
+        for order, series in enumerate(self.series):
+            stages = self.walk(series)
+            walked[series.name] = stages
+            failed |= any(s.state == "failed" for s in stages)
+            ready += [(s.rank, order, s) for s in stages if s.state in RUN_STATES]
+        self.save_cache()
+        return [s for _, _, s in sorted(ready, key=lambda t: t[:2])], walked, failed
+
+    def launch(self, stage):
+        argv = stage.argv(self.bagnold)
+        os.makedirs(stage.out, exist_ok=True)
+        log = os.path.join(stage.out, "run.log")
+        with open(log, "a") as f:
+            f.write(f"# campaign.py {now()} on {HOST}: {' '.join(argv)}\n")
+        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGTERM, signal.SIGINT})
+        try:
+            pid = os.posix_spawn(argv[0], argv, child_env(), setsid=True, setsigmask=(),
+                                 file_actions=[(os.POSIX_SPAWN_OPEN, 0, "/dev/null", os.O_RDONLY, 0),
+                                               (os.POSIX_SPAWN_OPEN, 1, log, os.O_WRONLY | os.O_APPEND, 0),
+                                               (os.POSIX_SPAWN_DUP2, 1, 2)])
+            self.running[pid] = (stage, time.time(), stage.steps)
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+        self.log_event(stage.series, {"event": "start", "stage": stage.name, "time": now(), "host": HOST,
+                                      "pid": pid, "bagnold": self.bagnold, "bagnold_sha256": self.binary_sha,
+                                      "argv": argv, "steps": stage.steps, "target": stage.target})
+        print(f"{now()} start {stage.series.name} {stage.name} ({stage.state}, {stage.steps}/{stage.target} "
+              f"steps) pid {pid}", flush=True)
+
+    def reap(self, pid, status, usage, stopping):
+        stage, t0, before = self.running.pop(pid)
+        rc = os.waitstatus_to_exitcode(status)
+        self.evaluate(stage)
+        self.log_event(stage.series, {"event": "end", "stage": stage.name, "time": now(), "host": HOST,
+                                      "pid": pid, "rc": rc, "wall_s": round(time.time() - t0, 3),
+                                      "cpu_s": round(usage.ru_utime + usage.ru_stime, 3),
+                                      "steps_before": before, "steps": stage.steps, "state": stage.state,
+                                      "stopped": stopping})
+        if rc != 0 and not (stopping and stage.state in RUN_STATES):
+            self.failed_here[stage.key] = rc
+        print(f"{now()} end {stage.series.name} {stage.name} rc={rc} {stage.state} "
+              f"{stage.steps}/{stage.target} steps, {usage.ru_utime + usage.ru_stime:.1f} s CPU", flush=True)
+
+
+def failed_launch(end):
+    return end["rc"] != 0 and not end.get("stopped")
+
+
+def last_line(out):
+    try:
+        with open(os.path.join(out, "run.log"), errors="replace") as f:
+            lines = [line.strip() for line in f if line.strip() and not line.startswith("# campaign.py")]
+        return lines[-1][:200] if lines else ""
+    except OSError:
+        return ""
+
+
+def child_env():
+    env = dict(os.environ)
+    if os.geteuid() == 0:  # as cluster/mpi_env.sh: Open MPI refuses root unless told
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    env.setdefault("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
+    return env
+
+
+def running_elsewhere(out):
+    """The pid of a live process (not ours) whose command line has `--out OUT`, else None."""
+    target = os.path.realpath(out)
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit() or int(entry) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{entry}/cmdline", "rb") as f:
+                words = f.read().decode(errors="replace").split("\0")
+            cwd = os.readlink(f"/proc/{entry}/cwd")
+        except OSError:
+            continue
+        if not any(w.endswith("bagnold") or "bagnold-" in os.path.basename(w) for w in words[:2]):
+            continue
+        for i, word in enumerate(words[:-1]):
+            if word == "--out" and os.path.realpath(os.path.join(cwd, words[i + 1])) == target:
+                return int(entry)
+    return None
+
+
+def replace_row(path, row):
+    """Put row into the CSV at path, replacing the row of the same series and stage."""
+    rows = []
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError:
+        pass
+    rows = [r for r in rows if (r["series"], r["stage"]) != (row["series"], row["stage"])] + [row]
+    columns = {}
+    for r in rows:
+        for key in r:
+            columns.setdefault(key, None)
+    rows.sort(key=lambda r: (r["series"], float(r["k_n"]), r["stage"]))
+    import io
+    text = io.StringIO()
+    writer = csv.DictWriter(text, fieldnames=list(columns), lineterminator="\n")
+    writer.writeheader()
+    for r in rows:
+        writer.writerow({k: ("true" if v is True else "false" if v is False else repr(v) if isinstance(v, float)
+                             else v) for k, v in r.items()})
+    write_atomic(path, text.getvalue())
+
+
+# --- commands -----------------------------------------------------------------------------
+def pid_alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def queue_pid(root):
+    try:
+        with open(os.path.join(root, "campaign.pid")) as f:
+            pid = int(f.read().split()[0])
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            if b"campaign.py" in f.read():
+                return pid
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
+
+
+def cmd_run(args, lists):
+    if args.slurm:
+        print("campaign.py: --slurm: not yet (a relax segment's successor depends on its verdict; run "
+              "`campaign.py run --background` on a node instead)", file=sys.stderr)
+        return 2
+    os.makedirs(args.root, exist_ok=True)
+    if args.background:
+        argv = [sys.executable, os.path.abspath(__file__)] + [a for a in sys.argv[1:] if a != "--background"]
+        with open(os.path.join(args.root, "campaign.log"), "a") as log, open(os.devnull) as null:
+            child = subprocess.Popen(argv, stdin=null, stdout=log, stderr=log, start_new_session=True)
+        for _ in range(100):
+            if queue_pid(args.root) == child.pid or child.poll() is not None:
+                break
+            time.sleep(0.1)
+        if child.poll() is not None:
+            print(f"campaign.py: the queue exited at once (rc {child.returncode}); see "
+                  f"{args.root}/campaign.log", file=sys.stderr)
+            return child.returncode or 1
+        print(f"campaign.py: queue pid {child.pid}; log {args.root}/campaign.log; stop with "
+              f"`{os.path.relpath(__file__)} stop --root {args.root}`")
+        return 0
+    lock = open(os.path.join(args.root, "campaign.lock"), "w")
+    if not args.dry_run:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            print(f"campaign.py: a queue already runs on {args.root} (pid {queue_pid(args.root)})", file=sys.stderr)
+            return 2
+        write_atomic(os.path.join(args.root, "campaign.pid"), f"{os.getpid()}\n")
+    campaign = Campaign(args, lists, writable=not args.dry_run)
+    stopping = []
+
+    def on_signal(signum, _frame):
+        if not stopping:
+            print(f"{now()} {signal.Signals(signum).name}: stopping; each run checkpoints and exits", flush=True)
+        stopping.append(signum)
+        for pid in list(campaign.running):
+            try:
+                os.kill(pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+
+    if not args.dry_run:
+        signal.signal(signal.SIGTERM, on_signal)
+        signal.signal(signal.SIGINT, on_signal)
+        print(f"{now()} queue pid {os.getpid()} on {HOST}: {len(campaign.series)} series, --jobs {args.jobs}, "
+              f"root {campaign.root}, results {campaign.results}, {campaign.bagnold}", flush=True)
+    try:
+        changed, last_walk, failed = True, 0.0, False
+        while True:
+            if not stopping and (changed or time.time() - last_walk > 30):
+                ready, walked, failed = campaign.ready()
+                for stages in walked.values():
+                    campaign.ensure_results(stages)
+                changed, last_walk = False, time.time()
+                if args.dry_run:
+                    for stage in ready[: args.jobs]:
+                        print(f"would start {stage.series.name} {stage.name} ({stage.state}, "
+                              f"{stage.steps}/{stage.target}): {' '.join(stage.argv(campaign.bagnold))}")
+                    return 0
+                for stage in ready:
+                    if len(campaign.running) >= args.jobs:
+                        break
+                    if any(s.series is stage.series and s.kind != "ed" and stage.kind != "ed"
+                           for s, _, _ in campaign.running.values()):
+                        continue  # one main-chain stage of a series at a time
+                    campaign.launch(stage)
+                elsewhere = any(s.state == "running" and s.note.startswith("running elsewhere")
+                                for stages in walked.values() for s in stages)
+                if not campaign.running and not elsewhere:
+                    break
+            if stopping and not campaign.running:
+                break
+            pid, status, usage = os.wait4(-1, os.WNOHANG) if campaign.running else (0, 0, None)
+            if pid:
+                campaign.reap(pid, status, usage, bool(stopping))
+                changed = True
+            else:
+                time.sleep(0.5)
+    finally:
+        campaign.save_cache()
+        if not args.dry_run and queue_pid(args.root) == os.getpid():
+            os.remove(os.path.join(args.root, "campaign.pid"))
+    print(f"{now()} queue {'stopped' if stopping else 'finished'}", flush=True)
+    return 1 if failed and not stopping else 0
+
+
+def cmd_status(args, lists):
+    campaign = Campaign(args, lists, writable=False)
+    pid = queue_pid(args.root)
+    if pid:
+        # The queue's own children are "running" when their last journal event is a start.
+        for series in campaign.series:
+            open_starts = {}
+            for e in campaign.journal(series):
+                if e["event"] == "start":
+                    open_starts[e["stage"]] = e
+                else:
+                    open_starts.pop(e["stage"], None)
+            for name, e in open_starts.items():
+                if pid_alive(e["pid"]):
+                    stage = Stage(series, name, "", "", 0, "", [], "")
+                    campaign.running[e["pid"]] = (stage, 0, 0)
+    print(f"queue: {'pid ' + str(pid) if pid else 'not running'}; root {campaign.root}")
+    print(f"{'series':40s} {'stage':16s} {'state':12s} {'steps':>21s} {'cpu_s':>9s}  flow / note")
+    for series in campaign.series:
+        stages = campaign.walk(series)
+        times = {}
+        for e in campaign.journal(series):
+            if e["event"] == "end":
+                times[e["stage"]] = times.get(e["stage"], 0.0) + e["cpu_s"]
+        for s in stages:
+            flow = (s.summary or {}).get("flow_state", "") if s.state != "running" else ""
+            cpu = f"{times[s.name]:.0f}" if s.name in times else "-"
+            steps = f"{s.steps} collisions" if s.kind == "ed" else f"{s.steps}/{s.target}"
+            print(f"{series.name:40s} {s.name:16s} {s.state:12s} {steps:>21s} {cpu:>9s}  "
+                  f"{flow} {s.note}".rstrip())
+        last = stages[-1]
+        main = [s for s in stages if s.kind != "ed"][-1]
+        left = series.stiffness[series.stiffness.index(main.k) + (main.kind == "produce"):]
+        if main.kind == "develop":
+            left = series.stiffness
+        if left and main.state not in ("arrested", "failed"):
+            print(f"{series.name:40s} {'then':16s} relax + produce at k = {', '.join(left)}")
+    return 0
+
+
+def cmd_stop(args):
+    pid = queue_pid(args.root)
+    if not pid:
+        print(f"campaign.py: no queue runs on {args.root}", file=sys.stderr)
+        return 1
+    os.kill(pid, signal.SIGTERM)
+    print(f"campaign.py: SIGTERM to queue pid {pid}; its runs checkpoint and exit", flush=True)
+    if args.no_wait:
+        return 0
+    while pid_alive(pid) and queue_pid(args.root) == pid:
+        time.sleep(0.2)
+    print("campaign.py: stopped")
+    return 0
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+    default_bin = os.environ.get("BAGNOLD", os.path.join(CHECKOUT, "build", "release", "bagnold"))
+    for name in ("run", "status", "stop"):
+        p = sub.add_parser(name)
+        p.add_argument("--root", default="/work/campaign")
+        if name == "stop":
+            p.add_argument("--no-wait", action="store_true")
+            continue
+        p.add_argument("lists", nargs="+", metavar="LIST")
+        p.add_argument("--bagnold", default=default_bin)
+        p.add_argument("--series", default="*")
+        if name == "run":
+            p.add_argument("--jobs", type=int, default=1)
+            p.add_argument("--results", default=os.path.join(CHECKOUT, "tests", "regression", "table2"))
+            p.add_argument("--background", action="store_true")
+            p.add_argument("--dry-run", action="store_true")
+            p.add_argument("--slurm", action="store_true")
+    args = parser.parse_args(argv)
+    if args.command == "stop":
+        return cmd_stop(args)
+    try:
+        lists = [load_list(path) for path in args.lists]
+        if not os.access(args.bagnold, os.X_OK):
+            raise ValueError(f"no bagnold binary at {args.bagnold} (build it, or give --bagnold)")
+        if args.command == "run" and args.jobs < 1:
+            raise ValueError("--jobs is at least 1")
+        return cmd_run(args, lists) if args.command == "run" else cmd_status(args, lists)
+    except (OSError, ValueError, KeyError) as e:
+        print(f"campaign.py: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
