@@ -61,7 +61,8 @@ started again by the same queue (status: failed, with the last line of its run.l
 Every launch appends two lines (start, end) to ROOT/table2/<series>/campaign.jsonl: host, binary
 and its sha256, argv, steps before and after, exit code, wall time, and CPU time (user + system,
 from the child's rusage: os.wait4). A stage's wall and CPU times are the sums over its launches
-(launches not made by this tool, such as develop.sh's, are counted in "unmeasured_launches").
+(stages with launches not made by this tool, such as develop.sh's, are named in
+"unmeasured_launches").
 
 Results: when a produce or ed stage is done, DIR/<series>/<stage>.json (summary excerpt,
 relaxation, provenance) and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed),
@@ -400,8 +401,11 @@ class Campaign:
                 hosts.add(e["host"])
             if e.get("stage") in names and e["event"] == "start":
                 binaries.add(f"{e['bagnold']} sha256:{e['bagnold_sha256']}")
-        journaled = {e["stage"] for e in self.journal(series) if e["event"] == "end"}
-        unmeasured = sorted(n for n in names if n not in journaled)
+        first = {}
+        for e in self.journal(series):
+            first.setdefault(e["stage"], e)
+        # Unmeasured: never launched by this tool, or first launched by it as a --restart.
+        unmeasured = [n for n in names if n not in first or "--restart" in first[n].get("argv", [])]
         return {"wall_s": wall, "cpu_s": cpu, "hosts": sorted(hosts), "binaries": sorted(binaries),
                 "unmeasured_launches": unmeasured}
 
@@ -625,7 +629,8 @@ def cmd_run(args, lists):
         print("campaign.py: --slurm: not yet (a relax segment's successor depends on its verdict; run "
               "`campaign.py run --background` on a node instead)", file=sys.stderr)
         return 2
-    os.makedirs(args.root, exist_ok=True)
+    if not args.dry_run:
+        os.makedirs(args.root, exist_ok=True)
     if args.background:
         argv = [sys.executable, os.path.abspath(__file__)] + [a for a in sys.argv[1:] if a != "--background"]
         with open(os.path.join(args.root, "campaign.log"), "a") as log, open(os.devnull) as null:
@@ -641,8 +646,8 @@ def cmd_run(args, lists):
         print(f"campaign.py: queue pid {child.pid}; log {args.root}/campaign.log; stop with "
               f"`{os.path.relpath(__file__)} stop --root {args.root}`")
         return 0
-    lock = open(os.path.join(args.root, "campaign.lock"), "w")
     if not args.dry_run:
+        lock = open(os.path.join(args.root, "campaign.lock"), "w")  # held while the queue lives
         try:
             fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:

@@ -8,3 +8,7 @@ set_tests_properties(cluster_scripts PROPERTIES LABELS cluster TIMEOUT 120)
 add_test(NAME cluster_slurm
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.py $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cluster_slurm PROPERTIES LABELS cluster TIMEOUT 480 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# cluster/campaign.py on a 200-sphere campaign: run to the end, stopped and resumed (about 30 s).
+add_test(NAME cluster_campaign
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster_campaign PROPERTIES LABELS cluster TIMEOUT 120)

@@ -1,0 +1,220 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""cluster/campaign.py on a tiny campaign (200 spheres on a 5 d x 5 d base, a few hundred to a
+few ten thousand steps per stage, a 100-sphere shear box): one series run to completion (develop,
+relax capped and "not relaxed", produce, ED at the measured phi) and run again without work;
+then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
+and interrupted, taken over by a background queue, stopped mid-produce with `campaign.py stop`
+and resumed: finished stages untouched, the interrupted ones continued from their checkpoints,
+a results row with provenance. About 30-60 s on one core.
+Usage: test_campaign.py BAGNOLD SOURCE_DIR"""
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+BAGNOLD = os.path.abspath(sys.argv.pop(1))
+SOURCE = os.path.abspath(sys.argv.pop(1))
+CAMPAIGN = os.path.join(SOURCE, "cluster", "campaign.py")
+SCENE = os.path.join(SOURCE, "input", "table2", "linear_frictionless", "k{k}_e{e}_theta{theta}.toml")
+SMALL = ["particles.count=200", "box.base_x=5.0", "box.base_z=5.0", "run.equilibrate_steps=0",
+         "diagnostics.bulk=[2.0,6.0]", "run.thermo_every=1000000"]
+DEVELOP_SETS = ["run.sample_every=50", "output.checkpoint_every=20000"]
+ED = {"set": ["shear_box.count=100", "shear_box.collisions_per_particle=20",
+              "shear_box.equilibrate_collisions_per_particle=20"],
+      "accept": ["steady", "unknown", "accelerating", "decelerating", "arrested"]}
+
+
+def campaign_list(path, **changes):
+    spec = {"family": "linear_frictionless", "scene": SCENE, "e_n": [0.8], "theta": [23], "stiffness": ["2e5"],
+            "set": SMALL, "ed": True, "develop": {"steps": 2000, "set": DEVELOP_SETS},
+            "relax": {"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.05},
+            "produce": {"length": 0.1, "sample": 0.005, "checkpoint": 0.05}, "ed_run": ED}
+    spec.update(changes)
+    with open(path, "w") as f:
+        json.dump(spec, f)
+    return path
+
+
+def journal(series_dir):
+    with open(os.path.join(series_dir, "campaign.jsonl")) as f:
+        return [json.loads(line) for line in f]
+
+
+def files_of(folder):
+    """{name: (mtime_ns, size)} of a stage folder's files."""
+    return {n: (os.stat(os.path.join(folder, n)).st_mtime_ns, os.path.getsize(os.path.join(folder, n)))
+            for n in sorted(os.listdir(folder))}
+
+
+def wait_for(predicate, timeout, what):
+    end = time.time() + timeout
+    while not predicate():
+        if time.time() > end:
+            raise AssertionError(f"timed out waiting for {what}")
+        time.sleep(0.05)
+
+
+class Campaign(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.root = os.path.join(self.tmp.name, "root")
+        self.results = os.path.join(self.tmp.name, "results")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def campaign(self, *args, timeout=120):
+        r = subprocess.run([sys.executable, CAMPAIGN, *args, "--root", self.root] +
+                           (["--bagnold", BAGNOLD] if args[0] != "stop" else []) +
+                           (["--results", self.results] if args[0] == "run" else []),
+                           capture_output=True, text=True, timeout=timeout)
+        return r
+
+    def test_one_series_to_the_end_then_nothing_to_do(self):
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"))
+        r = self.campaign("run", lst, "--jobs", "2")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        series = os.path.join(self.root, "table2", "linear_frictionless_e0.8_theta23")
+        stages = ["develop", "k2e5_relax01", "k2e5_relax02", "k2e5_produce", "k2e5_ed"]
+        self.assertEqual(sorted(n for n in os.listdir(series) if os.path.isdir(os.path.join(series, n))),
+                         sorted(stages))
+        events = journal(series)
+        self.assertEqual([e["stage"] for e in events if e["event"] == "start"], stages)
+        self.assertTrue(all(e["rc"] == 0 and e["cpu_s"] > 0 for e in events if e["event"] == "end"))
+        with open(os.path.join(series, "k2e5_produce", "summary.json")) as f:
+            produce = json.load(f)
+        self.assertTrue(produce["start"].endswith("k2e5_relax02/checkpoint.h5"))  # chained by run.initial
+        with open(os.path.join(series, "k2e5_ed", "summary.json")) as f:
+            ed = json.load(f)
+        self.assertEqual(ed["engine"], "event_driven")
+        self.assertAlmostEqual(ed["bulk"]["phi"]["mean"], produce["bulk"]["phi"]["mean"], places=9)
+
+        # The cap: two segments without a steady verdict (far too short to be), so not relaxed.
+        with open(os.path.join(self.results, "linear_frictionless.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 1)
+        row = rows[0]
+        self.assertEqual((row["series"], row["stage"], row["relaxed"], row["relax_segments"]),
+                         ("linear_frictionless_e0.8_theta23", "k2e5_produce", "false", "2"))
+        self.assertEqual(float(row["bulk.phi.mean"]), produce["bulk"]["phi"]["mean"])
+        self.assertEqual(int(row["steps"]), produce["steps"])
+        for column in ("cpu_s", "wall_s", "host", "date", "bagnold", "bagnold_sha256", "checkout_commit"):
+            self.assertTrue(row[column], column)
+        with open(os.path.join(self.results, "ed_matched.csv")) as f:
+            ed_rows = list(csv.DictReader(f))
+        self.assertEqual([(r["stage"], float(r["phi"])) for r in ed_rows], [("k2e5_ed", produce["bulk"]["phi"]["mean"])])
+        with open(os.path.join(self.results, "linear_frictionless_e0.8_theta23", "k2e5_produce.json")) as f:
+            record = json.load(f)
+        p = record["provenance"]
+        self.assertEqual(p["scene"], SCENE.format(k="2e5", e="0.8", theta="23"))
+        self.assertIn("particles.count=200", p["set"])
+        self.assertEqual(p["chain"]["stages"], ["k2e5_relax01", "k2e5_relax02", "k2e5_produce"])
+        self.assertAlmostEqual(p["cpu_s"], sum(e["cpu_s"] for e in events
+                                               if e["event"] == "end" and e["stage"] == "k2e5_produce"))
+        self.assertTrue(p["bagnold_version"].startswith("bagnold"))
+        self.assertEqual(record["relaxation"]["segments"], 2)
+        self.assertFalse(record["relaxation"]["relaxed"])
+        self.assertGreater(record["relaxation"]["time"], 0.09)
+        self.assertIn("bulk", record["summary"])
+        self.assertFalse([n for n in os.listdir(os.path.join(self.results, "linear_frictionless_e0.8_theta23"))
+                          if not n.endswith(".json")])  # no raw files among the results
+
+        before = {n: files_of(os.path.join(series, n)) for n in stages}
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertNotIn(" start ", r.stdout)
+        self.assertEqual(len(journal(series)), len(events))
+        self.assertEqual({n: files_of(os.path.join(series, n)) for n in stages}, before)
+        r = self.campaign("status", lst)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertRegex(r.stdout, r"k2e5_relax02\s+not relaxed")
+        self.assertRegex(r.stdout, r"k2e5_ed\s+done")
+        self.assertEqual(self.campaign("run", lst, "--slurm").returncode, 2)
+
+    def test_hand_made_develop_taken_over_then_stopped_and_resumed(self):
+        # Whatever the verdict (a bed 7 d deep may even arrest): this test is about the chaining.
+        accept = ["steady", "unknown", "accelerating", "decelerating", "arrested"]
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"),
+                            develop={"steps": 200000, "set": DEVELOP_SETS},
+                            relax={"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.05, "accept": accept},
+                            produce={"length": 20.0, "sample": 0.05, "checkpoint": 0.5}, ed=False)
+        series = os.path.join(self.root, "table2", "linear_frictionless_e0.8_theta23")
+        develop = os.path.join(series, "develop")
+        os.makedirs(develop)
+        # As develop.sh does it: bagnold by hand in the campaign's layout, stopped after a checkpoint.
+        argv = [BAGNOLD, "run", SCENE.format(k="2e5", e="0.8", theta="23"), "--out", develop]
+        for s in SMALL + ["run.steps=200000"] + DEVELOP_SETS:
+            argv += ["--set", s]
+        with open(os.path.join(develop, "run.log"), "w") as log:
+            hand = subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT)
+        try:
+            wait_for(lambda: os.path.exists(os.path.join(develop, "checkpoint.h5")), 60, "the first checkpoint")
+            r = self.campaign("status", lst)
+            self.assertRegex(r.stdout, r"develop\s+running\s.*running elsewhere \(pid %d\)" % hand.pid)
+        finally:
+            hand.send_signal(signal.SIGTERM)
+            self.assertEqual(hand.wait(timeout=60), 0)
+        self.assertNotIn("campaign.jsonl", os.listdir(series))
+
+        r = self.campaign("run", lst, "--background")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        produce = os.path.join(series, "k2e5_produce")
+        queue = os.path.join(self.root, "campaign.pid")
+        wait_for(lambda: os.path.exists(os.path.join(produce, "checkpoint.h5")) or not os.path.exists(queue), 90,
+                 "the produce's first checkpoint")
+        self.assertTrue(os.path.exists(queue), "the queue ended before the produce's first checkpoint")
+        r = self.campaign("stop")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.root, "campaign.pid")))
+        with open(os.path.join(produce, "summary.json")) as f:
+            stopped = json.load(f)
+        with open(os.path.join(produce, "run.log")) as f:
+            self.assertIn("Continue with", f.read())
+        events = journal(series)
+        self.assertEqual(events[-1]["stage"], "k2e5_produce")
+        self.assertTrue(events[-1]["stopped"])
+        self.assertEqual(events[-1]["rc"], 0)
+        self.assertLess(stopped["steps"], events[-2]["target"])
+        r = self.campaign("status", lst)
+        self.assertRegex(r.stdout, r"k2e5_produce\s+resumable\s+%d/" % stopped["steps"])
+
+        finished = {n: files_of(os.path.join(series, n)) for n in ("develop", "k2e5_relax01")}
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual({n: files_of(os.path.join(series, n)) for n in ("develop", "k2e5_relax01")}, finished)
+        events = journal(series)
+        starts = [e for e in events if e["event"] == "start"]
+        self.assertEqual([e["stage"] for e in starts], ["develop", "k2e5_relax01", "k2e5_produce", "k2e5_produce"])
+        self.assertIn("--restart", starts[0]["argv"])  # develop.sh's folder continued, not restarted
+        self.assertNotIn("--restart", starts[2]["argv"])
+        self.assertIn("--restart", starts[3]["argv"])
+        with open(os.path.join(produce, "summary.json")) as f:
+            done = json.load(f)
+        self.assertEqual(done["steps"], starts[3]["target"])
+        with open(os.path.join(produce, "run.log")) as f:
+            self.assertIn(f"start: restart {produce}/checkpoint.h5 at step {stopped['steps']}", f.read())
+        with open(os.path.join(develop, "summary.json")) as f:
+            self.assertEqual(json.load(f)["steps"], 200000)
+
+        with open(os.path.join(self.results, "linear_frictionless_e0.8_theta23", "k2e5_produce.json")) as f:
+            p = json.load(f)["provenance"]
+        ends = [e for e in events if e["event"] == "end" and e["stage"] == "k2e5_produce"]
+        self.assertEqual(len(ends), 2)
+        self.assertAlmostEqual(p["cpu_s"], sum(e["cpu_s"] for e in ends))
+        self.assertAlmostEqual(p["wall_s"], sum(e["wall_s"] for e in ends))
+        self.assertEqual(p["chain"]["unmeasured_launches"], [])
+        self.assertEqual(p["series_so_far"]["unmeasured_launches"], ["develop"])  # its first part ran by hand
+        with open(os.path.join(self.results, "linear_frictionless.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([(r["stage"], r["relaxed"], int(r["steps"])) for r in rows],
+                         [("k2e5_produce", "true", done["steps"])])
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
