@@ -40,14 +40,15 @@ A series is (family, e_n, theta), named <family>_e<e_n>_theta<theta>. Its stages
                      it does not hold up the next stiffness. It has no checkpoint: an
                      interrupted one is run again.
 Lengths in the list are in sqrt(d/g) and become steps with the scene's dt (`bagnold check`,
-[resolved] dt): sample_every = round(sample/dt), steps = length/dt rounded up to a multiple of
-4 sample_every, checkpoint_every = round(checkpoint/dt); `steps` instead of `length` gives the
+[resolved] dt): sample_every = round(sample/dt), steps = length/dt rounded to a multiple of
+4 sample_every (the 4 blocks), checkpoint_every = round(checkpoint/dt); `steps` instead of `length` gives the
 steps as they are. Every chute stage is `bagnold run SCENE --out DIR --set ...` (the list's
 `set`, then the stage's run.* and output.checkpoint_every, then the stage's own `set`: the last
 --set wins); a stage is done when cluster/slurm/run_state.py says so, and continues with
 --restart DIR/checkpoint.h5 when it says resumable, so folders made by hand with the same
 settings (develop.sh's) are taken over as they are. A folder that a bagnold process not started
-by this queue has as --out is left alone ("running elsewhere") until that process ends.
+by this queue has as --out is left alone ("running elsewhere", and it takes one of the J slots)
+until that process ends; the queue waits for it.
 
 The queue starts the ready stages of all series, lowest stiffness first (the whole table at
 2e5, then at 2e6, ...: cheap rows land first), then the list's order; a series advances one
@@ -77,7 +78,6 @@ import fcntl
 import fnmatch
 import hashlib
 import json
-import math
 import os
 import signal
 import socket
@@ -287,7 +287,7 @@ class Campaign:
         else:
             sample = max(1, round(length_spec["sample"] / dt)) if "sample" in length_spec else None
             block = 4 * (sample or 1)
-            steps = block * math.ceil(round(length_spec["length"] / dt, 6) / block)
+            steps = block * max(1, round(length_spec["length"] / dt / block))
             if sample:
                 sets.append(f"run.sample_every={sample}")
         sets.insert(len(base), f"run.steps={steps}")
@@ -318,6 +318,7 @@ class Campaign:
         if mine or other:
             state = "running"
             stage.note = "" if mine else f"running elsewhere (pid {other})"
+            stage.steps = max(stage.steps, logged_step(stage.out))
         elif state in RUN_STATES:
             ends = [e for e in self.journal(stage.series) if e.get("stage") == stage.name and e["event"] == "end"]
             # A queue retries, once, what failed before it started; status shows the last verdict.
@@ -540,6 +541,20 @@ def failed_launch(end):
     return end["rc"] != 0 and not end.get("stopped")
 
 
+def logged_step(out):
+    """The step of the last progress line in OUT/run.log (0 if none): how far a running stage is."""
+    step = 0
+    try:
+        with open(os.path.join(out, "run.log"), errors="replace") as f:
+            for line in f:
+                words = line.split()
+                if len(words) > 2 and words[0].isdigit():
+                    step = int(words[0])
+    except OSError:
+        pass
+    return step
+
+
 def last_line(out):
     try:
         with open(os.path.join(out, "run.log"), errors="replace") as f:
@@ -685,15 +700,16 @@ def cmd_run(args, lists):
                         print(f"would start {stage.series.name} {stage.name} ({stage.state}, "
                               f"{stage.steps}/{stage.target}): {' '.join(stage.argv(campaign.bagnold))}")
                     return 0
+                # Runs in ROOT that another process started (develop.sh's) take a slot too.
+                elsewhere = sum(s.state == "running" and s.note.startswith("running elsewhere")
+                                for stages in walked.values() for s in stages)
                 for stage in ready:
-                    if len(campaign.running) >= args.jobs:
+                    if len(campaign.running) + elsewhere >= args.jobs:
                         break
                     if any(s.series is stage.series and s.kind != "ed" and stage.kind != "ed"
                            for s, _, _ in campaign.running.values()):
                         continue  # one main-chain stage of a series at a time
                     campaign.launch(stage)
-                elsewhere = any(s.state == "running" and s.note.startswith("running elsewhere")
-                                for stages in walked.values() for s in stages)
                 if not campaign.running and not elsewhere:
                     break
             if stopping and not campaign.running:
