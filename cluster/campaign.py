@@ -402,11 +402,14 @@ class Campaign:
                 hosts.add(e["host"])
             if e.get("stage") in names and e["event"] == "start":
                 binaries.add(f"{e['bagnold']} sha256:{e['bagnold_sha256']}")
-        first = {}
+        first, count = {}, {}
         for e in self.journal(series):
             first.setdefault(e["stage"], e)
-        # Unmeasured: never launched by this tool, or first launched by it as a --restart.
-        unmeasured = [n for n in names if n not in first or "--restart" in first[n].get("argv", [])]
+            count[e["stage"]] = count.get(e["stage"], 0) + (1 if e["event"] == "start" else -1)
+        # Unmeasured: never launched by this tool, first launched by it as a --restart (work done
+        # before), or a launch without its end (the queue was killed while it ran).
+        unmeasured = [n for n in names if n not in first or "--restart" in first[n].get("argv", [])
+                      or count[n] > 0]
         return {"wall_s": wall, "cpu_s": cpu, "hosts": sorted(hosts), "binaries": sorted(binaries),
                 "unmeasured_launches": unmeasured}
 

@@ -137,6 +137,15 @@ class Campaign(unittest.TestCase):
         self.assertRegex(r.stdout, r"k2e5_ed\s+done")
         self.assertEqual(self.campaign("run", lst, "--slurm").returncode, 2)
 
+    def test_a_stage_that_cannot_start_is_failed_and_the_queue_says_so(self):
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"), stiffness=["9e9"])
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        r = self.campaign("status", lst)
+        self.assertRegex(r.stdout, r"develop\s+failed\s.*k9e9_e0.8_theta23.toml")
+        r = self.campaign("run", os.path.join(self.tmp.name, "no_such_list.json"))
+        self.assertEqual(r.returncode, 2)
+
     def test_hand_made_develop_taken_over_then_stopped_and_resumed(self):
         # Whatever the verdict (a bed 7 d deep may even arrest): this test is about the chaining.
         accept = ["steady", "unknown", "accelerating", "decelerating", "arrested"]
