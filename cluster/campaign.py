@@ -517,6 +517,10 @@ class Campaign:
                                                (os.POSIX_SPAWN_OPEN, 1, log, os.O_WRONLY | os.O_APPEND, 0),
                                                (os.POSIX_SPAWN_DUP2, 1, 2)])
             self.running[pid] = (stage, time.time(), stage.steps)
+        except OSError as e:  # e.g. the binary is being rebuilt: this stage fails, the queue goes on
+            self.failed_here[stage.key] = f"not started: {e}"
+            print(f"{now()} cannot start {stage.series.name} {stage.name}: {e}", flush=True)
+            return
         finally:
             signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
         self.log_event(stage.series, {"event": "start", "stage": stage.name, "time": now(), "host": HOST,
