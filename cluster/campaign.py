@@ -50,9 +50,10 @@ settings (develop.sh's) are taken over as they are. A folder that a bagnold proc
 by this queue has as --out is left alone ("running elsewhere", and it takes one of the J slots)
 until that process ends; the queue waits for it.
 
-The queue starts the ready stages of all series, lowest stiffness first (the whole table at
-2e5, then at 2e6, ...: cheap rows land first), then the list's order; a series advances one
-stage at a time, independent series and ED stages run beside it up to J. SIGTERM or SIGINT to
+The queue starts the ready stages of the series past their develop stage first, in the list's
+order (whole k-series, what the limit k -> infinity is extrapolated from, land first), and the
+develop stages in the slots left; a series advances one stage at a time, independent series and
+ED stages run beside it up to J. SIGTERM or SIGINT to
 the queue (what `stop` sends) is passed on as SIGTERM to every bagnold it runs, which writes its
 checkpoint and exits 0; the queue waits for them and exits. Running `run` again continues: done
 stages are not touched, resumable ones go on by --restart. A stage that exited non-zero is not
@@ -494,13 +495,15 @@ class Campaign:
 
     # --- the queue --------------------------------------------------------------------------
     def ready(self):
-        """(stages ready to start, lowest stiffness first, all walked stages, any failed)."""
+        """(stages ready to start, all walked stages, any failed). Series that are past their
+        develop stage go first, in the list's order, so that whole k-series (what the limit
+        k -> infinity is extrapolated from) land first; develop stages take the slots left."""
         ready, walked, failed = [], {}, False
         for order, series in enumerate(self.series):
             stages = self.walk(series)
             walked[series.name] = stages
             failed |= any(s.state == "failed" for s in stages)
-            ready += [(s.rank, order, s) for s in stages if s.state in RUN_STATES]
+            ready += [(s.kind == "develop", order, s) for s in stages if s.state in RUN_STATES]
         self.save_cache()
         return [s for _, _, s in sorted(ready, key=lambda t: t[:2])], walked, failed
 
