@@ -447,7 +447,7 @@ class Campaign:
                   "e_n": stage.series.e, "theta_deg": stage.series.theta, "k_n": float(stage.k),
                   "summary": {key: s[key] for key in ("engine", "steps", "particles", "collisions", "sim_time",
                                                       "flow_state", "flow_state_test", "drifts", "energy_balance",
-                                                      "error_convention", "diagnostics", "bulk", "start",
+                                                      "force_variants", "error_convention", "diagnostics", "bulk", "start",
                                                       "integration", "wall_s") if key in s},
                   "resolved": (s.get("scene") or {}).get("resolved"),
                   "relaxation": produce.relax,
@@ -481,6 +481,7 @@ class Campaign:
                     "bagnold_sha256": p["bagnold_sha256"], "checkout_commit": p["checkout_commit"]})
         collect.flatten(s.get("bulk"), "bulk", row)
         collect.flatten(s.get("energy_balance"), "energy_balance", row)
+        collect.flatten(s.get("force_variants"), "force_variants", row)
         table = "ed_matched.csv" if stage.kind == "ed" else f"{stage.series.family}.csv"
         replace_row(os.path.join(self.results, table), row)
 

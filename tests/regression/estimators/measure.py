@@ -5,10 +5,10 @@ step, T* against the bin width, and the force-ratio readings on Table II scenes.
 summary (bulk, energy_balance, drifts, force_variants, provenance) lands in OUT/<label>.json;
 README.md beside this file gives the results and how they were read.
 
-  measure.py BAGNOLD OUT --frictionless-23 STATE --frictionless-24 STATE [--only LABEL ...]
+  measure.py BAGNOLD OUT --frictionless-23 STATE [--only LABEL ...]
 
 STATE: a developed k_n = 2e5 frictionless e_n = 0.8 flow of 2000 spheres on the 10 d x 5 d base
-at that angle (the campaign's develop stage, cluster/campaign.py). Runs already in OUT are kept."""
+at 23 deg (the campaign's develop stage, cluster/campaign.py). Runs already in OUT are kept."""
 import argparse
 import json
 import os
@@ -40,12 +40,14 @@ def runs(a):
     for w in (0.5, 1.0, 2.0):  # the same trajectory, three bin widths
         out[f"mu0.5_k2e5_bin{w}"] = (DEFAULT, [f"diagnostics.bin_width={w}"], 0.0, 20.0, 0.01)
     out["mu0.5_k2e8_f0.02"] = (DEFAULT, ["contact.k_n=2e8"], 10.0, 10.0, 0.01)
-    for k in ("2e5", "2e8"):
-        relax = 2.0 if k == "2e5" else 10.0
-        out[f"frictionless_e0.8_23_k{k}"] = (os.path.join(TABLE2, f"k{k}_e0.8_theta23.toml"),
-                                             SMALL + [f'run.initial="{a.frictionless_23}"'], relax, 20.0, 0.01)
-        out[f"frictionless_e0.8_24_k{k}"] = (os.path.join(TABLE2, f"k{k}_e0.8_theta24.toml"),
-                                             SMALL + [f'run.initial="{a.frictionless_24}"'], relax, 10.0, 0.01)
+    # Frictionless, from the developed flow at 2e5 (the Table II campaign's k-series carry the same
+    # summaries at every stiffness).
+    out["frictionless_e0.8_23_k2e5"] = (os.path.join(TABLE2, "k2e5_e0.8_theta23.toml"),
+                                        SMALL + [f'run.initial="{a.frictionless_23}"'], 2.0, 40.0, 0.01)
+    for f in (0.01, 0.1):
+        out[f"frictionless_e0.8_23_k2e5_f{f}"] = (os.path.join(TABLE2, "k2e5_e0.8_theta23.toml"),
+                                                  SMALL + [f'run.initial="{a.frictionless_23}"', f"run.dt_factor={f}"],
+                                                  2.0, 40.0, 0.01)
     return out
 
 
@@ -54,7 +56,6 @@ def main():
     p.add_argument("binary")
     p.add_argument("out")
     p.add_argument("--frictionless-23", required=True)
-    p.add_argument("--frictionless-24", required=True)
     p.add_argument("--only", nargs="*")
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
