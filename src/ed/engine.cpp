@@ -213,7 +213,12 @@ bool Engine::test_candidates_with(std::int32_t i, int begin, int end) {
   if (!candidates_.current) bring_candidates_to_now();
   const Candidates& c = candidates_;
   const CandidateArrays arrays{c.index.data(), c.x.data(), c.y.data(), c.z.data(), c.vx.data(), c.vy.data(), c.vz.data()};
-  const ImageFrame frame{params_.length, le_.shift(t_), le_.image_velocity()};
+  const double w = grid_.width();
+  const auto& cell = coords_[i];
+  const double shift = le_.shift(t_);
+  const ImageFrame frame{params_.length, shift, le_.image_velocity(),
+                         w * Vec3{cell[0] + 0.5, cell[1] + 0.5, cell[2] + 0.5},
+                         shift - le_.window_offset() * w - 0.5 * w};
   Event& e = event_[i];
   contact_times<Reach, Growing>(i, position(i), kin_[i].v, arrays, begin, end, diameter(), params_.growth_rate,
                                  frame, contact_time_.data());

@@ -8,11 +8,16 @@
 // the lanes merged at the end. Ties go to the lowest slot, as in a plain scan.
 //
 // Images. Candidates are stored as they are in the box. A scan whose cells reach through the x or z
-// faces brings each candidate to the image nearest the sphere, by the nearest multiple of L in x and
+// faces brings each candidate to the image nearest an anchor, by the nearest multiple of L in x and
 // z (Images::x_z); one that reaches through the y faces too takes the Lees–Edwards image there first
 // (lees_edwards.hpp, Images::all): with s = round(Δy/L) ∈ {−1, 0, 1} the candidate is displaced by
 // s δ' in x and s L in y and moves s γ̇L faster in x. The x displacement is summed first and added
 // once, so that a candidate's image is the same to the last bit whichever way its cell was reached.
+// The anchor is the centre of the scanning sphere's cell, and for a candidate across a sliding face
+// the centre of the four-cell window it was found in (cell_grid.hpp): the window spans 4 w, its
+// cells lie within 2 w of that centre, so the image chosen is the one the window names for any box
+// of n ≥ 4 cells. (The image nearest the sphere itself can be another one once 3 w ≥ L/2, n ≤ 6: a
+// collision in the window's image was then missed, issue 18.) For n ≥ 7 both rules agree.
 #pragma once
 
 #include <cmath>
@@ -38,6 +43,10 @@ struct ImageFrame {
   double length = 0.0;
   double shift = 0.0;           // δ' now
   double image_velocity = 0.0;  // γ̇ L
+  Vec3 anchor;                  // centre of the scanning sphere's cell
+  // x of the window centre across the face y = L, less anchor.x: ε − w/2 with ε = δ' − f w; across
+  // y = 0 it is the opposite (cell_grid.hpp: windows cx−2−f … cx+1−f above, cx−1+f … cx+2+f below).
+  double window_slide = 0.0;
 };
 
 struct EarliestContact {
@@ -52,6 +61,7 @@ void contact_times(std::int32_t self, const Vec3& r, const Vec3& v, const Candid
                    int end, double sigma, double growth, const ImageFrame& frame, double* __restrict times) {
   constexpr double never = std::numeric_limits<double>::infinity();
   const double length = frame.length, inverse = 1.0 / frame.length;
+  const Vec3 anchor = frame.anchor;
   const double* __restrict cx = c.x + begin;
   const double* __restrict cy = c.y + begin;
   const double* __restrict cz = c.z + begin;
@@ -65,15 +75,15 @@ void contact_times(std::int32_t self, const Vec3& r, const Vec3& v, const Candid
       const int m = q * kLanes + k;
       double x = cx[m], y = cy[m], z = cz[m], vx = cvx[m];
       if constexpr (Reach == Images::all) {
-        const double sy = std::nearbyint((r.y - y) * inverse);
-        const double sx = std::nearbyint((r.x - x - sy * frame.shift) * inverse);
+        const double sy = std::nearbyint((anchor.y - y) * inverse);
+        const double sx = std::nearbyint((anchor.x + sy * (frame.window_slide - frame.shift) - x) * inverse);
         x += sy * frame.shift + sx * length;
         y += sy * length;
         vx += sy * frame.image_velocity;
       } else if constexpr (Reach == Images::x_z) {
-        x += std::nearbyint((r.x - x) * inverse) * length;
+        x += std::nearbyint((anchor.x - x) * inverse) * length;
       }
-      if constexpr (Reach != Images::none) z += std::nearbyint((r.z - z) * inverse) * length;
+      if constexpr (Reach != Images::none) z += std::nearbyint((anchor.z - z) * inverse) * length;
       const Vec3 dr{r.x - x, r.y - y, r.z - z};
       const Vec3 dv{v.x - vx, v.y - cvy[m], v.z - cvz[m]};
       if constexpr (Growing)  // growing spheres would meet themselves at once

@@ -31,8 +31,9 @@
 //   passes, so that each is a simple loop: collect member indices, one cache line per cell (cells
 //   off the y faces take a fixed 27-cell stencil through ghost cells, the rest the windows); copy
 //   each candidate, moved to now, into contiguous arrays (loads independent of each other); compute
-//   every contact time, bringing each candidate to its nearest image where the cells reach through a
-//   box face, then the earliest, both in branch-free loops that vectorise (contact_scan.hpp).
+//   every contact time, bringing each candidate to the image its cell was reached through where the
+//   cells reach through a box face, then the earliest, both in branch-free loops that vectorise
+//   (contact_scan.hpp).
 //
 // Failure: a collision found at a distance that is not σ (beyond overlap_tolerance, relative) stops
 // the run as an overlap; a particle colliding collapse_collisions times in a row, each within

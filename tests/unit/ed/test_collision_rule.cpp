@@ -154,7 +154,7 @@ TEST(ContactScan, EarliestMatchesAPlainScan) {
     index[m] = m, x[m] = p.x, y[m] = p.y, z[m] = p.z, vx[m] = q.x, vy[m] = q.y, vz[m] = q.z;
   }
   const CandidateArrays c{index.data(), x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data()};
-  const ImageFrame frame{length, shift, image_velocity};
+  const ImageFrame frame{length, shift, image_velocity, r, 0.0};  // anchored at r: the images nearest r
   for (const double bound : {std::numeric_limits<double>::infinity(), 0.8})
     for (int begin = 0; begin < 6; ++begin)
       for (int end = begin; end <= count; ++end) {
