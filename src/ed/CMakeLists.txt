@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-bagnold_module(ed bond_order.cpp cell_grid.cpp engine.cpp measurements.cpp packing.cpp
+bagnold_module(ed bond_order.cpp box_state.cpp cell_grid.cpp engine.cpp measurements.cpp packing.cpp
                shear_box.cpp wn_distribution.cpp)
 # Q6 and the other definitions shared with the chute diagnostics.
 target_link_libraries(bagnold_ed PUBLIC bagnold_diagnostics)

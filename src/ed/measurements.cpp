@@ -2,6 +2,7 @@
 #include "bagnold/ed/measurements.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -51,6 +52,38 @@ void ShearBoxRecorder::sample(const Engine& engine) {
   b.spin_variance += Vec3{w2_sum.x * inv - omega.x * omega.x, w2_sum.y * inv - omega.y * omega.y,
                           w2_sum.z * inv - omega.z * omega.z};
   ++b.samples;
+}
+
+void Block::merge(const Block& later) {
+  t_end = later.t_end;
+  collisions += later.collisions;
+  for (int k = 0; k < 9; ++k) virial[k] += later.virial[k], kinetic[k] += later.kinetic[k];
+  dissipated += later.dissipated;
+  bonds.merge(later.bonds);
+  wn.merge(later.wn);
+  samples += later.samples;
+  spin_mean += later.spin_mean;
+  spin_variance += later.spin_variance;
+}
+
+SeriesPoint series_point(const Block& b, const BoxDescription& box) {
+  if (b.samples == 0) throw std::logic_error("ed block without snapshots");
+  const double n = static_cast<double>(box.particles);
+  const double volume = std::pow(box.length, 3);
+  const double duration = b.t_end - b.t_begin;
+  const double collisions = static_cast<double>(b.collisions);
+  const double kinetic = (b.kinetic[0] + b.kinetic[4] + b.kinetic[8]) / static_cast<double>(b.samples);
+  const double virial = b.virial[0] + b.virial[4] + b.virial[8];
+  SeriesPoint p;
+  p.temperature = kinetic / 3.0;  // T_tr = m⟨u'²⟩/3
+  if (duration > 0.0) {
+    p.pressure = (n / volume * kinetic + virial / (volume * duration)) / 3.0;  // tr σ/3, σ = σ_k + σ_c
+    p.collision_rate = 2.0 * collisions / (n * duration);                       // 2ν, ν of Eq. 6
+  } else {
+    p.pressure = p.collision_rate = std::numeric_limits<double>::infinity();
+  }
+  p.time_per_collision = collisions > 0.0 ? duration / collisions : std::numeric_limits<double>::infinity();
+  return p;
 }
 
 double block_temperature(const Block& b) {

@@ -22,6 +22,7 @@
 
 #include "bagnold/core/vec3.hpp"
 #include "bagnold/ed/bond_order.hpp"
+#include "bagnold/ed/box_state.hpp"
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/wn_distribution.hpp"
 
@@ -38,6 +39,9 @@ struct Block {
   std::uint64_t samples = 0;
   std::array<double, 9> kinetic{};  // Σ over samples of (1/N) Σ_i m u' ⊗ u'
   Vec3 spin_mean, spin_variance;    // Σ over samples of Ω and of ⟨(ω − Ω)²⟩ by component
+
+  // Appends the block that followed this one: the sums add, the span runs to its end.
+  void merge(const Block& later);
 };
 
 class ShearBoxRecorder : public CollisionObserver {
@@ -67,5 +71,10 @@ std::vector<std::pair<std::string, double>> block_values(const Block& block, con
 
 // Temperature of Eq. 5 over a block.
 double block_temperature(const Block& block);
+
+// The block's point of the steady-state series (box_state.hpp): translational T, pressure and
+// collision rate as block_values names them, and the simulated time per collision. A block without
+// duration (a stopped clock) gives an infinite rate and τ = 0.
+SeriesPoint series_point(const Block& block, const BoxDescription& box);
 
 }  // namespace bagnold::ed
