@@ -52,6 +52,12 @@ int run_shear_box(const config::Scene& scene, const std::string& out_dir, int ra
   summary["wall_s"] = r.wall_s;
   summary["sim_time"] = r.sim_time;
   summary["flow_state"] = r.flow_state;
+  if (!r.drifts.empty()) {
+    nlohmann::json drifts;
+    for (const auto& [name, d] : r.drifts) drifts[name] = {{"slope", d.slope}, {"err", d.err}};
+    summary["drifts"] = drifts;
+  }
+  summary["error_convention"] = ed::kErrorConvention;
   summary["order"] = r.order;
   if (!r.failure_message.empty()) summary["failure"] = r.failure_message;
   nlohmann::json bulk, anisotropy;

@@ -213,6 +213,11 @@ Key choice(std::string_view path, Access access, std::vector<std::pair<std::stri
           {}};
 }
 
+Key with_note(Key key, std::string_view note) {
+  key.note = note;
+  return key;
+}
+
 std::string wall_clock_check(std::string_view text) {
   // "" or H...H:MM:SS with at least two hour digits; minutes and seconds below 60.
   const auto digits = [&](std::size_t from, std::size_t count) {
@@ -298,6 +303,10 @@ const std::vector<Key>& scene_keys() {
       number("shear_box.equilibrate_collisions_per_particle",
              [](auto& s) -> auto& { return s.shear_box.equilibrate_collisions_per_particle; }, non_negative),
       number("shear_box.tc_duration", [](auto& s) -> auto& { return s.shear_box.tc_duration; }, non_negative),
+      with_note(choice("shear_box.start", [](auto& s) -> auto& { return s.shear_box.start; },
+                       std::vector<std::pair<std::string_view, ShearBoxStart>>{{"random", ShearBoxStart::random},
+                                                                               {"fcc", ShearBoxStart::fcc}}),
+                "\"random\": compressed random packing; \"fcc\": lattice at phi, count = 4 n^3"),
   };
   return keys;
 }

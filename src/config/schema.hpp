@@ -52,6 +52,7 @@ struct Key {
   std::function<void(const toml::node&, Scene&, const Origins&)> read;
   std::function<std::optional<std::string>(const Scene&)> write;  // TOML value; none if absent
   std::string_view absent_note;                                   // for to_toml, where an optional key is absent
+  std::string_view note = {};  // for to_toml: a comment after the value (what the choices mean)
 };
 
 const std::vector<Key>& scene_keys();

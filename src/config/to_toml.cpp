@@ -18,7 +18,7 @@ std::string to_toml(const Scene& scene) {
     }
     const std::string leaf(key.path.substr(dot + 1));
     if (const auto value = key.write(scene)) {
-      out += leaf + " = " + *value + "\n";
+      out += leaf + " = " + *value + (key.note.empty() ? "" : "  # " + std::string(key.note)) + "\n";
     } else {
       out += "# " + std::string(key.absent_note) + "\n";
     }

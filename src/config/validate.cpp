@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Checks that involve several keys. Each message names every key involved and where it was given.
 #include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <string>
 
 #include "schema.hpp"
 #include "text.hpp"
@@ -39,6 +42,36 @@ void check_shear_box(const Scene& scene, const Origins& origins) {
     fail(origins, "shear_box.shear_rate",
          "0 (equilibrium) needs elastic particles, shear_box.e_n = 1, got shear_box.e_n = " + format_number(box.e_n) +
              " (" + origins.source_of("shear_box.e_n") + "): without shear inelastic particles cool to rest");
+  }
+  if (scene.kind != SceneKind::shear_box) return;
+  if (!scene.run.initial.empty()) {
+    fail(origins, "run.initial",
+         "a shear_box scene cannot start from a saved state: the event-driven engine has no checkpoint yet; "
+         "remove run.initial (shear_box.start = \"random\" or \"fcc\" chooses the start)");
+  }
+  // The side L = (N π d³/(6 φ))^(1/3) must hold 4 cells of width d (src/ed/cell_grid.hpp).
+  const auto side = [&](std::int64_t count) { return std::cbrt(static_cast<double>(count) * std::numbers::pi / (6.0 * box.phi)); };
+  constexpr double smallest = 4.0 * (1.0 + 1e-6);
+  if (side(box.count) < smallest) {
+    std::int64_t enough = box.count;
+    while (side(enough) < smallest) ++enough;
+    fail(origins, "shear_box.count",
+         std::to_string(box.count) + " spheres at shear_box.phi = " + format_number(box.phi) + " (" +
+             origins.source_of("shear_box.phi") + ") make a box of side " + format_number(std::round(side(box.count) * 100.0) / 100.0) +
+             " d, below the 4 d (4 cells) the event-driven engine needs: use shear_box.count >= " +
+             std::to_string(enough) + " or a lower shear_box.phi");
+  }
+  if (box.start == ShearBoxStart::fcc) {
+    const auto cells = static_cast<std::int64_t>(std::llround(std::cbrt(static_cast<double>(box.count) / 4.0)));
+    if (4 * cells * cells * cells != box.count) {
+      const auto below = static_cast<std::int64_t>(std::floor(std::cbrt(static_cast<double>(box.count) / 4.0)));
+      const auto above = below + 1;
+      fail(origins, "shear_box.count",
+           "shear_box.start = \"fcc\" (" + origins.source_of("shear_box.start") + ") needs 4 n^3 spheres, got " +
+               std::to_string(box.count) + ": use " +
+               (below > 0 ? std::to_string(4 * below * below * below) + " or " : std::string()) +
+               std::to_string(4 * above * above * above));
+    }
   }
 }
 

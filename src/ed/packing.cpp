@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "bagnold/core/particles.hpp"
 #include "bagnold/ed/cell_grid.hpp"
@@ -110,6 +111,26 @@ Packing random_packing(std::size_t count, double phi, std::uint64_t seed, const 
   packing.collisions = engine.collisions();
   packing.positions.resize(count);
   for (std::size_t i = 0; i < count; ++i) packing.positions[engine.id(i)] = engine.position(i);
+  return packing;
+}
+
+std::size_t fcc_cells(std::size_t count) {
+  const auto n = static_cast<std::size_t>(std::llround(std::cbrt(static_cast<double>(count) / 4.0)));
+  return n > 0 && 4 * n * n * n == count ? n : 0;
+}
+
+Packing fcc_lattice(std::size_t count, double phi) {
+  const std::size_t n = fcc_cells(count);
+  if (n == 0) throw std::invalid_argument("ed fcc lattice: count " + std::to_string(count) + " is not 4 n^3");
+  Packing packing;
+  packing.length = box_length(count, phi);
+  const double a = packing.length / static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t k = 0; k < n; ++k)
+        for (const Vec3 b : {Vec3{0, 0, 0}, Vec3{0.5, 0.5, 0}, Vec3{0.5, 0, 0.5}, Vec3{0, 0.5, 0.5}})
+          packing.positions.push_back(a * Vec3{static_cast<double>(i) + b.x + 0.25, static_cast<double>(j) + b.y + 0.25,
+                                               static_cast<double>(k) + b.z + 0.25});
   return packing;
 }
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "bagnold/core/particles.hpp"
+#include "bagnold/ed/box_state.hpp"
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/measurements.hpp"
 #include "bagnold/ed/packing.hpp"
@@ -18,9 +19,18 @@ namespace bagnold::ed {
 
 namespace {
 
-constexpr int kBlocks = 4;
+constexpr int kBlocks = 4;                          // the paper's production intervals
+constexpr int kPerBlock = kSubBlocks / kBlocks;     // sub-blocks (box_state.hpp) in each
 constexpr double kForever = std::numeric_limits<double>::infinity();
 constexpr double kSortEvery = 20.0;  // collisions per particle between renumberings (memory locality)
+constexpr double kSmallestSide = 4.0 * kDiameter * (1.0 + 1e-6);  // 4 cells (cell_grid.hpp)
+
+// The fewest spheres at volume fraction phi whose box has the smallest side the engine takes.
+std::uint64_t smallest_count(double phi) {
+  auto count = static_cast<std::uint64_t>(std::ceil(6.0 * phi * std::pow(kSmallestSide, 3) / std::numbers::pi));
+  while (box_length(static_cast<std::size_t>(count), phi) < kSmallestSide) ++count;
+  return count;
+}
 
 void validate(const config::ShearBoxSpec& s) {
   auto bad = [](const std::string& key, const std::string& why) {
@@ -28,8 +38,19 @@ void validate(const config::ShearBoxSpec& s) {
   };
   if (!(s.phi > 0.0 && s.phi <= 0.62)) bad("phi", "must lie in (0, 0.62]");
   if (s.count < 2) bad("count", "needs at least 2 particles");
-  if (box_length(static_cast<std::size_t>(s.count), s.phi) < 4.0 * kDiameter * (1.0 + 1e-6))
-    bad("count", "box side below 4 d: use more particles or a lower phi");
+  if (box_length(static_cast<std::size_t>(s.count), s.phi) < kSmallestSide) {
+    std::ostringstream why;
+    why << "box side below 4 d at shear_box.phi = " << s.phi << ": use shear_box.count >= " << smallest_count(s.phi)
+        << " or a lower shear_box.phi";
+    bad("count", why.str());
+  }
+  if (s.start == config::ShearBoxStart::fcc && fcc_cells(static_cast<std::size_t>(s.count)) == 0) {
+    const auto below = static_cast<std::int64_t>(std::floor(std::cbrt(static_cast<double>(s.count) / 4.0)));
+    std::ostringstream why;
+    why << "an fcc start (shear_box.start = \"fcc\") needs 4 n^3 spheres, got " << s.count << ": use "
+        << 4 * below * below * below << " or " << 4 * (below + 1) * (below + 1) * (below + 1);
+    bad("count", why.str());
+  }
   if (!(s.e_n >= 0.0 && s.e_n <= 1.0)) bad("e_n", "must lie in [0, 1]");
   if (!(s.e_t >= -1.0 && s.e_t <= 1.0)) bad("e_t", "must lie in [-1, 1]");
   if (!std::isfinite(s.shear_rate)) bad("shear_rate", "must be finite");
@@ -38,6 +59,14 @@ void validate(const config::ShearBoxSpec& s) {
   if (!(s.collisions_per_particle > 0.0)) bad("collisions_per_particle", "must be positive");
   if (!(s.equilibrate_collisions_per_particle >= 0.0)) bad("equilibrate_collisions_per_particle", "must be >= 0");
   if (!(s.tc_duration >= 0.0)) bad("tc_duration", "must be >= 0");
+}
+
+// What to change after an inelastic collapse, named with the scene's values.
+std::string collapse_advice(const config::ShearBoxSpec& s) {
+  std::ostringstream advice;
+  advice << "at shear_box.phi = " << s.phi << " and shear_box.e_n = " << s.e_n
+         << " lower shear_box.phi, raise shear_box.e_n or turn on the TC model (shear_box.tc_duration > 0)";
+  return advice.str();
 }
 
 // Initial fluctuations at temperature T about the streaming flow, spins about −γ̇/2 (Fig. 16).
@@ -54,6 +83,7 @@ Engine start_engine(const config::ShearBoxSpec& spec, const Packing& packing, st
     spins[i].z -= 0.5 * gamma;
     mean += velocities[i];
   }
+  // No mean motion: a box moving in y would drift through the shear profile (d⟨u'_x⟩/dt = −γ̇ ⟨v_y⟩).
   mean *= 1.0 / static_cast<double>(n);
   for (std::size_t i = 0; i < n; ++i) {
     velocities[i] -= mean;
@@ -73,16 +103,6 @@ double instantaneous_temperature(const Engine& engine) {
   probe.begin_block(0.0);
   probe.sample(engine);
   return block_temperature(probe.blocks().back());
-}
-
-MeanErr mean_err(const std::vector<double>& values) {
-  MeanErr m;
-  for (double v : values) m.mean += v;
-  m.mean /= static_cast<double>(values.size());
-  double ss = 0.0;
-  for (double v : values) ss += (v - m.mean) * (v - m.mean);
-  m.err = values.size() > 1 ? 2.0 * std::sqrt(ss / static_cast<double>(values.size() - 1)) : 0.0;
-  return m;
 }
 
 class Stage {
@@ -109,6 +129,16 @@ class Stage {
 
 }  // namespace
 
+MeanErr mean_err(const std::vector<double>& values) {
+  MeanErr m;
+  for (double v : values) m.mean += v;
+  m.mean /= static_cast<double>(values.size());
+  double ss = 0.0;
+  for (double v : values) ss += (v - m.mean) * (v - m.mean);
+  m.err = values.size() > 1 ? std::sqrt(ss / static_cast<double>(values.size() - 1)) : 0.0;  // one σ
+  return m;
+}
+
 ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t seed, const Progress& progress) {
   validate(spec);
   using clock = std::chrono::steady_clock;
@@ -116,7 +146,8 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
   const auto n = static_cast<std::size_t>(spec.count);
   ShearBoxResult result;
 
-  const Packing packing = random_packing(n, spec.phi, seed, {}, progress);
+  const Packing packing = spec.start == config::ShearBoxStart::fcc ? fcc_lattice(n, spec.phi)
+                                                                   : random_packing(n, spec.phi, seed, {}, progress);
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   Engine engine = start_engine(spec, packing, rng);
   const auto run_start = clock::now();
@@ -124,79 +155,115 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
     const double s = std::chrono::duration<double>(clock::now() - run_start).count();
     return s > 0.0 ? static_cast<double>(engine.collisions()) / s : 0.0;
   };
-  auto fail = [&](RunStatus status) {
-    result.flow_state = status == RunStatus::overlap ? "overlap" : "inelastic_collapse";
-    result.failure_message = engine.failure_message();
+  auto finish = [&](const std::string& state, const std::string& message) {
+    result.flow_state = state;
+    result.failure_message = message;
     result.wall_s = std::chrono::duration<double>(clock::now() - wall_start).count();
     result.collisions_per_s = rate();
     return result;
   };
+  ClockWatch watch(0, 0.0);
+  std::string reference = "the start of the run";
+  // One call of the engine, stopping at the end of a clock window to look at it; false on a failure.
+  RunStatus failed = RunStatus::ok;
+  std::string stall;
+  auto step = [&](std::uint64_t until, double until_time, CollisionObserver* observer) {
+    failed = engine.run(std::min(until, watch.next_check()), until_time, observer);
+    if (failed != RunStatus::ok) return false;
+    if (engine.collisions() == watch.next_check() && watch.stalled(engine.collisions(), engine.time())) {
+      std::ostringstream msg;
+      msg << "inelastic collapse: the clock advanced " << watch.last() << " per collision over collisions "
+          << engine.collisions() - watch.window() << "-" << engine.collisions() << " (t = " << engine.time()
+          << "), below " << watch.fraction() << " of " << watch.reference() << " at " << reference << "; "
+          << collapse_advice(spec);
+      stall = msg.str();
+      failed = RunStatus::inelastic_collapse;
+      return false;
+    }
+    return true;
+  };
+  auto fail = [&] {
+    if (!stall.empty()) return finish("inelastic_collapse", stall);
+    if (failed == RunStatus::overlap) return finish("overlap", engine.failure_message());
+    return finish("inelastic_collapse", engine.failure_message() + "; " + collapse_advice(spec));
+  };
   const auto per_particle = [&](double c) { return static_cast<std::uint64_t>(std::llround(c * static_cast<double>(n))); };
   const std::uint64_t sort_interval = std::max<std::uint64_t>(per_particle(kSortEvery), 1);
+  std::uint64_t next_sort = sort_interval;
+  auto keep_sorted = [&] {
+    if (engine.collisions() < next_sort) return;
+    engine.sort_by_cell();
+    next_sort = engine.collisions() + sort_interval;
+  };
 
   // Equilibration.
   const std::uint64_t equilibrated = per_particle(spec.equilibrate_collisions_per_particle);
   Stage equilibrate("equilibrate", progress, 0, equilibrated);
   while (engine.collisions() < equilibrated) {
-    const RunStatus status = engine.run(std::min(equilibrated, engine.collisions() + sort_interval), kForever);
-    if (status != RunStatus::ok) return fail(status);
-    engine.sort_by_cell();
+    if (!step(std::min(equilibrated, next_sort), kForever, nullptr)) return fail();
+    keep_sorted();
     equilibrate.report(engine, rate());
   }
 
-  // Averaging: kBlocks blocks of equal collision count, snapshots every dt_sample (about one per N
-  // collisions, i.e. two mean free times).
+  // Averaging: kSubBlocks sub-blocks of equal collision count, kPerBlock of them to each of the
+  // kBlocks blocks; snapshots every dt_sample (about one per N collisions, two mean free times).
   double dt_sample;
   if (equilibrated > 0) {
     dt_sample = engine.time() * static_cast<double>(n) / static_cast<double>(equilibrated);
   } else {
     const double t0 = engine.time();
-    const RunStatus status = engine.run(engine.collisions() + n, kForever);
-    if (status != RunStatus::ok) return fail(status);
+    while (engine.collisions() < n)
+      if (!step(n, kForever, nullptr)) return fail();
     dt_sample = engine.time() - t0;
   }
+  watch.rebase();
+  reference = "the start of production";
   ShearBoxRecorder recorder(std::sqrt(instantaneous_temperature(engine)));
   const std::uint64_t first = engine.collisions();
-  const std::uint64_t total = std::max<std::uint64_t>(per_particle(spec.collisions_per_particle), kBlocks);
+  const std::uint64_t total = std::max<std::uint64_t>(per_particle(spec.collisions_per_particle), kSubBlocks);
   Stage averaging("average", progress, first, first + total);
   const double t_average = engine.time();
   double next_sample = engine.time();
-  std::uint64_t next_sort = first + sort_interval;
-  for (int block = 0; block < kBlocks; ++block) {
-    const std::uint64_t end = first + total * (block + 1) / kBlocks;
+  for (int sub = 0; sub < kSubBlocks; ++sub) {
+    const std::uint64_t end = first + total * static_cast<std::uint64_t>(sub + 1) / kSubBlocks;
     recorder.begin_block(engine.time());
     while (engine.collisions() < end) {
-      const RunStatus status = engine.run(std::min(end, next_sort), next_sample, &recorder);
-      if (status != RunStatus::ok) return fail(status);
+      if (!step(std::min(end, next_sort), next_sample, &recorder)) return fail();
       if (engine.time() >= next_sample) {
         recorder.sample(engine);
         next_sample += dt_sample;
       }
-      if (engine.collisions() >= next_sort) {
-        engine.sort_by_cell();
-        next_sort += sort_interval;
-      }
+      keep_sorted();
       averaging.report(engine, rate());
     }
     if (recorder.blocks().back().samples == 0) recorder.sample(engine);
     recorder.end_block(engine.time());
   }
   const std::string overlap = engine.find_overlap();
-  if (!overlap.empty()) {
-    result.flow_state = "overlap";
-    result.failure_message = overlap;
-    return result;
-  }
+  if (!overlap.empty()) return finish("overlap", overlap);
 
-  // Summary.
+  // Summary: the verdict from the sub-blocks, the bulk values from the blocks.
   const BoxDescription box{n, engine.length(), spec.shear_rate};
+  std::vector<SeriesPoint> series;
+  std::vector<Block> blocks;
+  for (int sub = 0; sub < kSubBlocks; ++sub) {
+    const Block& b = recorder.blocks()[static_cast<std::size_t>(sub)];
+    series.push_back(series_point(b, box));
+    if (sub % kPerBlock == 0) blocks.push_back(b);
+    else blocks.back().merge(b);
+  }
+  const BoxVerdict verdict = box_verdict(series);
+  result.drifts = {{"temperature", verdict.temperature},
+                   {"pressure", verdict.pressure},
+                   {"collision_rate", verdict.collision_rate},
+                   {"time_per_collision", verdict.time_per_collision}};
   std::vector<std::vector<std::pair<std::string, double>>> values;
   double temperature = 0.0;
-  WnDistribution wn = recorder.blocks().front().wn;
-  for (std::size_t b = 0; b < recorder.blocks().size(); ++b) {
-    values.push_back(block_values(recorder.blocks()[b], box));
-    temperature += block_temperature(recorder.blocks()[b]) / kBlocks;
-    if (b > 0) wn.merge(recorder.blocks()[b].wn);
+  WnDistribution wn = blocks.front().wn;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    values.push_back(block_values(blocks[b], box));
+    temperature += block_temperature(blocks[b]) / kBlocks;
+    if (b > 0) wn.merge(blocks[b].wn);
   }
   for (std::size_t k = 0; k < values.front().size(); ++k) {
     std::vector<double> per_block;
@@ -205,7 +272,7 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
   }
   result.wn_edges = wn.edges(temperature);
   result.wn_histogram = wn.density(temperature);
-  result.flow_state = "steady";
+  result.flow_state = verdict.flow_state;
   double q6 = 0.0;
   for (const auto& [name, value] : result.bulk)
     if (name == "q6") q6 = value.mean;

@@ -13,6 +13,9 @@ namespace bagnold::config {
 enum class SceneKind { chute, shear_box };
 enum class LawKind { linear, hertz };
 enum class Partitioner { grid, metis };
+// Start of a shear box: a random packing (Lubachevsky–Stillinger compression), or an fcc lattice at
+// the scene's φ, as the paper's ordered starts (count = 4 n³, n cubic cells of 4 spheres per side).
+enum class ShearBoxStart { random, fcc };
 
 struct ParticlesSpec {
   std::int64_t count = 8000;  // flowing particles; the frozen base is extra
@@ -81,6 +84,7 @@ struct ShearBoxSpec {
   double collisions_per_particle = 20000;
   double equilibrate_collisions_per_particle = 20000;
   double tc_duration = 0.0;  // TC model (Luding & McNamara) contact duration; 0 = off
+  ShearBoxStart start = ShearBoxStart::random;  // "random" or "fcc" (count = 4 n³)
 };
 
 // Quantities derived from the keys once, at load time.

@@ -5,6 +5,7 @@
 // elastic smooth spheres whose diameter grows at dσ/dt = growth_rate (in d √(T/m)) at temperature
 // T held at 1, until σ = d (1 + margin), so the packing starts production with a gap. Checked up to
 // φ = 0.62 (about 130 collisions per particle there; random close packing is near 0.64).
+// Or an ordered start on an fcc lattice (fcc_lattice).
 #pragma once
 
 #include <cstdint>
@@ -33,5 +34,12 @@ double box_length(std::size_t count, double phi);
 
 Packing random_packing(std::size_t count, double phi, std::uint64_t seed, const PackingOptions& options = {},
                        const std::function<void(const std::string&)>& progress = {});
+
+// The fcc lattice start: count = 4 n³ spheres on n³ cubic cells of side a = L/n, four per cell at
+// (0,0,0), (½,½,0), (½,0,½), (0,½,½) a, offset by a/4 from the box faces. Nearest neighbours are
+// a/√2 apart, (π/(3√2 φ))^(1/3) d: above d for any φ below close packing, 0.7405.
+Packing fcc_lattice(std::size_t count, double phi);
+// n with 4 n³ = count, or 0 if count is not of that form.
+std::size_t fcc_cells(std::size_t count);
 
 }  // namespace bagnold::ed

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 // The shear-box run of the event-driven engine (Sec. II): N rough inelastic hard spheres at volume
 // fraction φ in a cubic Lees–Edwards box under simple shear γ̇ (or at rest, γ̇ = 0, elastic only),
-// started from a random packing (packing.hpp), equilibrated, then averaged over 4 blocks of equal
-// collision count. Errors are 2 standard deviations of the 4 block values (sample deviation, n − 1),
-// the paper's convention. The TC model (engine.hpp) is on when spec.tc_duration > 0.
+// started from a random packing or an fcc lattice (packing.hpp, shear_box.start), equilibrated, then
+// averaged over 4 blocks of equal collision count. err is one standard deviation of the 4 block
+// values (sample deviation, n − 1): the paper's bars have length two standard deviations (Sec. III),
+// so its bar is mean ± err. The verdict and the drifts behind it come from 16 sub-blocks, 4 to a
+// block, and a watch on the clock stops a collapsing run (box_state.hpp). The TC model (engine.hpp)
+// is on when spec.tc_duration > 0.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "bagnold/config/scene.hpp"
+#include "bagnold/ed/box_state.hpp"
 
 namespace bagnold::ed {
 
@@ -21,7 +25,9 @@ struct MeanErr {
 };
 
 struct ShearBoxResult {
-  std::string flow_state;       // "steady", "overlap" or "inelastic_collapse"
+  // "steady", "drifting" or "unknown" (box_state.hpp), or the failures "overlap" and
+  // "inelastic_collapse"
+  std::string flow_state;
   std::string order;            // "random" or "ordered": ordered when Q6 > kOrderedQ6
   std::string failure_message;  // one line explaining a failure (empty if none)
   std::uint64_t collisions = 0;  // in the averaging stage
@@ -31,6 +37,8 @@ struct ShearBoxResult {
   // Names as DESIGN.md's summary.json bulk (measurements.hpp defines each), plus alpha, T_wn, C of
   // the f(w_n) fit (wn_distribution.hpp).
   std::vector<std::pair<std::string, MeanErr>> bulk;
+  // temperature, pressure, collision_rate, time_per_collision (box_state.hpp); empty after a failure
+  std::vector<std::pair<std::string, Drift>> drifts;
   std::vector<double> wn_edges, wn_histogram;  // f(w_n), w_n in units of √(T/m), T of Eq. 5
 };
 
@@ -43,6 +51,12 @@ struct ShearBoxResult {
 inline constexpr double kOrderedQ6 = 0.15;
 
 using Progress = std::function<void(const std::string& line)>;
+
+// Mean and one standard deviation (n − 1) of block values.
+MeanErr mean_err(const std::vector<double>& values);
+
+inline constexpr const char* kErrorConvention =
+    "err = one standard deviation of the block means (the paper's bar is mean ± err)";
 
 // Throws std::invalid_argument naming the shear_box key of a bad spec.
 ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t seed, const Progress& progress);

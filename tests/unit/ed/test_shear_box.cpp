@@ -11,7 +11,9 @@
 #include <random>
 
 #include "bagnold/ed/bond_order.hpp"
+#include "bagnold/ed/box_state.hpp"
 #include "bagnold/ed/engine.hpp"
+#include "bagnold/ed/packing.hpp"
 #include "bagnold/ed/shear_box.hpp"
 
 using namespace bagnold;
@@ -21,7 +23,8 @@ namespace {
 
 std::map<std::string, MeanErr> bulk(const ShearBoxResult& r) { return {r.bulk.begin(), r.bulk.end()}; }
 
-ShearBoxResult run(double phi, double e_n, double e_t, double shear_rate, double equilibrate, double average) {
+ShearBoxResult run(double phi, double e_n, double e_t, double shear_rate, double equilibrate, double average,
+                   std::uint64_t seed = 2) {
   config::ShearBoxSpec spec;
   spec.count = 500;
   spec.phi = phi;
@@ -30,7 +33,7 @@ ShearBoxResult run(double phi, double e_n, double e_t, double shear_rate, double
   spec.shear_rate = shear_rate;
   spec.equilibrate_collisions_per_particle = equilibrate;
   spec.collisions_per_particle = average;
-  return run_shear_box(spec, 2, {});
+  return run_shear_box(spec, seed, {});
 }
 
 }  // namespace
@@ -60,12 +63,17 @@ TEST(ShearBox, ElasticEquilibriumMatchesCarnahanStarlingAndEnskog) {
 
 // Sheared rough inelastic spheres, e_n = 0.8, e_t = 1, φ = 0.5, N = 500. References: per-particle
 // collision rate 78.7 γ̇ from an independent event-driven code (PARAMETERS.md); ν* = 39.1 from
-// Eq. 6 with Table III. Tolerance 4%: the 2σ error of this run is about 3%, and N = 500 is the
-// paper's size. Energy balance (shear work −σ_xy γ̇ = dissipation D) and Ω_z = −γ̇/2 (Fig. 16) hold
-// for any correct steady state.
+// Eq. 6 with Table III. Tolerance 4%: the error (one σ) of this run is about 1.5%, and N = 500 is
+// the paper's size. Energy balance (shear work −σ_xy γ̇ = dissipation D) and Ω_z = −γ̇/2 (Fig. 16)
+// hold for any correct steady state. The verdict must not fire: every drift within 3 err < 0.1.
 TEST(ShearBox, ShearedRoughSpheresMatchIndependentCodeAndEq6) {
   const ShearBoxResult r = run(0.5, 0.8, 1.0, 1.0, 500.0, 2000.0);
   ASSERT_EQ(r.flow_state, "steady") << r.failure_message;
+  ASSERT_EQ(r.drifts.size(), 4u);
+  for (const auto& [name, d] : r.drifts) {
+    EXPECT_LT(std::abs(d.slope), kSignificance * d.err) << name;
+    EXPECT_LT(kSignificance * d.err, kDriftTolerance) << name;
+  }
   auto b = bulk(r);
   EXPECT_NEAR(b["collision_rate"].mean / 78.7, 1.0, 0.04);
   EXPECT_NEAR(b["nu_star"].mean / 39.1, 1.0, 0.04);
@@ -81,6 +89,94 @@ TEST(ShearBox, ShearedRoughSpheresMatchIndependentCodeAndEq6) {
   double area = 0.0;
   for (std::size_t k = 0; k < r.wn_histogram.size(); ++k) area += r.wn_histogram[k] * (r.wn_edges[k + 1] - r.wn_edges[k]);
   EXPECT_NEAR(area, 1.0, 1e-9);
+}
+
+// The verdict must fire: production straight from the hot start (T = 4 γ̇² d², no equilibration)
+// while the box cools towards T* ≈ 0.7 in its first few collisions per particle.
+TEST(ShearBox, ProductionFromTheHotStartIsDrifting) {
+  const ShearBoxResult r = run(0.5, 0.8, 1.0, 1.0, 0.0, 40.0);
+  EXPECT_EQ(r.flow_state, "drifting");
+  std::map<std::string, Drift> d(r.drifts.begin(), r.drifts.end());
+  EXPECT_LT(d["temperature"].slope, -kSignificance * d["temperature"].err);
+}
+
+// φ = 0.60 is beyond arrested dynamics for e_n = 0.8 (φ_ad = 0.585, Table III): the sheared box
+// collapses. It must be named as such, with what to change, in one line, and soon: the run stops
+// at the first window of 10^4 collisions whose clock is below 10^-3 of the reference
+// (test_box_state.cpp and ClockWatchNamesTheCollapseSoonAfterTheClockStops below).
+TEST(ShearBox, ADenseInelasticBoxCollapsesAndSaysWhatToChange) {
+  const ShearBoxResult r = run(0.60, 0.8, 1.0, 1.0, 20000.0, 20000.0);
+  ASSERT_EQ(r.flow_state, "inelastic_collapse");
+  for (const char* word : {"inelastic collapse", "shear_box.phi = 0.6", "shear_box.e_n = 0.8", "shear_box.tc_duration"})
+    EXPECT_NE(r.failure_message.find(word), std::string::npos) << word << " in: " << r.failure_message;
+  EXPECT_EQ(r.failure_message.find('\n'), std::string::npos);
+  EXPECT_TRUE(r.bulk.empty());
+  EXPECT_LT(r.wall_s, 30.0);
+}
+
+// The densest steady states of the paper (φ = 0.56, e_n = 0.6) raise the collision rate tenfold
+// over the hot start's, far from a stall: the watch must not fire.
+TEST(ShearBox, TheDensestPaperStateIsNoCollapse) {
+  const ShearBoxResult r = run(0.56, 0.6, 1.0, 1.0, 1000.0, 1000.0);
+  EXPECT_NE(r.flow_state, "inelastic_collapse") << r.failure_message;
+  EXPECT_NE(r.flow_state, "overlap") << r.failure_message;
+}
+
+namespace {
+
+// The times of the last collisions, for a look back from the end of a run.
+struct CollisionTimes : CollisionObserver {
+  explicit CollisionTimes(std::size_t keep) : times(keep) {}
+  void on_collision(const CollisionRecord& r) override { times[count++ % times.size()] = r.time; }
+  double at(std::uint64_t c) const { return times[(c - 1) % times.size()]; }  // of collision c, from 1
+  std::vector<double> times;
+  std::uint64_t count = 0;
+};
+
+}  // namespace
+
+// The box above driven by hand from the same kind of start (hot, T = 4), the watch at its settings
+// (windows of 10^4 collisions, stall below 10^-3 of the first) against a look back over the last
+// 2×10^5 collisions: the clock was last seen running at collision c_s, the last whose 1000
+// predecessors took at least 10^-3 of the reference time each on average. The collapse must be
+// named (by the watch, or by the engine's own test of bursts) within 10^5 collisions of c_s; the
+// whole-run average it was compared with before named it only after ~10^7 (issue 18).
+TEST(ShearBox, ClockWatchNamesTheCollapseSoonAfterTheClockStops) {
+  constexpr std::size_t n = 500;
+  const Packing packing = random_packing(n, 0.60, 2);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Vec3> v(n), w(n);
+  Vec3 mean;
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] = 2.0 * Vec3{g(rng), g(rng), g(rng)};
+    w[i] = std::sqrt(4.0 / kInertia) * Vec3{g(rng), g(rng), g(rng)} - Vec3{0.0, 0.0, 0.5};
+    mean += (1.0 / n) * v[i];
+  }
+  for (std::size_t i = 0; i < n; ++i) v[i] += Vec3{packing.positions[i].y - 0.5 * packing.length, 0.0, 0.0} - mean;
+  EngineParams params;
+  params.length = packing.length;
+  params.e_n = 0.8;
+  params.e_t = 1.0;
+  params.shear_rate = 1.0;
+  Engine engine(params, packing.positions, v, w);
+  ClockWatch watch(0, 0.0);
+  CollisionTimes times(200000);
+  bool named = false;
+  while (!named && engine.collisions() < 50000000u) {
+    const RunStatus status = engine.run(watch.next_check(), std::numeric_limits<double>::infinity(), &times);
+    ASSERT_NE(status, RunStatus::overlap) << engine.failure_message();
+    named = status == RunStatus::inelastic_collapse || watch.stalled(engine.collisions(), engine.time());
+  }
+  ASSERT_TRUE(named);
+  const std::uint64_t end = engine.collisions();
+  ASSERT_GT(end, 200000u);
+  const double running = watch.fraction() * watch.reference();
+  std::uint64_t last_running = 0;
+  for (std::uint64_t c = end; c > end - 200000 + 1000 && last_running == 0; --c)
+    if (times.at(c) - times.at(c - 1000) >= 1000.0 * running) last_running = c;
+  ASSERT_GT(last_running, 0u) << "stalled for 2e5 collisions before it was named";
+  EXPECT_LE(end - last_running, 100000u);
 }
 
 TEST(ShearBox, PerfectlyPlasticCollisionsCollapseAndStopTheRun) {
