@@ -216,21 +216,15 @@ struct BondRecorder : CollisionObserver {
 // threshold 0.15 calls a state ordered once about 28% of its collisions are crystal-like, well above
 // the random states (≤ 0.07, shear_box.hpp).
 TEST(ShearBox, AnFccCrystalCalibratesTheOrderedThreshold) {
-  constexpr int cells = 6;
-  const double a = std::cbrt(4.0 * std::numbers::pi / 6.0 / 0.6);  // four spheres per cubic cell
-  std::vector<Vec3> r;
-  for (int i = 0; i < cells; ++i)
-    for (int j = 0; j < cells; ++j)
-      for (int k = 0; k < cells; ++k)
-        for (const Vec3 b : {Vec3{0, 0, 0}, Vec3{0.5, 0.5, 0}, Vec3{0.5, 0, 0.5}, Vec3{0, 0.5, 0.5}})
-          r.push_back(a * Vec3{i + b.x + 0.25, j + b.y + 0.25, k + b.z + 0.25});
+  const Packing lattice = fcc_lattice(864, 0.6);  // 6³ cubic cells
+  const std::vector<Vec3>& r = lattice.positions;
   const std::size_t n = r.size();
   std::mt19937_64 rng(4);
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<Vec3> v(n);
   for (Vec3& u : v) u = {g(rng), g(rng), g(rng)};
   EngineParams params;
-  params.length = cells * a;
+  params.length = lattice.length;
   Engine engine(params, r, v, std::vector<Vec3>(n));
   constexpr double forever = std::numeric_limits<double>::infinity();
   ASSERT_EQ(engine.run(20 * n, forever), RunStatus::ok);
@@ -249,4 +243,53 @@ TEST(ShearBox, AnFccCrystalCalibratesTheOrderedThreshold) {
     diluted.add((1.0 / norm(u)) * u);
   }
   EXPECT_NEAR(diluted.q6(), kOrderedQ6, 0.01);
+}
+
+// The lattice start (shear_box.start = "fcc"): 4 n³ spheres at exactly the scene's φ, no two closer
+// than the fcc neighbour distance a/√2 = (π/(3√2 φ))^(1/3) d; any other count is refused naming the
+// nearest that work.
+TEST(ShearBox, TheFccStartIsALatticeAtPhiOfFourNCubedSpheres) {
+  EXPECT_EQ(fcc_cells(500), 5u);
+  EXPECT_EQ(fcc_cells(864), 6u);
+  EXPECT_EQ(fcc_cells(400), 0u);
+  const Packing p = fcc_lattice(500, 0.58);
+  ASSERT_EQ(p.positions.size(), 500u);
+  EXPECT_NEAR(500 * std::numbers::pi / 6.0 / std::pow(p.length, 3), 0.58, 1e-12);
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.positions.size(); ++i)
+    for (std::size_t j = i + 1; j < p.positions.size(); ++j) {
+      Vec3 d = p.positions[i] - p.positions[j];
+      for (double* x : {&d.x, &d.y, &d.z}) *x -= p.length * std::nearbyint(*x / p.length);
+      closest = std::min(closest, norm(d));
+    }
+  EXPECT_NEAR(closest, std::cbrt(std::numbers::pi / (3.0 * std::sqrt(2.0) * 0.58)), 1e-12);
+
+  config::ShearBoxSpec spec;
+  spec.start = config::ShearBoxStart::fcc;
+  spec.count = 400;
+  try {
+    run_shear_box(spec, 1, {});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("shear_box.count"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("256 or 500"), std::string::npos) << e.what();
+  }
+}
+
+// An fcc crystal of elastic spheres at rest above melting (φ = 0.60) stays a crystal from the
+// lattice start: the run reports it ordered (Q6 of its collisions about 0.53, shear_box.hpp).
+TEST(ShearBox, AnElasticCrystalStartedOnTheLatticeStaysOrdered) {
+  config::ShearBoxSpec spec;
+  spec.start = config::ShearBoxStart::fcc;
+  spec.count = 500;
+  spec.phi = 0.60;
+  spec.e_n = 1.0;
+  spec.e_t = -1.0;
+  spec.shear_rate = 0.0;
+  spec.equilibrate_collisions_per_particle = 20.0;
+  spec.collisions_per_particle = 100.0;
+  const ShearBoxResult r = run_shear_box(spec, 1, {});
+  ASSERT_NE(r.flow_state, "overlap") << r.failure_message;
+  EXPECT_EQ(r.order, "ordered");
+  EXPECT_GT(bulk(r)["q6"].mean, 0.45);
 }
