@@ -138,7 +138,13 @@ class ShearBox(unittest.TestCase):
             with open(os.path.join(tmp, "summary.json")) as f:
                 s = json.load(f)
             self.assertEqual(s["engine"], "event_driven")
-            self.assertEqual(s["flow_state"], "steady")
+            # 200 spheres over 300 collisions each are too short to be shown steady (issue 18: the verdict
+            # comes from the drifts, box_state.hpp); the contract is the words and the numbers behind them.
+            self.assertIn(s["flow_state"], ("steady", "drifting", "unknown"))
+            for key in ("temperature", "pressure", "collision_rate", "time_per_collision"):
+                self.assertEqual(set(s["drifts"][key]), {"slope", "err"})
+            self.assertEqual(s["error_convention"],
+                             "err = one standard deviation of the block means (the paper's bar is mean ± err)")
             self.assertIn(s["order"], ("random", "ordered"))
             self.assertGreater(s["collisions"], 200 * 300 // 2)
             self.assertGreater(s["collisions_per_s"], 1e4)
