@@ -163,7 +163,7 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
     return result;
   };
   ClockWatch watch(0, 0.0);
-  std::string reference = "the start of the run";
+  std::string reference = "at the start of the run";
   // One call of the engine, stopping at the end of a clock window to look at it; false on a failure.
   RunStatus failed = RunStatus::ok;
   std::string stall;
@@ -174,7 +174,7 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
       std::ostringstream msg;
       msg << "inelastic collapse: the clock advanced " << watch.last() << " per collision over collisions "
           << engine.collisions() - watch.window() << "-" << engine.collisions() << " (t = " << engine.time()
-          << "), below " << watch.fraction() << " of " << watch.reference() << " at " << reference << "; "
+          << "), below " << watch.fraction() << " of its " << watch.reference() << " per collision " << reference << "; "
           << collapse_advice(spec);
       stall = msg.str();
       failed = RunStatus::inelastic_collapse;
@@ -216,8 +216,8 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
       if (!step(n, kForever, nullptr)) return fail();
     dt_sample = engine.time() - t0;
   }
+  reference = watch.last() > 0.0 ? "just before production" : "at the start of production";
   watch.rebase();
-  reference = "the start of production";
   ShearBoxRecorder recorder(std::sqrt(instantaneous_temperature(engine)));
   const std::uint64_t first = engine.collisions();
   const std::uint64_t total = std::max<std::uint64_t>(per_particle(spec.collisions_per_particle), kSubBlocks);
