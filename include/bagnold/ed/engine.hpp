@@ -37,7 +37,9 @@
 //
 // Failure: a collision found at a distance that is not σ (beyond overlap_tolerance, relative) stops
 // the run as an overlap; a particle colliding collapse_collisions times in a row, each within
-// collapse_window mean free times of the last, stops it as inelastic collapse. The TC model of Luding
+// collapse_window mean free times of the last, stops it as inelastic collapse. (A collapse spread
+// over a cluster, which this test may see late, shows as a stopped clock: the shear-box driver
+// watches the time per collision, box_state.hpp.) The TC model of Luding
 // & McNamara (Granular Matter 1, 113, 1998) is on when tc_duration > 0: a collision is elastic in its
 // normal part (e_n → 1) if either particle collided less than tc_duration before; the tangential rule
 // is unchanged.
