@@ -55,7 +55,9 @@ class Rerun(unittest.TestCase):
         self.assertEqual(len(ref), 1)
 
     def test_rerun_inside_the_stored_error_bars(self):
-        self.assertEqual(self.summary["flow_state"], "steady")
+        # 7 sqrt(d/g) is under 6 batches of 5 correlation times (about 0.4 sqrt(d/g)) for the drift
+        # verdict, which may then honestly say "unknown"; it must not find a drift.
+        self.assertIn(self.summary["flow_state"], ("steady", "unknown"), self.summary["drifts"])
         for key in OBSERVABLES:
             new = self.summary["bulk"][key]
             diff = new["mean"] - self.stored[key]
