@@ -27,7 +27,9 @@ A series is (family, e_n, theta), named <family>_e<e_n>_theta<theta>. Its stages
                      its checkpoint.h5: develop for the first K, the previous K's produce after),
                      one segment at a time, each a new run, until a segment's flow_state is one
                      of relax.accept (default "steady": the relative drifts of kinetic energy and
-                     mass flux over the segment are within 0.1). Relaxation time = the sum of the
+                     mass flux over the segment are not significant and bounded within 0.1) and,
+                     with relax.drift_per_production = B, its drift rates are bounded for the
+                     production: |slope| + 2 err <= B x segment / production length. Relaxation time = the sum of the
                      segments' lengths (the relaxation is known to within one segment). At
                      relax.cap without that verdict the stiffness is "not relaxed"; then
                      relax.not_relaxed = "produce" (default: go on, the row says relaxed=false)
@@ -352,7 +354,7 @@ class Campaign:
                 previous = seg
                 verdict = (seg.summary or {}).get("flow_state", "unknown")
                 relax_time = sum(s.steps * s.dt for s in segments)
-                if verdict in relax["accept"]:
+                if verdict in relax["accept"] and slow_enough(seg.summary, relax, spec["produce"]):
                     relaxed = True
                     break
                 if verdict == "arrested":
@@ -546,6 +548,24 @@ class Campaign:
             self.failed_here[stage.key] = rc
         print(f"{now()} end {stage.series.name} {stage.name} rc={rc} {stage.state} "
               f"{stage.steps}/{stage.target} steps, {usage.ru_utime + usage.ru_stime:.1f} s CPU", flush=True)
+
+
+def slow_enough(summary, relax, produce):
+    """A relax segment's drifts, as rates, bounded within relax.drift_per_production over the
+    production's length: |slope| + 2 err <= that x segment / production for the kinetic energy
+    and the mass flux. The segment's own verdict bounds its drift within 0.1 of the segment, which
+    allows a production several times longer to drift by several times that."""
+    bound = relax.get("drift_per_production")
+    if bound is None:
+        return True
+    length = produce.get("length")
+    scale = relax["segment"] / length if length else 1.0
+    for name in ("kinetic_energy", "mass_flux"):
+        d = ((summary or {}).get("drifts") or {}).get(name) or {}
+        slope, err = d.get("slope"), d.get("err")
+        if slope is None or err is None or abs(slope) + 2 * err > bound * scale:
+            return False
+    return True
 
 
 def failed_launch(end):
