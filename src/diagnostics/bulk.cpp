@@ -124,7 +124,8 @@ nlohmann::json bulk_json(const Reduced& r) {
 
 namespace {
 
-// Per variant: ratio, cosine, ratio of means, fraction with >= 2 contacts, of the bulk's particles.
+// Per variant: ratio, cosine, ratio of means, fraction with >= 2 contacts, and the ratio and cosine
+// summed over those particles but divided by all the bulk's particles (fewer contacts count 0).
 std::vector<double> force_variant_values(const BinSums& sums, const BinSpec& bins, const std::array<double, 2>& range) {
   const auto [first, last] = bulk_bins(bins, range);
   std::vector<double> pooled(kForceVariants * kForceVariantFields, 0.0);
@@ -138,7 +139,8 @@ std::vector<double> force_variant_values(const BinSums& sums, const BinSpec& bin
     const double* f = &pooled[kForceVariantFields * v];
     const double multi = f[0];
     out.insert(out.end(), {multi > 0.0 ? f[1] / multi : kNaN, multi > 0.0 ? f[2] / multi : kNaN,
-                           f[3] > 0.0 ? f[4] / f[3] : kNaN, particles > 0.0 ? multi / particles : kNaN});
+                           f[3] > 0.0 ? f[4] / f[3] : kNaN, particles > 0.0 ? multi / particles : kNaN,
+                           particles > 0.0 ? f[1] / particles : kNaN, particles > 0.0 ? f[2] / particles : kNaN});
   }
   return out;
 }
@@ -154,11 +156,13 @@ nlohmann::json force_variants_json(const Reduced& r) {
   }
   static constexpr const char* kNames[kForceVariants] = {"total_force", "normal_force", "flowing_contacts",
                                                          "compressive_contacts"};
-  static constexpr const char* kValues[4] = {"ratio", "cosine", "ratio_of_means", "multi"};
+  static constexpr const char* kValues[] = {"ratio", "cosine", "ratio_of_means", "multi", "ratio_over_all",
+                                            "cosine_over_all"};
+  constexpr std::size_t values = std::size(kValues);
   nlohmann::json out = nlohmann::json::object();
   for (std::size_t v = 0; v < kForceVariants; ++v)
-    for (std::size_t k = 0; k < 4; ++k) {
-      const std::size_t at = 4 * v + k;
+    for (std::size_t k = 0; k < values; ++k) {
+      const std::size_t at = values * v + k;
       out[kNames[v]][kValues[k]] = {{"mean", number(mean[at])}, {"err", number(block_error(per_block[at]))}};
     }
   return out;

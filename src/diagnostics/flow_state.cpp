@@ -10,7 +10,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kMinSamples = 16;
-constexpr std::size_t kMaxBatches = 16, kMinBatches = 6;
+constexpr std::size_t kMaxBatches = 16, kMinBatches = 6, kMinCoarseBatches = 4;
 constexpr double kBatchOverTau = 5.0;  // a batch spans at least 5 correlation times
 constexpr double kSokalWindow = 5.0;   // sum the autocorrelation out to 5 tau
 
@@ -80,18 +80,29 @@ Drift drift(const std::vector<double>& t, const std::vector<double>& x) {
       ? std::min(kMaxBatches, static_cast<std::size_t>(static_cast<double>(n) / (kBatchOverTau * d.tau)))
       : 0;
   if (batches < kMinBatches) {
-    d.err = kNaN;
+    // Too short for independent batches: the bound that holds however the residuals are
+    // correlated, twice their standard deviation (one slow excursion tilts the line by at most
+    // about that much over the window). It still tells a strong trend from noise.
+    double ss = 0.0;
+    for (double r : residual) ss += r * r;
+    d.err = 2.0 * std::sqrt(ss / static_cast<double>(n)) / std::abs(all.mean);
     return d;
   }
-  std::vector<double> bt, bx;
-  for (std::size_t b = 0; b < batches; ++b) {
-    const std::size_t lo = n * b / batches, hi = n * (b + 1) / batches;
-    double ts = 0.0, xs = 0.0;
-    for (std::size_t k = lo; k < hi; ++k) ts += t[k], xs += x[k];
-    bt.push_back(ts / static_cast<double>(hi - lo));
-    bx.push_back(xs / static_cast<double>(hi - lo));
-  }
-  d.err = fit(bt, bx).slope_err * scale;
+  // The larger of the errors from M batches and from M/2: where tau is underestimated (it is
+  // noisy for a series of few correlation times) the coarser batches still hold the correlation.
+  const auto batch_error = [&](std::size_t m) {
+    std::vector<double> bt, bx;
+    for (std::size_t b = 0; b < m; ++b) {
+      const std::size_t lo = n * b / m, hi = n * (b + 1) / m;
+      double ts = 0.0, xs = 0.0;
+      for (std::size_t k = lo; k < hi; ++k) ts += t[k], xs += x[k];
+      bt.push_back(ts / static_cast<double>(hi - lo));
+      bx.push_back(xs / static_cast<double>(hi - lo));
+    }
+    return fit(bt, bx).slope_err * scale;
+  };
+  d.err = batch_error(batches);
+  if (batches / 2 >= kMinCoarseBatches) d.err = std::max(d.err, batch_error(batches / 2));
   return d;
 }
 

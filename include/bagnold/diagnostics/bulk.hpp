@@ -68,8 +68,10 @@ nlohmann::json bulk_json(const Reduced& r);
 
 // summary.json "force_variants": the force ratio and cosine of Sec. III in the readings of
 // ForceVariant (bin_sums.hpp), pooled over the bulk's particles, each {"mean", "err"}: ratio
-// <|F_2|/|F_1|>, cosine, ratio_of_means <|F_2|>/<|F_1|>, and multi, the fraction of particles
-// with >= 2 counted contacts. bulk.force_ratio and bulk.force_cosine are "total_force".
+// <|F_2|/|F_1|>, cosine, ratio_of_means <|F_2|>/<|F_1|>, multi, the fraction of particles
+// with >= 2 counted contacts, and ratio_over_all, cosine_over_all: the same sums over all the
+// bulk's flowing particles, a particle with fewer than 2 contacts counting 0 (= ratio x multi).
+// bulk.force_ratio and bulk.force_cosine are "total_force".
 nlohmann::json force_variants_json(const Reduced& r);
 
 // How the bulk values were taken: bulk range, bins in it, bin width, base top, samples, blocks.

@@ -74,6 +74,8 @@ TEST(ContactStatistics, ForceRatioVariants) {
   // Tensile out: as the total force here; of the 3 flowing particles only 0 has two contacts.
   EXPECT_NEAR(mean("compressive_contacts", "ratio"), 2.5 / 3.0, 1e-12);
   EXPECT_NEAR(mean("compressive_contacts", "multi"), 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(mean("total_force", "ratio_over_all"), 2.5 / 3.0 / 3.0, 1e-12);  // 1 of 3 particles
+  EXPECT_NEAR(mean("total_force", "cosine_over_all"), 0.6 / 3.0, 1e-12);
   EXPECT_NEAR(j["total_force"]["ratio"]["err"].get<double>(), 0.0, 1e-12);
 }
 
