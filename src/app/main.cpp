@@ -69,7 +69,20 @@ int main(int argc, char** argv) {
   advise->add_option("scene", scene_path, "scene file (TOML)")->required();
   advise->add_option("--set", overrides, "override a scene key: key.path=value")->take_all();
   advise->add_option("--tolerance", tolerance, "largest relative deviation from the hard-particle limit (default 0.05)")
-      ->check(CLI::Range(1e-4, 1.0));
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            // CLI::Range lets NaN through (every comparison with it is false).
+            double v = 0.0;
+            std::size_t used = 0;
+            try {
+              v = std::stod(text, &used);
+            } catch (const std::exception&) {
+              used = 0;
+            }
+            if (used == text.size() && v >= 1e-4 && v < 1.0) return {};
+            return "expected a relative deviation in [0.0001, 1), got " + text;
+          },
+          "in [0.0001, 1)"));
   advise->add_option("--table", table_path, "speed-accuracy table (postproc/speed_accuracy.py; default: the shipped one)");
 
   try {

@@ -30,16 +30,20 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// An interval of admissible values; infinite ends are open.
+// An interval of admissible values; infinite ends are open. An upper end with a cap reason is a
+// sanity bound (a typo guard, far beyond any physical scene): it is named only to values above it.
 struct Range {
   double lo = -inf;
   double hi = inf;
   bool lo_open = false;
   bool hi_open = false;
+  std::string_view cap = {};
 
   bool contains(double v) const {
     return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   }
+  bool above(double v) const { return !cap.empty() && std::isfinite(v) && v > hi; }
+  Range uncapped() const { return cap.empty() ? *this : Range{lo, inf, lo_open, false}; }
 
   std::string describe(std::string_view noun) const {
     const std::string article = noun == "integer" ? "an " : "a ";
@@ -58,9 +62,21 @@ constexpr Range non_negative{0.0, inf, false, false};
 constexpr Range at_least_one{1.0, inf, false, false};
 constexpr Range fraction{0.0, 1.0, true, false};
 constexpr double max_count = 1e9;
+constexpr double max_steps = 1e15;
+constexpr std::string_view steps_cap = "larger counts are typos, and would overflow the step counter";
+constexpr Range step_count{0.0, max_steps, false, false, steps_cap};
+constexpr Range step_interval{1.0, max_steps, false, false, steps_cap};
 
 std::string expected(const Range& range, std::string_view noun, const toml::node& got, std::string_view why) {
-  std::string message = "expected " + range.describe(noun) + ", got " + describe(got);
+  std::optional<double> value;
+  if (const auto* f = got.as_floating_point()) value = f->get();
+  if (const auto* i = got.as_integer()) value = static_cast<double>(i->get());
+  if (value && range.above(*value)) {
+    const std::string article = noun == "integer" ? "an " : "a ";
+    return "expected " + article + std::string(noun) + " at most " + format_number(range.hi) + ", got " +
+           describe(got) + " (" + std::string(range.cap) + ")";
+  }
+  std::string message = "expected " + range.uncapped().describe(noun) + ", got " + describe(got);
   if (!why.empty()) message += " (" + std::string(why) + ")";
   return message;
 }
@@ -127,7 +143,8 @@ Key number_pair(std::string_view path, Access access, Range range) {
   return {path,
           [=](const toml::node& node, Scene& scene, const Origins& origins) {
             const auto* array = node.as_array();
-            const std::string what = "expected [x, y] with x and y each " + range.describe("number") +
+            const std::string what = "expected [x, y] with x and y each " + range.uncapped().describe("number") +
+                                     (range.cap.empty() ? "" : " at most " + format_number(range.hi)) +
                                      ", got " + describe(node);
             if (array == nullptr || array->size() != 2) fail(origins, path, what);
             for (std::size_t i = 0; i < 2; ++i) {
@@ -147,7 +164,8 @@ Key integer_pair(std::string_view path, Access access, Range range) {
   return {path,
           [=](const toml::node& node, Scene& scene, const Origins& origins) {
             const auto* array = node.as_array();
-            const std::string what = "expected [x, y] with x and y each " + range.describe("integer") +
+            const std::string what = "expected [x, y] with x and y each " + range.uncapped().describe("integer") +
+                                     (range.cap.empty() ? "" : " at most " + format_number(range.hi)) +
                                      ", got " + describe(node);
             if (array == nullptr || array->size() != 2) fail(origins, path, what);
             for (std::size_t i = 0; i < 2; ++i) {
@@ -232,6 +250,7 @@ std::string path_check(std::string_view text) { return text.empty() ? "expected 
 constexpr std::string_view count_limit = "at most 10^9: larger sizes are refused as typos";
 constexpr std::string_view box_limit =
     "a periodic length below 3 d is smaller than the interaction range plus skin on both sides of a particle";
+constexpr Range box_length{3.0, 1e4, false, false, "a base longer than 10^4 d would hold more than 10^8 particles"};
 
 }  // namespace
 
@@ -242,49 +261,54 @@ const std::vector<Key>& scene_keys() {
                                                                   {"shear_box", SceneKind::shear_box}}),
       integer("particles.count", [](auto& s) -> auto& { return s.particles.count; }, {1.0, max_count},
               count_limit),
-      number("box.base_x", [](auto& s) -> auto& { return s.box.base_x; }, {3.0, inf}, box_limit),
-      number("box.base_z", [](auto& s) -> auto& { return s.box.base_z; }, {3.0, inf}, box_limit),
+      number("box.base_x", [](auto& s) -> auto& { return s.box.base_x; }, box_length, box_limit),
+      number("box.base_z", [](auto& s) -> auto& { return s.box.base_z; }, box_length, box_limit),
       choice("contact.law", [](auto& s) -> auto& { return s.contact.law; },
              std::vector<std::pair<std::string_view, LawKind>>{{"linear", LawKind::linear},
                                                                 {"hertz", LawKind::hertz}}),
-      number("contact.k_n", [](auto& s) -> auto& { return s.contact.k_n; }, positive),
+      number("contact.k_n", [](auto& s) -> auto& { return s.contact.k_n; }, {0.0, 1e12, true, false,
+              "in m g / d or m g / d^1.5: a stiffer contact makes dt smaller than 10^-7 sqrt(d/g)"}),
       optional_number("contact.e_n", [](auto& s) -> auto& { return s.contact.e_n; }, fraction,
                       "e_n not given: it follows from gamma_n (A7)"),
       optional_number("contact.gamma_n", [](auto& s) -> auto& { return s.contact.gamma_n; }, non_negative,
                       "gamma_n not given: it follows from e_n (A6, A7)"),
-      number("contact.kt_over_kn", [](auto& s) -> auto& { return s.contact.kt_over_kn; }, non_negative),
+      number("contact.kt_over_kn", [](auto& s) -> auto& { return s.contact.kt_over_kn; }, {0.0, 1.0},
+             "k_t above k_n means a negative Poisson ratio, and dt, set by the normal contact, would not "
+             "resolve the tangential oscillation"),
       number("contact.gamma_t", [](auto& s) -> auto& { return s.contact.gamma_t; }, non_negative),
-      optional_number("contact.mu", [](auto& s) -> auto& { return s.contact.mu; }, non_negative,
+      optional_number("contact.mu", [](auto& s) -> auto& { return s.contact.mu; }, {0.0, 10.0},
                       "mu not given: no Coulomb cap"),
       number("chute.angle_deg", [](auto& s) -> auto& { return s.chute.angle_deg; }, {0.0, 90.0, true, true}),
       integer("chute.base_layers", [](auto& s) -> auto& { return s.chute.base_layers; }, {1.0, 1000.0}),
       number("run.dt_factor", [](auto& s) -> auto& { return s.run.dt_factor; }, {0.0, 0.5, true, false},
              "dt = dt_factor * t_c; above 0.5 a contact lasts fewer than two steps"),
-      integer("run.equilibrate_steps", [](auto& s) -> auto& { return s.run.equilibrate_steps; }, non_negative),
-      integer("run.steps", [](auto& s) -> auto& { return s.run.steps; }, non_negative),
-      integer("run.sample_every", [](auto& s) -> auto& { return s.run.sample_every; }, at_least_one),
-      integer("run.thermo_every", [](auto& s) -> auto& { return s.run.thermo_every; }, at_least_one),
+      integer("run.equilibrate_steps", [](auto& s) -> auto& { return s.run.equilibrate_steps; }, step_count),
+      integer("run.steps", [](auto& s) -> auto& { return s.run.steps; }, step_count),
+      integer("run.sample_every", [](auto& s) -> auto& { return s.run.sample_every; }, step_interval),
+      integer("run.thermo_every", [](auto& s) -> auto& { return s.run.thermo_every; }, step_interval),
       integer("run.seed", [](auto& s) -> auto& { return s.run.seed; }, non_negative),
       text("run.initial", [](auto& s) -> auto& { return s.run.initial; }),
       text("run.wall_limit", [](auto& s) -> auto& { return s.run.wall_limit; }, wall_clock_check),
       number("neighbor.skin", [](auto& s) -> auto& { return s.neighbor.skin; }, {0.0, 1.0, true, true},
              "Verlet skin in d"),
       text("output.dir", [](auto& s) -> auto& { return s.output.dir; }, path_check),
-      integer("output.snapshot_every", [](auto& s) -> auto& { return s.output.snapshot_every; }, non_negative),
+      integer("output.snapshot_every", [](auto& s) -> auto& { return s.output.snapshot_every; }, step_count),
       integer("output.checkpoint_every", [](auto& s) -> auto& { return s.output.checkpoint_every; },
-              non_negative),
-      number("output.size_warning_gb", [](auto& s) -> auto& { return s.output.size_warning_gb; }, positive,
+              step_count),
+      number("output.size_warning_gb", [](auto& s) -> auto& { return s.output.size_warning_gb; }, {0.0, 1e6, true, false, "a typo guard"},
              "a run whose output would be larger is warned about before it starts"),
-      number("diagnostics.bin_width", [](auto& s) -> auto& { return s.diagnostics.bin_width; }, positive),
-      number_pair("diagnostics.bulk", [](auto& s) -> auto& { return s.diagnostics.bulk; }, non_negative),
+      number("diagnostics.bin_width", [](auto& s) -> auto& { return s.diagnostics.bin_width; }, {0.05, 10.0},
+             "in d: a profile resolves the layering of spheres with bins of about 1 d; narrower than 0.05 d "
+             "a bin holds almost no particle centre, wider than 10 d there is no profile left"),
+      number_pair("diagnostics.bulk", [](auto& s) -> auto& { return s.diagnostics.bulk; }, {0.0, 1e4, false, false, "the bulk lies within 10^4 d of the base"}),
       number("diagnostics.stop_at_rel_error", [](auto& s) -> auto& { return s.diagnostics.stop_at_rel_error; },
-             non_negative),
+             {0.0, 1.0, false, true}, "0 = run all steps; otherwise a relative error, below 1"),
       choice("parallel.partitioner", [](auto& s) -> auto& { return s.parallel.partitioner; },
              std::vector<std::pair<std::string_view, Partitioner>>{{"grid", Partitioner::grid},
                                                                     {"metis", Partitioner::metis}}),
       integer_pair("parallel.grid", [](auto& s) -> auto& { return s.parallel.grid; }, {0.0, 1e6}),
       number("parallel.rebalance_threshold", [](auto& s) -> auto& { return s.parallel.rebalance_threshold; },
-             {1.0, inf}, "the ratio of the largest rank load to the mean"),
+             {1.0, 100.0}, "the ratio of the largest rank load to the mean"),
       number("shear_box.phi", [](auto& s) -> auto& { return s.shear_box.phi; }, {0.0, 0.64, true, true},
              "random close packing is about 0.64"),
       integer("shear_box.count", [](auto& s) -> auto& { return s.shear_box.count; }, {1.0, max_count},

@@ -48,6 +48,27 @@ void check_bulk(const Scene& scene, const Origins& origins) {
     fail(origins, "diagnostics.bulk",
          "expected [lower, upper] with lower < upper, got [" + toml_float(bulk[0]) + ", " + toml_float(bulk[1]) + "]");
   }
+  // Bulk values are means over the bins whose centre lies in the bulk: a bin wider than the bulk
+  // may have none there, and every bulk value would be null.
+  const double width = scene.diagnostics.bin_width;
+  if (width > bulk[1] - bulk[0]) {
+    fail(origins, "diagnostics.bin_width",
+         "expected at most the height of diagnostics.bulk (" + format_number(bulk[1] - bulk[0]) + " d, " +
+             origins.source_of("diagnostics.bulk") + "), got " + format_number(width) +
+             ": no bin would lie inside the bulk");
+  }
+}
+
+void check_tangential_damping(const Scene& scene, const Origins& origins) {
+  // The same bound as the normal dashpot's (A6 with k_n): beyond it the tangential dashpot alone
+  // would be overdamped at the stiffness of the contact.
+  const double limit = 2.0 * std::sqrt(2.0 * scene.contact.k_n);
+  if (scene.contact.gamma_t >= limit) {
+    fail(origins, "contact.gamma_t",
+         "overdamped: expected gamma_t < 2 sqrt(2 k_n) = " + format_number(limit) + " with contact.k_n = " +
+             format_number(scene.contact.k_n) + " (" + origins.source_of("contact.k_n") + "), got " +
+             format_number(scene.contact.gamma_t));
+  }
 }
 
 }  // namespace
@@ -56,6 +77,7 @@ void validate(const Scene& scene, const Origins& origins) {
   check_damping(scene, origins);
   check_shear_box(scene, origins);
   check_bulk(scene, origins);
+  check_tangential_damping(scene, origins);
 }
 
 }  // namespace bagnold::config::detail

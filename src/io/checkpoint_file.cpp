@@ -8,8 +8,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <string_view>
 
 #include "hdf5_handle.hpp"
+#include "write_error.hpp"
 
 namespace bagnold::io {
 
@@ -60,6 +62,16 @@ std::string header_text(std::int64_t version, std::uint64_t bytes, std::uint64_t
   return std::string(text, sizeof text);
 }
 
+// Whether the first 64 KiB hold "bagnold checkpoint" (the format attribute of every version), read
+// as bytes: HDF5 is not asked to parse a file we have not verified.
+bool mentions_magic(int fd) {
+  std::vector<char> head(1 << 16);
+  const ssize_t got = ::pread(fd, head.data(), head.size(), 0);
+  if (got <= 0) return false;
+  const std::string_view bytes(head.data(), static_cast<std::size_t>(got));
+  return bytes.find(std::string_view(kMagic, sizeof kMagic - 2)) != std::string_view::npos;
+}
+
 // Refuses a file whose header is missing, from another format, or disagrees with its body.
 void verify_header(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY);
@@ -71,9 +83,14 @@ void verify_header(const std::string& path) {
   char text[kHeaderBytes + 1] = {};
   const ssize_t got = ::pread(fd, text, kHeaderBytes, 0);
   if (got < 0) throw BadCheckpoint(path + ": cannot read (" + std::strerror(errno) + ")");
-  if (std::strncmp(text, "\x89HDF", 4) == 0)
+  if (std::strncmp(text, "\x89HDF", 4) == 0) {
+    // HDF5 without our header: a version 1 checkpoint (no user block) carries its root attribute
+    // format = "bagnold checkpoint" near the start; any other HDF5 file is someone else's.
+    if (!mentions_magic(fd))
+      throw BadCheckpoint(path + ": not a bagnold checkpoint (an HDF5 file without bagnold's header)");
     throw BadCheckpoint(path + ": checkpoint format version 1, this bagnold reads version " +
                         std::to_string(kCheckpointFormat));
+  }
   if (got < static_cast<ssize_t>(sizeof kMagic - 1) || std::strncmp(text, kMagic, sizeof kMagic - 1) != 0)
     throw BadCheckpoint(path + ": not a bagnold checkpoint");
   long long version = -1;
@@ -160,8 +177,14 @@ std::string read_string_attribute(hid_t object, const std::string& name, const s
   return value;
 }
 
-void fail_write(const std::string& path, const std::string& what) {
-  throw std::runtime_error(path + ": cannot write checkpoint (" + what + "); the previous one is kept");
+[[noreturn]] void fail_write(const std::string& path, int error, const std::string& what) {
+  const std::string tmp = path + ".tmp";
+  const std::string kept = std::filesystem::exists(path) ? "; the previous checkpoint is kept" : "";
+  std::string line = error == ENOSPC || error == EDQUOT || disk_full(tmp)
+                         ? "disk full writing " + tmp
+                         : path + ": cannot write checkpoint (" + what + ")";
+  std::remove(tmp.c_str());
+  throw std::runtime_error(line + kept);
 }
 
 }  // namespace
@@ -173,7 +196,7 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
     Handle create(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
     H5Pset_userblock(create.get(), kHeaderBytes);
     Handle h5(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, create.get(), H5P_DEFAULT), H5Fclose);
-    if (!h5.ok()) fail_write(path, std::string("cannot create ") + tmp + ": " + std::strerror(errno));
+    if (!h5.ok()) fail_write(path, errno, std::string("cannot create ") + tmp + ": " + std::strerror(errno));
     bool ok = write_string_attribute(h5.get(), "format", "bagnold checkpoint") &&
               write_string_attribute(h5.get(), "format_version", std::to_string(kCheckpointFormat));
     Handle attrs(H5Gcreate2(h5.get(), "attributes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
@@ -183,16 +206,9 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
     Handle ints(H5Gcreate2(h5.get(), "integers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     for (const auto& [k, v] : data.integers) ok = ok && write_array(ints.get(), k, v, H5T_NATIVE_UINT64);
     ok = ok && H5Fflush(h5.get(), H5F_SCOPE_GLOBAL) >= 0;
-    if (!ok) {
-      std::remove(tmp.c_str());
-      fail_write(path, "HDF5 write failed, disk full?");
-    }
+    if (!ok) fail_write(path, errno, "HDF5 write failed");
   }
-  if (!seal(tmp) || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    fail_write(path, why);
-  }
+  if (!seal(tmp) || std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, errno, std::strerror(errno));
 }
 
 bool seal_checkpoint(const std::string& path) { return seal(path); }

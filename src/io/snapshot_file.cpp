@@ -3,17 +3,20 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <map>
 #include <stdexcept>
 
+#include "bagnold/io/atomic_file.hpp"
 #include "hdf5_handle.hpp"
+#include "write_error.hpp"
 
 namespace bagnold::io {
 
 namespace {
 
 void check(bool ok, const std::string& path, const std::string& what) {
+  if (!ok && disk_full(path)) throw std::runtime_error(write_failure(path, ENOSPC));
   if (!ok) throw std::runtime_error(path + ": cannot write snapshot (" + what + ")");
 }
 
@@ -75,9 +78,8 @@ std::uint64_t read_rows(hid_t snapshots, std::int64_t step) {
 // XDMF 3 temporal collection: one Polyvertex grid per step, data items pointing into the HDF5 file.
 void write_xdmf(const std::string& xmf_path, const std::string& h5_name,
                 const std::vector<std::pair<std::int64_t, std::pair<double, std::uint64_t>>>& frames) {
-  const std::string tmp = xmf_path + ".tmp";
+  std::ostringstream out;
   {
-    std::ofstream out(tmp, std::ios::trunc);
     out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
         << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const auto& [step, info] : frames) {
@@ -103,9 +105,8 @@ void write_xdmf(const std::string& xmf_path, const std::string& h5_name,
           << item("diameter", n1, "Float", 8) << "    </Attribute>\n   </Grid>\n";
     }
     out << "  </Grid>\n </Domain>\n</Xdmf>\n";
-    if (!out) throw std::runtime_error(xmf_path + ": cannot write");
   }
-  std::filesystem::rename(tmp, xmf_path);
+  write_file_atomic(xmf_path, out.str());
 }
 
 }  // namespace
