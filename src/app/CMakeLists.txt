@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
-target_sources(bagnold PRIVATE advise.cpp main.cpp run_chute.cpp run_shear_box.cpp scene_json.cpp resources.cpp
-                               start_state.cpp state_checkpoint.cpp stop_request.cpp thermo.cpp version.cpp)
+target_sources(bagnold PRIVATE advise.cpp block_regroup.cpp escape_check.cpp launch.cpp main.cpp run_chute.cpp run_shear_box.cpp scene_json.cpp resources.cpp
+                               output_dir.cpp start_state.cpp state_checkpoint.cpp stop_request.cpp thermo.cpp version.cpp)
 
 # The default chute's speed-accuracy table, compiled in: `bagnold advise` works from any folder.
 set(speed_accuracy_csv ${PROJECT_SOURCE_DIR}/tests/regression/speed_accuracy/default_chute.csv)

@@ -5,16 +5,21 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <mpi.h>
 #include <spdlog/spdlog.h>
 
 #include "bagnold/config/load.hpp"
 #include "bagnold/dem/guards.hpp"
 #include "bagnold/io/checkpoint_file.hpp"
+#include "bagnold/parallel/communicator.hpp"
 #include "advise.hpp"
+#include "launch.hpp"
+#include "output_dir.hpp"
 #include "resources.hpp"
 #include "run_chute.hpp"
 #include "run_shear_box.hpp"
+#include "stop_request.hpp"
 #include "version.hpp"
 #include "warnings.hpp"
 
@@ -34,6 +39,20 @@ int fail(const MpiSession& mpi, int code, const std::string& line) {
   return code;
 }
 
+// The --set overrides a checkpoint's run was given, one per line.
+std::vector<std::string> stored_overrides(const bagnold::io::CheckpointData& data) {
+  std::vector<std::string> out;
+  const auto it = data.attributes.find("overrides");
+  if (it == data.attributes.end()) return out;
+  std::size_t at = 0;
+  while (at < it->second.size()) {
+    const std::size_t end = std::min(it->second.find('\n', at), it->second.size());
+    if (end > at) out.push_back(it->second.substr(at, end - at));
+    at = end + 1;
+  }
+  return out;
+}
+
 // Ranks on this node: Open MPI says so; without it, assume all of them.
 int local_ranks(const MpiSession& mpi) {
   const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
@@ -44,6 +63,9 @@ int local_ranks(const MpiSession& mpi) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First of all: a signal during start-up must not kill the run (stop_request.hpp).
+  bagnold::app::install_stop_signals();
+  const std::string launcher = bagnold::app::detect_launcher();
   MpiSession mpi(argc, argv);
   if (mpi.rank() != 0) spdlog::set_level(spdlog::level::err);
   spdlog::set_pattern("%v");
@@ -55,11 +77,13 @@ int main(int argc, char** argv) {
 
   std::string scene_path, out_dir, restart;
   std::vector<std::string> overrides;
+  bool overwrite = false;
   auto* run = app.add_subcommand("run", "run a scene");
   run->add_option("scene", scene_path, "scene file (TOML)")->required();
   run->add_option("--set", overrides, "override a scene key: key.path=value")->take_all();
   run->add_option("--out", out_dir, "output directory (default: output.dir of the scene)");
-  run->add_option("--restart", restart, "continue from DIR/checkpoint.h5");
+  run->add_option("--restart", restart, "continue from DIR/checkpoint.h5 (its --set overrides apply first)");
+  run->add_flag("--overwrite", overwrite, "start anew in an output folder that holds another run's files");
   auto* check = app.add_subcommand("check", "validate a scene and print it resolved");
   check->add_option("scene", scene_path, "scene file (TOML)")->required();
   check->add_option("--set", overrides, "override a scene key: key.path=value")->take_all();
@@ -102,6 +126,12 @@ int main(int argc, char** argv) {
   }
 
   try {
+    // A restart takes the overrides its run was given, then those of this command line.
+    std::optional<bagnold::io::CheckpointData> checkpoint;
+    if (*run && !restart.empty()) {
+      checkpoint = bagnold::io::read_checkpoint(restart);  // BadCheckpoint: exit 2
+      overrides = bagnold::app::merge_overrides(stored_overrides(*checkpoint), overrides);
+    }
     const auto scene = bagnold::config::load_scene(scene_path, overrides);
     if (*advise) {
       const auto table = bagnold::app::read_speed_accuracy(table_path);
@@ -114,12 +144,25 @@ int main(int argc, char** argv) {
       if (mpi.rank() == 0) std::cout << bagnold::config::to_toml(scene);
       return 0;
     }
+    const std::string out = out_dir.empty() ? scene.output.dir : out_dir;
+    const bagnold::app::OutputClaim claim(out, {!restart.empty(), overwrite}, bagnold::parallel::Communicator::world());
     if (scene.kind == bagnold::config::SceneKind::shear_box) {
+      // The event-driven engine does not stop on signals yet: they keep their default action.
+      bagnold::app::restore_default_signals();
       // The event-driven engine is serial: rank 0 runs the box, the other ranks have nothing to do.
       if (mpi.rank() != 0) return 0;
-      return bagnold::app::run_shear_box(scene, out_dir.empty() ? scene.output.dir : out_dir, mpi.size());
+      return bagnold::app::run_shear_box(scene, out, mpi.size());
     }
-    bagnold::app::run_chute(scene, {out_dir.empty() ? scene.output.dir : out_dir, restart, mpi.size()});
+    bagnold::app::RunOptions options;
+    options.out_dir = out;
+    options.restart = restart;
+    options.ranks = mpi.size();
+    options.restart_data = checkpoint ? &*checkpoint : nullptr;
+    options.overrides = overrides;
+    options.scene_path = scene_path;
+    options.launch = bagnold::app::launch_command(launcher, mpi.size());
+    options.binary = argc > 0 ? argv[0] : "bagnold";
+    bagnold::app::run_chute(scene, options);
     return 0;
   } catch (const bagnold::config::InputError& e) {
     return fail(mpi, 2, e.what());

@@ -25,6 +25,9 @@
 #include "bagnold/io/snapshot_file.hpp"
 #include "bagnold/parallel/communicator.hpp"
 #include "bagnold/setup/chute.hpp"
+#include "block_regroup.hpp"
+#include "escape_check.hpp"
+#include "launch.hpp"
 #include "scene_json.hpp"
 #include "start_state.hpp"
 #include "state_checkpoint.hpp"
@@ -59,10 +62,27 @@ void check_on_all(const parallel::Communicator& comm, Check&& check) {
   if (!failure.empty()) throw dem::NumericalFailure(failure);
 }
 
+// The command that continues this run from OUT/checkpoint.h5, as the shell reads it back; the
+// overrides travel in the checkpoint.
+std::string continue_command(const config::Scene& scene, const RunOptions& options) {
+  std::string command = options.launch.empty() ? "" : options.launch + " ";
+  const std::string scene_path = options.scene_path.empty() ? scene.source : options.scene_path;
+  command += shell_quote(options.binary) + " run " + shell_quote(scene_path) + " --out " + shell_quote(options.out_dir) +
+             " --restart " + shell_quote(options.out_dir + "/checkpoint.h5");
+  return command;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const auto& line : lines) text += line + "\n";
+  return text;
+}
+
 }  // namespace
 
 void run_chute(const config::Scene& scene, const RunOptions& options) {
   const auto wall_start = Clock::now();
+  const StopRequest stop_request(scene.run.wall_limit);  // the wall limit counts from here
   spdlog::info("chute: {} flowing particles, base {} d x {} d, theta = {} deg, {}", scene.particles.count,
                scene.box.base_x, scene.box.base_z, scene.chute.angle_deg, contact::law_name(scene));
   parallel::Communicator comm = parallel::Communicator::world();
@@ -72,7 +92,18 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     throw config::InputError(scene.source + ": parallel.grid = [" + std::to_string(grid[0]) + ", " +
                              std::to_string(grid[1]) + "] needs " + std::to_string(grid[0] * grid[1]) +
                              " ranks, the run has " + std::to_string(comm.size()));
-  StartState start = start_state(scene, options.restart);  // checks every input: nothing written yet
+  // Every input is checked before anything is written. A signal during the pour gives it up: the
+  // run has no state yet, and the same command starts it again.
+  const setup::ShouldStop should_stop = [&comm] { return comm.any(stop_signal() != 0); };
+  StartState start;
+  try {
+    start = start_state(scene, options.restart, options.restart_data, should_stop);
+  } catch (const setup::PourStopped& e) {
+    spdlog::info("stopped during the pour ({}; {}): there is no state to save yet, nothing was written; "
+                 "run the same command again to start anew",
+                 signal_name(stop_signal()), e.what());
+    return;
+  }
   print_warnings(scene, comm.rank());
   const dem::IntegrationCheck integration = dem::integration_check(scene);
   print_integration_warning(integration, comm.rank());
@@ -87,9 +118,6 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   // Every rank bins from the same origin: the top of the whole base.
   diagnostics::ChuteStatistics stats(scene, diagnostics::chute_bins(scene, comm.max(diagnostics::base_top(state.particles))));
   const std::size_t statistics_block = diagnostics::BinSums(stats.bins().count).values().size();
-  if (!start.statistics.empty() &&
-      !stats.unpack(statistics_share(start.statistics, statistics_block, comm.rank())))
-    throw config::InputError(options.restart + ": its statistics do not fit this scene's bins");
   const diagnostics::SumAll sum_all = [&comm](std::vector<double>& v) { comm.sum(v); };
 
   const std::int64_t total = scene.run.equilibrate_steps + scene.run.steps;
@@ -100,6 +128,23 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   // converged statistics, checked at each block end from the 4th on.
   const double stop_rel = scene.diagnostics.stop_at_rel_error;
   const std::int64_t block_steps = std::max<std::int64_t>(1, scene.run.steps / (stop_rel > 0 ? 16 : 4));
+  if (!start.record.reals.empty()) {
+    std::vector<double> mine = restored_statistics(start.record, statistics_block, comm.rank(), comm.size());
+    // A restart whose run.steps changed regroups the blocks closed so far (block_regroup.hpp).
+    const auto stored_block = start.record.integers.find("block_steps");
+    if (stored_block != start.record.integers.end() && stored_block->second.size() == 1) {
+      const auto old_block = static_cast<std::int64_t>(stored_block->second[0]);
+      const std::string problem = regroup_blocks(mine, statistics_block, old_block, block_steps,
+                                                 state.step - scene.run.equilibrate_steps, scene.run.sample_every);
+      if (!problem.empty())
+        throw config::InputError(scene.source + ": run.steps: " + std::to_string(scene.run.steps) +
+                                 " does not continue " + options.restart + ": " + problem +
+                                 "; choose a multiple of the run.steps the checkpoint was written with");
+    }
+    if (!stats.unpack(mine)) throw config::InputError(options.restart + ": its statistics do not fit this scene's bins");
+  }
+  const EscapeBounds escape = escape_bounds(scene, comm.max(diagnostics::base_top(state.particles)));
+  check_on_all(comm, [&] { check_escape(scene, state, escape, true); });
 
   nlohmann::json summary;
   summary["scene"] = scene_json(scene);
@@ -107,12 +152,15 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   summary["ranks"] = options.ranks;
   summary["particles"] = moving;
   summary["base_particles"] = all_particles - moving;
-  summary["start"] = start.origin;
+  summary["start"] = start.run_origin;  // a restart continues the run: it began as its first part did
   summary["integration"] = dem::integration_json(integration);
   summary["flow_state"] = "unknown";
   summary["particle_steps_per_s"] = 0.0;
 
   const std::int64_t first_step = state.step;
+  const auto stored_rebuilds = start.record.integers.find("rebuilds");
+  const std::uint64_t rebuilds_before =
+      stored_rebuilds != start.record.integers.end() && stored_rebuilds->second.size() == 1 ? stored_rebuilds->second[0] : 0;
   const auto loop_start = Clock::now();
   auto write_summary = [&] {
     const double loop_s = seconds_since(loop_start);
@@ -123,7 +171,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     const auto& t = engine.timers();
     summary["timers_s"] = {{"pair", t.pair},     {"neighbor", t.neighbor}, {"integrate", t.integrate},
                            {"ghosts", t.ghosts}, {"sampling", t.sampling}};
-    summary["rebuilds"] = engine.rebuilds();
+    summary["rebuilds"] = rebuilds_before + engine.rebuilds();
     if (stats.samples() > 0) {
       const diagnostics::Reduced reduced = stats.reduce(sum_all);
       summary["error_convention"] = diagnostics::kErrorConvention;
@@ -140,12 +188,32 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     if (comm.rank() == 0) io::write_json_atomic(out + "/summary.json", summary);
   };
   std::int64_t checkpoint_step = -1;  // the step of the last checkpoint this run wrote
-  auto write_checkpoint = [&] {
+  // finished: the run has done all it was asked; a new run into this folder then replaces
+  // results, not unfinished work (output_dir.hpp).
+  auto write_checkpoint = [&](bool finished) {
     checkpoint_step = state.step;
     engine.store();
-    const io::CheckpointData data = gather_checkpoint(scene, state, stats.pack(), statistics_block,
-                                                      engine.has_ownership() ? &engine.ownership() : nullptr, comm);
-    if (comm.rank() == 0) io::write_checkpoint(out + "/checkpoint.h5", data);
+    io::CheckpointData data = gather_checkpoint(scene, state, stats.pack(), statistics_block,
+                                                engine.has_ownership() ? &engine.ownership() : nullptr, comm);
+    if (comm.rank() != 0) return;
+    data.attributes["overrides"] = joined(options.overrides);
+    data.attributes["launch"] = options.launch;
+    data.attributes["continue"] = continue_command(scene, options);
+    data.attributes["origin"] = start.run_origin;
+    data.attributes["progress"] = "step " + std::to_string(state.step) + " of " + std::to_string(total);
+    data.attributes["finished"] = finished ? "1" : "0";
+    data.integers["block_steps"] = {static_cast<std::uint64_t>(block_steps)};
+    data.integers["rebuilds"] = {rebuilds_before + engine.rebuilds()};
+    io::write_checkpoint(out + "/checkpoint.h5", data);
+  };
+  // A signal or the wall limit: checkpoint, summary, and the command that continues.
+  auto stop_here = [&](const std::string& reason) {
+    if (checkpoint_step != state.step) write_checkpoint(false);
+    write_summary();
+    spdlog::info("stopped at step {} of {} ({}); checkpoint in {}/checkpoint.h5, with the run's {} --set "
+                 "override{}. Continue with:\n  {}",
+                 state.step, total, reason, out, options.overrides.size(), options.overrides.size() == 1 ? "" : "s",
+                 continue_command(scene, options));
   };
   // Snapshots: every rank writes its own particles' rows (row = id) into one file, collectively.
   auto write_snapshot = [&] {
@@ -179,7 +247,11 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     return thermo.line(state.step, state.time, ke, u, comm.max(engine.counters().max_overlap));
   };
 
-  const StopRequest stop_request(scene.run.wall_limit);
+  // A signal during start-up: the start state is a state of the run, saved as step 0 would be.
+  if (const std::string reason = stop_request.poll([&comm](bool flag) { return comm.any(flag); }); !reason.empty()) {
+    stop_here(reason);
+    return;
+  }
   spdlog::info("{}", Thermo::header());
   while (state.step < total) {
     const std::int64_t production_step = state.step + 1 - scene.run.equilibrate_steps;
@@ -192,7 +264,10 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
       } else {
         engine.step();
       }
-      check_on_all(comm, [&] { dem::check_overlap(scene, state, engine.counters()); });
+      check_on_all(comm, [&] {
+        dem::check_overlap(scene, state, engine.counters());
+        check_escape(scene, state, escape, false);
+      });
       if (state.step % check_every == 0) check_on_all(comm, [&] { dem::check_finite(scene, state); });
     } catch (const dem::NumericalFailure& e) {
       // The diagnosis and the state before the blow-up can no longer be told apart from what
@@ -218,21 +293,18 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
       spdlog::info("{}", progress());
       engine.reset_counters();
     }
-    if (scene.output.checkpoint_every > 0 && state.step % scene.output.checkpoint_every == 0) write_checkpoint();
+    if (scene.output.checkpoint_every > 0 && state.step % scene.output.checkpoint_every == 0 && state.step < total)
+      write_checkpoint(false);
     if (snapshot_every > 0 && state.step % snapshot_every == 0) write_snapshot();
     if (state.step % check_every == 0) {
       const std::string reason = stop_request.poll([&comm](bool flag) { return comm.any(flag); });
-      if (!reason.empty()) {
-        write_checkpoint();
-        write_summary();
-        spdlog::info("stopped at step {} of {} ({}); checkpoint in {}/checkpoint.h5. Continue with:\n"
-                     "  bagnold run {} --out {} --restart {}/checkpoint.h5",
-                     state.step, total, reason, out, scene.source, out, out);
+      if (!reason.empty() && state.step < total) {
+        stop_here(reason);
         return;
       }
     }
   }
-  write_checkpoint();
+  write_checkpoint(true);
   write_summary();
   spdlog::info("done: {} steps of {} particles ({:.3e} particle-steps/s), {} Verlet rebuilds, flow {}; "
                "results in {}/",

@@ -34,10 +34,13 @@ std::size_t flowing(const Particles& p) {
 
 }  // namespace
 
-StartState start_state(const config::Scene& scene, const std::string& restart) {
+StartState start_state(const config::Scene& scene, const std::string& restart, const io::CheckpointData* restart_data,
+                       const setup::ShouldStop& should_stop) {
   StartState start;
   if (!restart.empty()) {
-    const io::CheckpointData data = io::read_checkpoint(restart);  // BadCheckpoint: exit 2, as bad input
+    io::CheckpointData read;
+    if (restart_data == nullptr) read = io::read_checkpoint(restart);  // BadCheckpoint: exit 2, as bad input
+    const io::CheckpointData& data = restart_data != nullptr ? *restart_data : read;
     const std::string expected = trajectory_fingerprint(scene);
     const auto it = data.attributes.find("fingerprint");
     if (it == data.attributes.end() || it->second != expected)
@@ -46,8 +49,15 @@ StartState start_state(const config::Scene& scene, const std::string& restart) {
                                "); only run.steps, run.wall_limit, run.thermo_every and output.* may change");
     start.state = state_from_checkpoint(data, restart);
     start.layout = layout_from_checkpoint(data, start.state.particles.n_owned, restart);
-    start.statistics = data.reals.at("statistics");
+    start.record.attributes = data.attributes;
+    for (const char* key : {"statistics", "statistics_by_rank"})
+      if (const auto it = data.reals.find(key); it != data.reals.end()) start.record.reals[key] = it->second;
+    for (const char* key : {"statistics_ranks", "block_steps", "rebuilds"})
+      if (const auto it = data.integers.find(key); it != data.integers.end()) start.record.integers[key] = it->second;
+    if (!start.record.reals.contains("statistics")) throw io::BadCheckpoint(restart + ": damaged checkpoint (no statistics)");
     start.origin = "restart " + restart;
+    const auto origin = data.attributes.find("origin");
+    start.run_origin = origin == data.attributes.end() ? start.origin : origin->second;
     return start;
   }
   if (!scene.run.initial.empty()) {
@@ -68,11 +78,11 @@ StartState start_state(const config::Scene& scene, const std::string& restart) {
     s.gravity = dem::tilted_gravity(scene.chute.angle_deg);
     s.forces_current = false;
     s.position_at_build.clear();
-    start.origin = "initial " + path;
+    start.origin = start.run_origin = "initial " + path;
     return start;
   }
-  start.state = setup::pour_chute(scene, [](const std::string& line) { spdlog::info("{}", line); });
-  start.origin = "pour";
+  start.state = setup::pour_chute(scene, [](const std::string& line) { spdlog::info("{}", line); }, should_stop);
+  start.origin = start.run_origin = "pour";
   return start;
 }
 

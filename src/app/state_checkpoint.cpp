@@ -101,6 +101,21 @@ const char* const kPerParticleIntegers[] = {"id", "frozen", "contacts_partner"};
 
 }  // namespace
 
+std::vector<double> restored_statistics(const io::CheckpointData& d, std::size_t statistics_block, int rank,
+                                        int ranks) {
+  const auto summed = d.reals.find("statistics");
+  if (summed == d.reals.end()) return {};
+  const auto by_rank = d.reals.find("statistics_by_rank");
+  const auto stored = d.integers.find("statistics_ranks");
+  if (ranks > 1 && by_rank != d.reals.end() && stored != d.integers.end() && stored->second.size() == 1 &&
+      stored->second[0] == static_cast<std::uint64_t>(ranks) && by_rank->second.size() % ranks == 0) {
+    const std::size_t n = by_rank->second.size() / static_cast<std::size_t>(ranks);
+    const auto from = by_rank->second.begin() + static_cast<std::ptrdiff_t>(n * static_cast<std::size_t>(rank));
+    return {from, from + static_cast<std::ptrdiff_t>(n)};
+  }
+  return statistics_share(summed->second, statistics_block, rank);
+}
+
 std::vector<double> statistics_share(std::vector<double> packed, std::size_t statistics_block, int rank) {
   if (rank == 0) return packed;
   const auto summed = summed_entries(packed, statistics_block);
@@ -120,6 +135,7 @@ io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::Stat
       if (!summed[k]) sums[k] = 0.0;
   }
   comm.sum(sums);
+  std::vector<double> by_rank = comm.size() > 1 ? comm.gather(statistics) : std::vector<double>{};
   io::CheckpointData local = local_checkpoint(scene, state, sums);
   const std::vector<std::uint64_t> counts = comm.gather(std::vector<std::uint64_t>{state.particles.n_owned});
   io::CheckpointData d;
@@ -144,6 +160,12 @@ io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::Stat
     d.attributes = local.attributes;
   }
   d.integers["rank_counts"] = counts;
+  if (comm.size() > 1) {
+    // Each rank's own sums too (all of the same length): a restart on as many ranks gives each
+    // its own back, so that the statistics, like the particles, continue bit for bit.
+    d.reals["statistics_by_rank"] = std::move(by_rank);
+    d.integers["statistics_ranks"] = {static_cast<std::uint64_t>(comm.size())};
+  }
   if (ownership) {
     d.integers["ownership_nx"] = {static_cast<std::uint64_t>(ownership->nx)};
     d.reals["ownership_lx"] = {ownership->lx};

@@ -42,6 +42,11 @@ StoredLayout layout_from_checkpoint(const io::CheckpointData& data, std::size_t 
 // kept everywhere), so that sums over ranks stay what they were.
 std::vector<double> statistics_share(std::vector<double> packed, std::size_t statistics_block, int rank);
 
+// What `rank` of `ranks` restores from a checkpoint: its own sums where the checkpoint was
+// written on as many ranks (bit for bit), else statistics_share of the sums over ranks.
+std::vector<double> restored_statistics(const io::CheckpointData& data, std::size_t statistics_block, int rank,
+                                        int ranks);
+
 // The scene keys that decide the trajectory; a restart refuses a checkpoint whose differ.
 std::string trajectory_fingerprint(const config::Scene& scene);
 

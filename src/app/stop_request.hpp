@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Why a run should stop early: SIGTERM or SIGUSR1 (what SLURM sends before a job's limit) or
-// run.wall_limit reached. Every rank must stop at the same step, so ranks agree through `any`.
+// Why a run should stop early: SIGTERM, SIGINT or SIGUSR1 (what SLURM sends before a job's limit)
+// or run.wall_limit reached. Every rank must stop at the same step, so ranks agree through `any`.
+// The handlers are installed first thing in main(), so that a signal at any moment (start-up,
+// pour, step loop, writing) is only noted, and the run stops at its next check.
 #pragma once
 
 #include <chrono>
@@ -8,6 +10,15 @@
 #include <string>
 
 namespace bagnold::app {
+
+// Installs the handlers (SA_RESTART: no system call fails half done); a second SIGINT ends the
+// process at once, for a user who does not want to wait for the checkpoint.
+void install_stop_signals();
+// Gives the signals back their default action; one already received is raised again.
+void restore_default_signals();
+// The signal received so far (0 = none), and its name.
+int stop_signal();
+std::string signal_name(int signal);
 
 class StopRequest {
  public:

@@ -213,7 +213,10 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
 
 bool seal_checkpoint(const std::string& path) { return seal(path); }
 
-CheckpointData read_checkpoint(const std::string& path) {
+namespace {
+
+// The verified file's attributes, and its arrays where `arrays`.
+CheckpointData read(const std::string& path, bool arrays) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (!std::filesystem::exists(path)) throw BadCheckpoint(path + ": no such checkpoint");
   if (!std::filesystem::is_regular_file(path)) throw BadCheckpoint(path + ": not a file");
@@ -235,6 +238,7 @@ CheckpointData read_checkpoint(const std::string& path) {
       H5Aget_name_by_idx(attrs.get(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
       data.attributes[name] = read_string_attribute(attrs.get(), name, path);
     }
+    if (!arrays) return data;
     for (const auto& name : member_names(reals.get()))
       data.reals[name] = read_array<double>(reals.get(), name, H5T_NATIVE_DOUBLE, path);
     for (const auto& name : member_names(ints.get()))
@@ -242,5 +246,11 @@ CheckpointData read_checkpoint(const std::string& path) {
   }
   return data;
 }
+
+}  // namespace
+
+CheckpointData read_checkpoint(const std::string& path) { return read(path, true); }
+
+CheckpointData read_checkpoint_attributes(const std::string& path) { return read(path, false); }
 
 }  // namespace bagnold::io

@@ -70,7 +70,7 @@ double kinetic_energy_per_particle(const Particles& p) {
   return n ? e / n : 0.0;
 }
 
-dem::State pour_chute(const config::Scene& scene, const Log& log) {
+dem::State pour_chute(const config::Scene& scene, const Log& log, const ShouldStop& should_stop) {
   dem::State state;
   state.box.lx = scene.box.base_x;
   state.box.lz = scene.box.base_z;
@@ -98,6 +98,8 @@ dem::State pour_chute(const config::Scene& scene, const Log& log) {
     for (std::int64_t s = 1; s <= max_steps; ++s) {
       engine.step();
       dem::check_overlap(pour_scene, state, engine.counters());
+      if (should_stop && s % 100 == 0 && should_stop())
+        throw PourStopped(fmt::format("the pour was stopped at its step {} of at most {}", s, max_steps));
       if (s % check) continue;
       dem::check_finite(pour_scene, state);
       energy = kinetic_energy_per_particle(state.particles);

@@ -11,3 +11,9 @@ set_tests_properties(hardening PROPERTIES LABELS cli TIMEOUT 900)
 add_test(NAME advise COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_advise.py $<TARGET_FILE:bagnold>
                              ${PROJECT_SOURCE_DIR}/input)
 set_tests_properties(advise PROPERTIES LABELS cli TIMEOUT 300)
+# Pastes the continue commands that runs print (mpiexec -n R ...): the MPI environment of
+# cluster/mpi_env.sh, whoever runs the tests.
+add_test(NAME safety COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_safety.py $<TARGET_FILE:bagnold>
+                             ${PROJECT_SOURCE_DIR}/input)
+set_tests_properties(safety PROPERTIES LABELS cli TIMEOUT 900
+                     ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

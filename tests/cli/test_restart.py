@@ -209,7 +209,7 @@ class FullDisk(unittest.TestCase):
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         wait_for(os.path.join(out, "checkpoint.h5"), proc)
         _, good_step = final_state(out)
-        with open(os.path.join(self.mount, "filler"), "wb") as f:  # fill what is left
+        with open(os.path.join(self.mount, "filler"), "wb", buffering=0) as f:  # fill what is left
             try:
                 while True:
                     f.write(b"\0" * 65536)
@@ -219,8 +219,9 @@ class FullDisk(unittest.TestCase):
         _, stderr = proc.communicate(timeout=300)
         self.assertEqual(proc.returncode, 1, stderr)
         line = stderr.strip().splitlines()[-1]
+        self.assertIn("disk full writing", line)
         self.assertIn("checkpoint", line)
-        self.assertIn("previous one is kept", line)
+        self.assertIn("previous checkpoint is kept", line)
         os.remove(os.path.join(self.mount, "filler"))
         _, step = final_state(out)  # still a complete, verified checkpoint
         self.assertGreaterEqual(step, good_step)

@@ -35,6 +35,10 @@ void write_checkpoint(const std::string& path, const CheckpointData& data);
 // Throws BadCheckpoint with one line naming the path and what is wrong.
 CheckpointData read_checkpoint(const std::string& path);
 
+// The same checks, but only the attributes are read (no arrays): what a run needs to know about
+// a checkpoint it is not going to continue from.
+CheckpointData read_checkpoint_attributes(const std::string& path);
+
 // Rewrites the header of a file from its body, so that read_checkpoint accepts it as far as size
 // and checksum go. For the fuzzer, which must get its mutations past the checksum; false on failure.
 bool seal_checkpoint(const std::string& path);

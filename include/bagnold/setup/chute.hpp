@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "bagnold/config/scene.hpp"
@@ -12,6 +13,15 @@
 namespace bagnold::setup {
 
 using Log = std::function<void(const std::string&)>;
+// Asked now and then during the pour whether to give it up (a signal); the same answer on every
+// rank that pours, at the same step (the callers agree through a collective).
+using ShouldStop = std::function<bool()>;
+
+// Thrown by pour_chute when should_stop() said yes: there is no state of the run yet.
+class PourStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // Base particles per frozen layer and unit base area [1/d^2]: a random close-packed layer
 // (number density 1.22/d^3, layer spacing ~0.82 d).
@@ -27,8 +37,9 @@ inline double base_particles(const config::Scene& scene) {
 void insert_random(dem::State& state, std::size_t n, double phi, std::uint64_t seed);
 
 // Inserts particles.count + base particles, settles them on a floor, freezes the base and tilts
-// gravity. The returned state is at step 0 with forces to be evaluated.
-dem::State pour_chute(const config::Scene& scene, const Log& log);
+// gravity. The returned state is at step 0 with forces to be evaluated. Throws PourStopped when
+// should_stop (if given) says so.
+dem::State pour_chute(const config::Scene& scene, const Log& log, const ShouldStop& should_stop = {});
 
 // Kinetic energy (translational + rotational) per flowing particle.
 double kinetic_energy_per_particle(const Particles& p);

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#include "escape_check.hpp"
+
+#include <cmath>
+#include <spdlog/fmt/fmt.h>
+
+#include "bagnold/dem/guards.hpp"
+
+namespace bagnold::app {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kLoosePhi = 0.35;  // setup's pour packing
+}  // namespace
+
+EscapeBounds escape_bounds(const config::Scene& scene, double base_top) {
+  EscapeBounds b;
+  const double number_density = kLoosePhi * 6.0 / kPi;  // spheres per d^3
+  b.loose_height = static_cast<double>(scene.particles.count) / (scene.box.base_x * scene.box.base_z * number_density);
+  b.y_max = base_top + 2.0 * b.loose_height + 10.0;
+  b.free_fall = std::sqrt(2.0 * b.loose_height);  // |g| = 1 in these units
+  return b;
+}
+
+void check_escape(const config::Scene& scene, const dem::State& state, const EscapeBounds& bounds, bool start) {
+  const Particles& p = state.particles;
+  const double g = norm(state.gravity);
+  const double v_max = 10.0 * bounds.free_fall + g * std::max(0.0, state.time);
+  const double v_max2 = v_max * v_max;
+  std::size_t bad = p.n_owned;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    // One test per particle, branch-free in the common case; NaN counts as out.
+    const bool out = !(p.position[i].y <= bounds.y_max) || !(norm2(p.velocity[i]) <= v_max2);
+    if (out && !p.frozen[i]) {
+      bad = i;
+      break;
+    }
+  }
+  if (bad == p.n_owned) return;
+  const Vec3 r = p.position[bad], v = p.velocity[bad];
+  const std::string what =
+      !(r.y <= bounds.y_max)
+          ? fmt::format("is at height {:.4g} d, above the limit {:.4g} d (2 H + 10 d over the base, H = {:.3g} d "
+                        "the bed's height at its loosest)",
+                        r.y, bounds.y_max, bounds.loose_height)
+          : fmt::format("moves at {:.4g} sqrt(g d), above the limit {:.4g} = 10 sqrt(2 g H) + g t (H = {:.3g} d the "
+                        "bed's height at its loosest, t = {:.4g} sqrt(d/g))",
+                        norm(v), v_max, bounds.loose_height, state.time);
+  if (start)
+    throw dem::NumericalFailure(fmt::format(
+        "step {}: particle {} of the start state {}: no flow of this scene gets there, so the state is "
+        "damaged or from a blown-up run; start from an earlier checkpoint (run.initial) or a pour",
+        state.step, p.id[bad], what));
+  throw dem::NumericalFailure(fmt::format(
+      "step {}: particle {} has left the bed: it {}; the integration blew up: reduce run.dt_factor (now {}) "
+      "or raise contact.k_n (now {:g})",
+      state.step, p.id[bad], what, scene.run.dt_factor, scene.contact.k_n));
+}
+
+}  // namespace bagnold::app
