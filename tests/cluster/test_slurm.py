@@ -281,8 +281,11 @@ def main():
         summary_path = os.path.join(chain_run, "summary.json")
         chain_summary = json.load(open(summary_path)) if os.path.exists(summary_path) else {}
         check(chain_summary.get("steps") == chain_steps, f"chain: reached {chain_steps} steps")
-        check(chain_summary.get("ranks") == 2 and str(chain_summary.get("start", "")).startswith("restart "),
-              "chain: 2 ranks, last job restarted from the checkpoint")
+        # summary.json's "start" names how the run began (a restart reproduces it byte for byte);
+        # the chain log shows each later job continuing from the step the one before reached.
+        last_from = str((log[-1] if log else {}).get("steps", "")).split("->")[0]
+        check(chain_summary.get("ranks") == 2 and last_from not in ("", "0"),
+              f"chain: 2 ranks, last job restarted from the checkpoint (from step {last_from})")
         check(len(log) >= 2 and len({j.get("job") for j in log}) == len(log), f"chain: {len(log)} >= 2 jobs")
         check(bool(log) and log[-1].get("state") == "done"
               and all(j.get("state") == "interrupted" and j.get("next") for j in log[:-1]),
