@@ -80,7 +80,7 @@ def main():
                 s = json.load(f)
         keep = {k: s[k] for k in ("flow_state", "drifts", "energy_balance", "force_variants", "bulk", "diagnostics",
                                   "error_convention", "integration", "steps", "particles") if k in s}
-        keep["provenance"] = {"binary": version, "scene": os.path.relpath(scene, ROOT), "set": sets,
+        keep["provenance"] = {"binary": version, "binary_path": os.path.abspath(a.binary), "scene": os.path.relpath(scene, ROOT), "set": sets,
                               "relax_time": relax, "production_time": produce, "dt": dt,
                               "cpu_s": after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime,
                               "wall_s": time.time() - t0, "host": platform.node(),
