@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "start_state.hpp"
 
+#include <algorithm>
+
 #include <spdlog/spdlog.h>
 
 #include "bagnold/config/load.hpp"
@@ -26,6 +28,21 @@ std::string first_difference(const std::string& a, const std::string& b) {
   return "the scenes differ";
 }
 
+// A chute's trajectory does not read the [shear_box] table: it is left out of the comparison, so
+// that a checkpoint written before a shear-box key was added still continues.
+std::string chute_view(const std::string& fingerprint) {
+  std::string out;
+  bool skipping = false;
+  for (std::size_t i = 0; i < fingerprint.size();) {
+    const std::size_t end = std::min(fingerprint.find('\n', i), fingerprint.size());
+    const std::string line = fingerprint.substr(i, end - i);
+    if (!line.empty() && line.front() == '[') skipping = line.rfind("[shear_box]", 0) == 0;
+    if (!skipping) out += line + '\n';
+    i = end + 1;
+  }
+  return out;
+}
+
 std::size_t flowing(const Particles& p) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < p.n_owned; ++i) n += !p.frozen[i];
@@ -41,11 +58,12 @@ StartState start_state(const config::Scene& scene, const std::string& restart, c
     io::CheckpointData read;
     if (restart_data == nullptr) read = io::read_checkpoint(restart);  // BadCheckpoint: exit 2, as bad input
     const io::CheckpointData& data = restart_data != nullptr ? *restart_data : read;
-    const std::string expected = trajectory_fingerprint(scene);
+    const std::string expected = chute_view(trajectory_fingerprint(scene));
     const auto it = data.attributes.find("fingerprint");
-    if (it == data.attributes.end() || it->second != expected)
+    const std::string stored = it == data.attributes.end() ? "" : chute_view(it->second);
+    if (stored != expected)
       throw config::InputError(restart + ": written for another scene than " + scene.source + " (" +
-                               first_difference(it == data.attributes.end() ? "" : it->second, expected) +
+                               first_difference(stored, expected) +
                                "); only run.steps, run.wall_limit, run.thermo_every and output.* may change");
     start.state = state_from_checkpoint(data, restart);
     start.layout = layout_from_checkpoint(data, start.state.particles.n_owned, restart);
