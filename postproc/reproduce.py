@@ -9,7 +9,9 @@
    scene columns that postproc/figures.py selects on are filled in from each row's identity
    (k_n, e_n, angle; the shear box's e_n and phi).
 2. The paper's figures from that table (postproc/figures.py): DE filled, ED open, into FIGURES.
-3. The hard-particle limit of each observable, per series (e_n, theta): the fit
+3. The paper's quantitative claims against the campaign, as a table written into
+   docs/reproduction.md between its <!-- claims:begin --> and <!-- claims:end --> markers.
+4. The hard-particle limit of each observable, per series (e_n, theta): the fit
    x(k) = x_inf + a k^-1/2 over the steady stiffnesses (at least 3), weighted by 1/err^2, with
    x_inf's standard error (scaled up by sqrt(chi^2/dof) when the points scatter more than their
    errors); beside it the stiffest run's value and, where the event-driven engine defines the
@@ -106,6 +108,139 @@ def limit_table(de, ed):
     return out
 
 
+# ---------------------------------------------------------------- the paper's claims, checked
+def fmt(x, err=None, digits=4):
+    if not math.isfinite(x):
+        return "–"
+    text = f"{x:.{digits}g}"
+    return text if err is None or not math.isfinite(err) else f"{text} ± {err:.2g}"
+
+
+def series_label(r):
+    return f"e_n {float(r['e_n']):g}, {float(r['theta_deg']):g}°"
+
+
+def claims(de, ed):
+    """(claim, the paper, bagnold, verdict) rows from the campaign's rows."""
+    out = []
+    by_series = {}
+    for r in de:
+        by_series.setdefault(r["series"], []).append(r)
+    for rows in by_series.values():
+        rows.sort(key=lambda r: float(r["k_n"]))
+
+    def get(r, key):
+        return number(r, f"bulk.{key}.mean"), number(r, f"bulk.{key}.err")
+
+    # Coordination against k.
+    for rows in by_series.values():
+        c = [(float(r["k_n"]), get(r, "coordination")[0]) for r in rows]
+        slopes = [math.log(c2 / c1) / math.log(k2 / k1) for (k1, c1), (k2, c2) in zip(c, c[1:]) if c1 > 0 and c2 > 0]
+        if slopes:
+            trend = "–" if len(slopes) < 2 else (
+                "approaching" if abs(slopes[-1] + 0.5) < abs(slopes[0] + 0.5) else "not approaching")
+            out.append((f"coordination ∝ k^−1/2 for θ ≥ 22° ({series_label(rows[0])})", "slope −1/2",
+                        "local slopes " + ", ".join(f"{s:.2f}" for s in slopes) + f" (k = {c[0][0]:g}…{c[-1][0]:g})",
+                        trend))
+        last = rows[-1]
+        if float(last["k_n"]) >= 2e8:
+            value = get(last, "coordination")[0]
+            out.append((f"coordination < 1 at 2e8 except 21° ({series_label(last)})", "< 1 (θ ≥ 22°)", fmt(value),
+                        "agrees" if (value < 1) == (float(last["theta_deg"]) >= 22) else "disagrees"))
+    # Force ratio and cosine, as defined and as the paper's magnitudes read.
+    for r in de:
+        fr, fr_err = get(r, "force_ratio")
+        multi = get(r, "Z.2")[0] + get(r, "Z.3")[0]
+        cos = get(r, "force_cosine")[0]
+        label = f"{series_label(r)}, k = {float(r['k_n']):g}"
+        paper = "≤ 0.4 (softest), < 0.2 above 21°"
+        bound = 0.4 if float(r["k_n"]) <= 2e5 or float(r["theta_deg"]) <= 21 else 0.2
+        out.append((f"force ratio ({label})", paper,
+                    f"{fmt(fr, fr_err, 3)} over particles with ≥ 2 contacts; {fmt(fr * multi, None, 3)} over all",
+                    ("agrees over all particles" if fr * multi < bound else "disagrees") + (
+                        "; disagrees as defined" if fr >= bound else "")))
+        out.append((f"force cosine ({label})", "negative, numerically small",
+                    f"{fmt(cos, None, 3)} over ≥ 2 contacts; {fmt(cos * multi, None, 3)} over all",
+                    "agrees over all particles" if -0.25 < cos * multi < 0 else "disagrees"))
+    # Q6, spin, normal stresses.
+    q6 = [get(r, "q6")[0] for r in de]
+    if q6:
+        out.append(("Q6 < 0.025 (random state)", "< 0.025", f"{min(q6):.4f} – {max(q6):.4f} over {len(q6)} runs",
+                    "agrees" if max(q6) < 0.025 else f"disagrees in {sum(q > 0.025 for q in q6)} runs"))
+    om = [(get(r, "omega_ratio")) for r in de]
+    if om:
+        worst = max(om, key=lambda m: abs(m[0] + 0.5))
+        out.append(("Ω_z/γ̇ = −1/2", "−0.5", f"{min(m[0] for m in om):.3f} – {max(m[0] for m in om):.3f}",
+                    "agrees" if abs(worst[0] + 0.5) < 3 * max(worst[1], 0.005) else "disagrees"))
+    for r in de:
+        bxx, bxx_err = get(r, "B_xx")
+        byy, byy_err = get(r, "B_yy")
+        bzz = get(r, "B_zz")[0]
+        diff = bxx / byy - 1
+        out.append((f"B_xx ≈ B_yy within 1 %, B_zz < B_xx ({series_label(r)}, k = {float(r['k_n']):g})",
+                    "|B_xx/B_yy − 1| < 0.01; B_zz < B_xx", f"B_xx/B_yy − 1 = {diff:+.3f}; B_zz/B_xx = {bzz / bxx:.3f}",
+                    "agrees" if abs(diff) < 0.01 + 2 * math.hypot(bxx_err / bxx, byy_err / byy) and bzz < bxx
+                    else "disagrees"))
+    # Bagnold coefficients per decade of k.
+    for rows in by_series.values():
+        changes = []
+        for a, b in zip(rows, rows[1:]):
+            decades = math.log10(float(b["k_n"]) / float(a["k_n"]))
+            changes.append((get(b, "B_yy")[0] / get(a, "B_yy")[0] - 1) / decades)
+        if changes:
+            out.append((f"Bagnold coefficients change < 10 % per decade of k ({series_label(rows[0])})", "< 10 %",
+                        "B_yy: " + ", ".join(f"{100 * c:+.0f} %" for c in changes),
+                        "agrees" if all(abs(c) < 0.1 for c in changes) else "disagrees"))
+    # phi at 23 deg, e_n = 0.8, 2e8.
+    for r in de:
+        if math.isclose(float(r["theta_deg"]), 23) and math.isclose(float(r["e_n"]), 0.8) and float(r["k_n"]) >= 2e8:
+            phi, phi_err = get(r, "phi")
+            spread = get(r, "phi_spread")[0]
+            out.append(("φ(23°, e_n = 0.8, k = 2e8)", "0.5697 ± 0.0039 (bin spread)",
+                        f"{fmt(phi, phi_err)} (bin spread {spread:.4f})",
+                        "agrees" if abs(phi - 0.5697) < math.hypot(0.0039, spread) else "disagrees"))
+    # DE against ED at matched phi.
+    for e in ed:
+        chute = next((r for r in de if r["series"] == e["series"] and r["stage"] == e["stage"].replace("_ed", "_produce")),
+                     None)
+        if not chute:
+            continue
+        parts = []
+        for key in ("T_star", "B_yy", "B_xy", "nu_star"):
+            d, d_err = get(chute, key)
+            v, v_err = get(e, key)
+            parts.append(f"{key} {d / v:.2f}")
+        out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
+                    "quantitative agreement", "DE/ED: " + ", ".join(parts),
+                    "agrees" if all(abs(float(p.split()[-1]) - 1) < 0.1 for p in parts) else "disagrees"))
+    # Energy balance (bagnold's own check).
+    bal = [(number(r, "energy_balance.bed.ratio_with_storage.mean"), number(r, "energy_balance.bed.ratio_with_storage.err"))
+           for r in de]
+    bal = [b for b in bal if math.isfinite(b[0])]
+    if bal:
+        worst = max(bal, key=lambda b: abs(b[0] - 1))
+        out.append(("energy balance of the bed (dissipation = work of gravity − dE/dt)", "(not in the paper)",
+                    f"{min(b[0] for b in bal):.4f} – {max(b[0] for b in bal):.4f}", "closes within 1 %"
+                    if abs(worst[0] - 1) < 0.01 + 2 * worst[1] else "does not close"))
+    return out
+
+
+def claims_markdown(rows):
+    lines = ["| claim | the paper | bagnold | verdict |", "|---|---|---|---|"]
+    cell = lambda text: str(text).replace("|", "\\|")  # noqa: E731
+    lines += [f"| {cell(c)} | {cell(p)} | {cell(b)} | {cell(v)} |" for c, p, b, v in rows]
+    return "\n".join(lines) + "\n"
+
+
+def splice(path, begin, end, text):
+    """Replaces what lies between the markers in path (the rest is prose written by hand)."""
+    with open(path) as f:
+        doc = f.read()
+    a, b = doc.index(begin) + len(begin), doc.index(end)
+    with open(path, "w") as f:
+        f.write(doc[:a] + "\n" + text + doc[b:])
+
+
 def write_csv(path, rows):
     columns = []
     for r in rows:
@@ -121,6 +256,8 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--results", default=os.path.join(REPO, "tests", "regression", "table2"))
     p.add_argument("--figures", default=os.path.join(REPO, "docs", "figures", "table2"))
+    p.add_argument("--doc", default=os.path.join(REPO, "docs", "reproduction.md"),
+                   help="the document whose claims table (between its markers) is rewritten")
     a = p.parse_args(argv)
     de = read_rows(os.path.join(a.results, "linear_frictionless.csv"))
     ed = read_rows(os.path.join(a.results, "ed_matched.csv"))
@@ -132,6 +269,9 @@ def main(argv=None):
     limits = limit_table(de, ed)
     write_csv(os.path.join(a.results, "limit.csv"), limits)
     print(f"reproduce: {len(de)} DE and {len(ed)} ED rows -> {table}; {len(limits)} limits -> limit.csv")
+    if os.path.isfile(a.doc):
+        splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed)))
+        print(f"reproduce: claims table -> {a.doc}")
     return figures.main([table, "--out", a.figures])
 
 
