@@ -236,7 +236,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   };
   const std::int64_t snapshot_every = scene.output.snapshot_every;
   if (snapshot_every > 0 && state.step % snapshot_every == 0) write_snapshot();
-  Thermo thermo(total, moving);
+  Thermo thermo(total, moving, state.step);
   // Progress line values over all ranks.
   auto progress = [&] {
     const Particles& p = state.particles;

@@ -5,8 +5,9 @@
 
 namespace bagnold::app {
 
-Thermo::Thermo(std::int64_t total_steps, std::size_t particles)
-    : total_(total_steps), particles_(particles), start_(Clock::now()), last_(start_) {}
+Thermo::Thermo(std::int64_t total_steps, std::size_t particles, std::int64_t first_step)
+    : total_(total_steps), particles_(particles), start_(Clock::now()), last_(start_), first_step_(first_step),
+      last_step_(first_step) {}
 
 std::string Thermo::header() {
   return fmt::format("{:>10} {:>10} {:>12} {:>10} {:>10} {:>12} {:>9}", "step", "time", "KE/particle",
@@ -19,7 +20,7 @@ std::string Thermo::line(std::int64_t step, double time, double kinetic_energy, 
   const double dt = std::chrono::duration<double>(now - last_).count();
   const double rate = dt > 0 ? (step - last_step_) * static_cast<double>(particles_) / dt : 0.0;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double eta = step > 0 ? elapsed * static_cast<double>(total_ - step) / step : 0.0;
+  const double eta = step > first_step_ ? elapsed * static_cast<double>(total_ - step) / static_cast<double>(step - first_step_) : 0.0;
   last_ = now;
   last_step_ = step;
   return fmt::format("{:>10} {:>10.3f} {:>12.5e} {:>10.4f} {:>10.2e} {:>12.3e} {:>8.0f}s", step, time,

@@ -13,7 +13,9 @@ namespace bagnold::app {
 
 class Thermo {
  public:
-  Thermo(std::int64_t total_steps, std::size_t particles);
+  // first_step: the step the run starts from (a restart's), so that rates and ETA count this
+  // run's steps only.
+  Thermo(std::int64_t total_steps, std::size_t particles, std::int64_t first_step);
   static std::string header();
   // Line for the state after `step`, from values over all ranks: kinetic energy per flowing
   // particle, their mean x velocity, and the largest overlap since the last line.
@@ -24,7 +26,7 @@ class Thermo {
   std::int64_t total_;
   std::size_t particles_;
   Clock::time_point start_, last_;
-  std::int64_t last_step_ = 0;
+  std::int64_t first_step_, last_step_;
 };
 
 // Mean x velocity of the flowing particles (the flow velocity down the slope).
