@@ -12,7 +12,7 @@ namespace bagnold::app {
 
 namespace {
 
-// Measured peak RSS (tests/bench, README "Performance"): a process with MPI and HDF5 loaded is
+// Measured peak RSS (tests/bench, docs/performance.md): a process with MPI and HDF5 loaded is
 // about 25 MB; the chute engine holds about 1.5 kB per sphere at 8400 spheres (the rest is the
 // statistics, fixed per bin), the event-driven engine about 0.4 kB. Rounded up: an estimate must
 // not refuse a run that fits.

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Fuzz targets (README, "Hardening"). Under the fuzz preset (clang, BAGNOLD_FUZZ=ON) they are
+# Fuzz targets (docs/testing.md). Under the fuzz preset (clang, BAGNOLD_FUZZ=ON) they are
 # libFuzzer programs; in every other build they replay the seed corpus and every crash found so
 # far, as tests (label unit, so the asan preset runs them under the sanitizers).
 set(fuzz_main $<IF:$<BOOL:${BAGNOLD_FUZZ}>,,${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp>)
