@@ -60,6 +60,22 @@ def wait_for(predicate, timeout, what):
         time.sleep(0.05)
 
 
+class RelaxAcceptance(unittest.TestCase):
+    """A relax segment's drift rates, bounded for the production (relax.drift_per_production)."""
+
+    def test_a_segment_drifting_too_fast_for_the_production_is_not_relaxed(self):
+        sys.path.insert(0, os.path.dirname(CAMPAIGN))
+        import campaign  # noqa: E402
+        relax, produce = {"segment": 50.0, "drift_per_production": 0.1}, {"length": 100.0}
+        drifts = lambda e, q: {"drifts": {"kinetic_energy": e, "mass_flux": q}}  # noqa: E731
+        calm = {"slope": 0.01, "err": 0.01}
+        self.assertTrue(campaign.slow_enough(drifts(calm, calm), relax, produce))
+        # 0.04 + 2 x 0.01 = 0.06 > 0.1 x 50/100: steady over its own 50, too fast for 100.
+        self.assertFalse(campaign.slow_enough(drifts({"slope": 0.04, "err": 0.01}, calm), relax, produce))
+        self.assertFalse(campaign.slow_enough(drifts(calm, {"slope": 0.0, "err": None}), relax, produce))
+        self.assertTrue(campaign.slow_enough(drifts({"slope": 0.9, "err": 0.5}, calm), {"segment": 50.0}, produce))
+
+
 class Campaign(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
