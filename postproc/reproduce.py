@@ -189,7 +189,8 @@ def claims(de, ed):
             changes.append((get(b, "B_yy")[0] / get(a, "B_yy")[0] - 1) / decades)
         if changes:
             out.append((f"Bagnold coefficients change < 10 % per decade of k ({series_label(rows[0])})", "< 10 %",
-                        "B_yy: " + ", ".join(f"{100 * c:+.0f} %" for c in changes),
+                        "B_yy: " + ", ".join(f"{100 * c:+.0f} %" for c in changes)
+                        + " (flow_state: " + ", ".join(r["flow_state"] for r in rows) + ")",
                         "agrees" if all(abs(c) < 0.1 for c in changes) else "disagrees"))
     # phi at 23 deg, e_n = 0.8, 2e8.
     for r in de:
@@ -197,7 +198,7 @@ def claims(de, ed):
             phi, phi_err = get(r, "phi")
             spread = get(r, "phi_spread")[0]
             out.append(("φ(23°, e_n = 0.8, k = 2e8)", "0.5697 ± 0.0039 (bin spread)",
-                        f"{fmt(phi, phi_err)} (bin spread {spread:.4f})",
+                        f"{fmt(phi, phi_err)} (bin spread {spread:.4f}; {r['flow_state']}, relaxed {r['relaxed']})",
                         "agrees" if abs(phi - 0.5697) < math.hypot(0.0039, spread) else "disagrees"))
     # DE against ED at matched phi.
     for e in ed:
