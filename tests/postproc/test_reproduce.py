@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""postproc/reproduce.py on hand-made campaign rows: the limit k -> infinity of x = x_inf + a k^-1/2
+comes back from four exact points, the claims table is written between the document's markers and
+nowhere else, and the force ratio is judged both as defined and over all particles."""
+import math
+import os
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "postproc"))
+import reproduce  # noqa: E402
+
+KS = [2e5, 2e6, 2e7, 2e8]
+
+
+def row(k, **bulk):
+    r = {"series": "linear_frictionless_e0.8_theta23", "stage": f"k{k:g}_produce".replace("+0", ""), "e_n": "0.8",
+         "theta_deg": "23", "k_n": repr(k), "flow_state": "steady", "relaxed": "True"}
+    for name, (mean, err) in bulk.items():
+        r[f"bulk.{name}.mean"], r[f"bulk.{name}.err"] = repr(mean), repr(err)
+    return r
+
+
+class Reproduce(unittest.TestCase):
+    def rows(self):
+        return [row(k, phi=(0.57 + 0.3 * k ** -0.5, 1e-4), coordination=(30 * k ** -0.5, 0.01),
+                    force_ratio=(0.6, 0.01), force_cosine=(-0.4, 0.01), **{"Z.2": (0.1, 0.0), "Z.3": (0.05, 0.0)},
+                    B_xx=(300.0, 5.0), B_yy=(300.0, 5.0), B_zz=(250.0, 5.0), q6=(0.02, 0.001),
+                    omega_ratio=(-0.5, 0.01)) for k in KS]
+
+    def test_limit_of_an_exact_k_to_the_minus_half_series(self):
+        limits = reproduce.limit_table(self.rows(), [])
+        phi = next(r for r in limits if r["observable"] == "phi")
+        self.assertAlmostEqual(phi["limit"], 0.57, places=9)
+        coord = next(r for r in limits if r["observable"] == "coordination")
+        self.assertAlmostEqual(coord["limit"], 0.0, places=9)
+
+    def test_claims_table_goes_between_the_markers(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            doc = os.path.join(tmp, "doc.md")
+            with open(doc, "w") as f:
+                f.write("before\n<!-- claims:begin -->\nold table\n<!-- claims:end -->\nafter\n")
+            reproduce.splice(doc, "<!-- claims:begin -->", "<!-- claims:end -->",
+                             reproduce.claims_markdown(reproduce.claims(self.rows(), [])))
+            with open(doc) as f:
+                text = f.read()
+        self.assertTrue(text.startswith("before\n<!-- claims:begin -->\n| claim |"))
+        self.assertTrue(text.endswith("<!-- claims:end -->\nafter\n"))
+        self.assertNotIn("old table", text)
+        # 0.6 over particles with >= 2 contacts is 0.09 over all (15 % of them have two or more).
+        ratio = [line for line in text.splitlines() if line.startswith("| force ratio") and "2e+08" in line][0]
+        self.assertIn("0.09 over all", ratio)
+        self.assertIn("agrees over all particles; disagrees as defined", ratio)
+        # A coordination slope of exactly -1/2.
+        slope = [line for line in text.splitlines() if line.startswith("| coordination ∝")][0]
+        self.assertIn("-0.50, -0.50, -0.50", slope)
+
+    def test_campaign_rows_become_collector_rows(self):
+        r = reproduce.as_collected(self.rows()[0], "dem")
+        self.assertEqual(r["scene.contact.k_n"], repr(2e5))
+        self.assertEqual(r["scene.chute.angle_deg"], "23")
+        self.assertTrue(math.isfinite(float(r["bulk.phi.mean"])))
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1])
