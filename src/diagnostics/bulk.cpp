@@ -91,16 +91,24 @@ std::vector<double> bulk_values(const BinSums& sums, const BinSpec& bins, double
 
 double block_error(const std::vector<double>& values) { return mean_std(values)[1]; }
 
-std::vector<BulkStatistic> bulk_statistics(const Reduced& r) {
-  const std::vector<double> mean = bulk_values(r.total(), r.bins, r.dt, r.bulk);
-  std::vector<std::vector<double>> per_block(kBulkNames.size());
-  for (const BinSums& block : r.blocks) {
-    const std::vector<double> v = bulk_values(block, r.bins, r.dt, r.bulk);
+std::vector<BulkStatistic> over_blocks(const Reduced& r, const SampleValues& values) {
+  const std::size_t n = r.series.size();
+  const std::vector<double> mean = values(r.total(), 0, n > 0 ? n - 1 : 0);
+  std::vector<std::vector<double>> per_block(mean.size());
+  std::size_t start = 0;
+  for (std::size_t b = 0; b < r.blocks.size(); ++b) {
+    const std::size_t end = r.block_ends[b];
+    const std::vector<double> v = values(r.blocks[b], start, end > 0 ? end - 1 : 0);
     for (std::size_t k = 0; k < v.size(); ++k) per_block[k].push_back(v[k]);
+    start = end;
   }
-  std::vector<BulkStatistic> out(kBulkNames.size());
+  std::vector<BulkStatistic> out(mean.size());
   for (std::size_t k = 0; k < out.size(); ++k) out[k] = {mean[k], block_error(per_block[k])};
   return out;
+}
+
+std::vector<BulkStatistic> bulk_statistics(const Reduced& r) {
+  return over_blocks(r, [&r](const BinSums& s, std::size_t, std::size_t) { return bulk_values(s, r.bins, r.dt, r.bulk); });
 }
 
 nlohmann::json bulk_json(const Reduced& r) {
@@ -148,12 +156,8 @@ std::vector<double> force_variant_values(const BinSums& sums, const BinSpec& bin
 }  // namespace
 
 nlohmann::json force_variants_json(const Reduced& r) {
-  const std::vector<double> mean = force_variant_values(r.total(), r.bins, r.bulk);
-  std::vector<std::vector<double>> per_block(mean.size());
-  for (const BinSums& block : r.blocks) {
-    const std::vector<double> v = force_variant_values(block, r.bins, r.bulk);
-    for (std::size_t k = 0; k < v.size(); ++k) per_block[k].push_back(v[k]);
-  }
+  const std::vector<BulkStatistic> stats =
+      over_blocks(r, [&r](const BinSums& s, std::size_t, std::size_t) { return force_variant_values(s, r.bins, r.bulk); });
   static constexpr const char* kNames[kForceVariants] = {"total_force", "normal_force", "flowing_contacts",
                                                          "compressive_contacts"};
   static constexpr const char* kValues[] = {"ratio", "cosine", "ratio_of_means", "multi", "ratio_over_all",
@@ -163,7 +167,7 @@ nlohmann::json force_variants_json(const Reduced& r) {
   for (std::size_t v = 0; v < kForceVariants; ++v)
     for (std::size_t k = 0; k < values; ++k) {
       const std::size_t at = values * v + k;
-      out[kNames[v]][kValues[k]] = {{"mean", number(mean[at])}, {"err", number(block_error(per_block[at]))}};
+      out[kNames[v]][kValues[k]] = {{"mean", number(stats[at].mean)}, {"err", number(stats[at].err)}};
     }
   return out;
 }

@@ -58,18 +58,11 @@ nlohmann::json energy_balance_json(const Reduced& r) {
     const SeriesPoint &a = r.series[first], &b = r.series[last];
     return (b.kinetic_energy - a.kinetic_energy) * r.flowing / (r.bins.lx * r.bins.lz * (b.time - a.time));
   };
-  const std::size_t n = r.series.size();
-  const std::vector<double> mean = energy_balance_values(r.total(), r.bins, r.dt, r.bulk, storage(0, n - 1));
-  std::vector<std::vector<double>> per_block(mean.size());
-  std::size_t start = 0;
-  for (std::size_t k = 0; k < r.blocks.size(); ++k) {
-    const std::size_t end = r.block_ends[k];
-    const std::vector<double> v = energy_balance_values(r.blocks[k], r.bins, r.dt, r.bulk, storage(start, end - 1));
-    for (std::size_t m = 0; m < v.size(); ++m) per_block[m].push_back(v[m]);
-    start = end;
-  }
+  const std::vector<BulkStatistic> stats = over_blocks(r, [&](const BinSums& s, std::size_t first, std::size_t last) {
+    return energy_balance_values(s, r.bins, r.dt, r.bulk, storage(first, last));
+  });
   auto entry = [&](std::size_t k) {
-    return nlohmann::json{{"mean", number(mean[k])}, {"err", number(block_error(per_block[k]))}};
+    return nlohmann::json{{"mean", number(stats[k].mean)}, {"err", number(stats[k].err)}};
   };
   auto channels = [&](std::size_t k) {
     return nlohmann::json{{"normal", entry(k)},   {"tangential", entry(k + 1)}, {"slip", entry(k + 2)},

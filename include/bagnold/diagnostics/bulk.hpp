@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -52,7 +53,13 @@ struct BulkStatistic {
   double err = 0.0;  // NaN when there are fewer than 2 closed blocks
 };
 
-// Mean from all samples, err from the closed blocks, in the order of bulk_values().
+// Values of one set of samples: its sums and the series samples [first, last] it spans.
+using SampleValues = std::function<std::vector<double>(const BinSums& sums, std::size_t first, std::size_t last)>;
+
+// Each of values()' numbers with its mean from all samples and its err from the closed blocks.
+std::vector<BulkStatistic> over_blocks(const Reduced& r, const SampleValues& values);
+
+// over_blocks() of bulk_values().
 std::vector<BulkStatistic> bulk_statistics(const Reduced& r);
 
 // The sample standard deviation of the block values (NaN for fewer than 2 finite ones).
