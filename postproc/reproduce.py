@@ -27,6 +27,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import figures  # noqa: E402
+from limit import limit_fit  # noqa: E402
 
 # Observables of the limit table: bulk key; the ED summary's key where it has the same one.
 LIMIT_OBSERVABLES = ["phi", "coordination", "Z.0", "Z.1", "Z.2", "Z.3", "force_ratio", "force_cosine", "q6",
@@ -63,26 +64,6 @@ def as_collected(row, engine):
     return out
 
 
-def limit_fit(ks, values, errors):
-    """x_inf, its error, chi^2/dof of x = x_inf + a k^-1/2 (weighted least squares)."""
-    xs = [k ** -0.5 for k in ks]
-    ws = [1.0 / e ** 2 if e > 0 else 1.0 for e in errors]
-    sw = sum(ws)
-    sx = sum(w * x for w, x in zip(ws, xs))
-    sy = sum(w * y for w, y in zip(ws, values))
-    sxx = sum(w * x * x for w, x in zip(ws, xs))
-    sxy = sum(w * x * y for w, x, y in zip(ws, xs, values))
-    det = sw * sxx - sx * sx
-    if det <= 0:
-        return math.nan, math.nan, math.nan
-    intercept = (sxx * sy - sx * sxy) / det
-    slope = (sw * sxy - sx * sy) / det
-    dof = len(ks) - 2
-    chi2 = sum(w * (y - intercept - slope * x) ** 2 for w, x, y in zip(ws, xs, values))
-    scale = max(1.0, chi2 / dof) if dof > 0 else 1.0
-    return intercept, math.sqrt(sxx / det * scale), chi2 / dof if dof > 0 else math.nan
-
-
 def limit_table(de, ed):
     out = []
     for series in sorted({r["series"] for r in de}):
@@ -96,7 +77,7 @@ def limit_table(de, ed):
         for name in LIMIT_OBSERVABLES:
             points = [(float(r["k_n"]), number(r, f"bulk.{name}.mean"), number(r, f"bulk.{name}.err")) for r in rows]
             points = [p for p in points if math.isfinite(p[1])]
-            fit = limit_fit(*zip(*points)) if len(points) >= 3 else (math.nan, math.nan, math.nan)
+            fit = limit_fit(*zip(*points)) if points else (math.nan, math.nan, math.nan)
             entry = {"series": series, "e_n": stiffest["e_n"], "theta_deg": stiffest["theta_deg"], "observable": name,
                      "stiffnesses": " ".join(f"{p[0]:g}" for p in points),
                      "limit": fit[0], "limit_err": fit[1], "chi2_per_dof": fit[2],

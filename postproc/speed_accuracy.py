@@ -14,9 +14,16 @@ summary. Writes
   DIR/speed_accuracy.png  one panel per observable: cost against |deviation|.
 
 Cost is core-seconds per flowing particle per sqrt(d/g) of simulated flow, start-up excluded where the
-probe measured it. The reference (the
-hard-particle limit within reach) is the stiffest, finest run whose flow is steady. Deviation is
-x / x_ref - 1; its error combines both runs' block errors. A setting is marked where the
+probe measured it. The reference is the hard-particle limit: for each observable, x_inf of the fit
+x(k) = x_inf + a k^-1/2 (postproc/limit.py) over one point per stiffness, the steady run at that
+k_n's finest step (the step's own error is then smallest; the chart shows what coarser steps add).
+The stiffest run is one more point, not the reference. Deviation is x / x_inf - 1, its error
+combining the run's block error and x_inf's; where x_inf is not distinguishable from zero (within
+2 of its errors: the coordination number, whose hard-particle limit is 0) the deviation is the
+absolute difference x - x_inf instead, and the table says so. With fewer than 3 steady
+stiffnesses there is no fit: the reference falls back to the stiffest, finest steady run, and
+the table's header says that too.
+A setting is marked where the
 integration fails:
   blow-up       the run stopped with a numerical failure (exit 3),
   unsteady      the flow-state test did not find the flow steady (accelerating, arrested, unknown),
@@ -37,6 +44,9 @@ import sys
 import tempfile
 
 import matplotlib
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from limit import MIN_STIFFNESSES, limit_fit  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -108,19 +118,45 @@ def collect(root, bagnold, scene):
     return rows
 
 
+def finest_steady(rows):
+    """One row per stiffness: the steady run at its finest step."""
+    best = {}
+    for r in rows:
+        if r["status"] == "steady" and (r["k_n"] not in best or r["dt_factor"] < best[r["k_n"]]["dt_factor"]):
+            best[r["k_n"]] = r
+    return [best[k] for k in sorted(best)]
+
+
 def pick_reference(rows):
-    steady = [r for r in rows if r["status"] == "steady"]
-    if not steady:
+    """The reference of every observable: {key: (x_inf, err, 'relative' | 'absolute')}, and how it was made."""
+    points = finest_steady(rows)
+    if not points:
         raise SystemExit("speed_accuracy: no steady run to take as the reference")
-    return max(steady, key=lambda r: (r["k_n"], -r["dt_factor"]))
+    ref, fits = {}, {}
+    if len(points) >= MIN_STIFFNESSES:
+        for key, _ in OBSERVABLES:
+            pts = [(r["k_n"], r[key], r[key + "_err"]) for r in points if math.isfinite(r[key])]
+            x, e, chi2 = limit_fit(*zip(*pts)) if pts else (math.nan, math.nan, math.nan)
+            ref[key] = (x, e, "absolute" if abs(x) <= 2 * e else "relative")
+            fits[key] = (x, e, chi2, [p[0] for p in pts])
+        how = ("limit k_n -> inf of x = x_inf + a k_n^-1/2 over the finest steady step at k_n = " +
+               " ".join(f"{r['k_n']:g} (dt_factor {r['dt_factor']:g})" for r in points))
+    else:
+        stiffest = points[-1]
+        for key, _ in OBSERVABLES:
+            ref[key] = (stiffest[key], stiffest[key + "_err"], "relative")
+        how = (f"k_n={stiffest['k_n']:g} dt_factor={stiffest['dt_factor']:g} (the stiffest, finest steady run: "
+               f"fewer than {MIN_STIFFNESSES} steady stiffnesses, no limit fit)")
+    return {"values": ref, "fits": fits, "how": how}
 
 
 def add_deviations(rows, ref):
     for r in rows:
         for key, _ in OBSERVABLES:
-            x, e, x0, e0 = r[key], r[key + "_err"], ref[key], ref[key + "_err"]
-            if r is ref:
-                r[key + "_dev"], r[key + "_dev_err"] = 0.0, e / abs(x0)
+            x, e = r[key], r[key + "_err"]
+            x0, e0, kind = ref["values"][key]
+            if kind == "absolute":
+                r[key + "_dev"], r[key + "_dev_err"] = x - x0, math.hypot(e, e0)
             else:
                 r[key + "_dev"] = x / x0 - 1.0
                 r[key + "_dev_err"] = math.hypot(e / x0, x * e0 / x0 ** 2)
@@ -153,7 +189,12 @@ def write_csv(path, rows, ref, scene_summary, root):
         f.write(f"# particles: {scene_summary['particles']}\n")
         starts = sorted({r["summary"].get("start", "?") for r in rows})
         f.write(f"# start: {'; '.join(starts)}\n")
-        f.write(f"# reference: k_n={ref['k_n']:g} dt_factor={ref['dt_factor']:g}\n")
+        f.write(f"# reference: {ref['how']}\n")
+        for key, _ in OBSERVABLES:
+            x0, e0, kind = ref["values"][key]
+            fit = ref["fits"].get(key)
+            chi2 = f", chi2/dof {fit[2]:.3g}" if fit else ""
+            f.write(f"# limit {key}: {fmt(x0)} ± {fmt(e0)}{chi2}; deviation {kind}\n")
         f.write(f"# scan: {os.path.abspath(root)}; cost commits {', '.join(commits)}\n")
         f.write(f"# run lengths (sqrt(d/g), equilibration included): {', '.join(str(x) for x in lengths)}\n")
         f.write(",".join(COLUMNS) + "\n")
@@ -216,12 +257,7 @@ def chart(path, rows, ref, tolerance):
                 marker, fill = "s", colour
             else:
                 marker, fill = "o", colour
-            if r is ref:
-                ax.plot(r["cost"], y, "o", mfc="none", mec="k", ms=11)
-                ax.annotate("reference", (r["cost"], y), textcoords="offset points", xytext=(-8, 8), fontsize=7,
-                            ha="right")
-            ax.errorbar(r["cost"], y, yerr=min(r[key + "_dev_err"], 0.9 * y) if r is not ref else None,
-                        marker=marker, mfc=fill, **style)
+            ax.errorbar(r["cost"], y, yerr=min(r[key + "_dev_err"], 0.9 * y), marker=marker, mfc=fill, **style)
         best = cheapest(rows, key, tolerance)
         if best is not None:
             ax.plot(best["cost"], max(abs(best[key + "_dev"]), 1e-4), "*", ms=16, mfc="gold", mec="k", zorder=5)
@@ -229,9 +265,10 @@ def chart(path, rows, ref, tolerance):
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_ylim(1e-4 / 1.5, top * 2)
-        ax.set_title(label, fontsize=10)
+        x0, e0, kind = ref["values"][key]
+        ax.set_title(f"{label}: limit {x0:.4g} ± {e0:.2g}", fontsize=10)
         ax.set_xlabel("core-s per particle per √(d/g)", fontsize=8)
-        ax.set_ylabel("|deviation| from reference", fontsize=8)
+        ax.set_ylabel("|x − x_∞|" if kind == "absolute" else "|x / x_∞ − 1|", fontsize=8)
     for ax in list(axes.flat)[n:]:
         ax.axis("off")
     handles = [plt.Line2D([], [], color=c, marker="o", ls="none", label=f"k_n = {k:.0e}") for k, c in K_COLOURS.items()]
@@ -240,8 +277,8 @@ def chart(path, rows, ref, tolerance):
                  ("v", "none", "e_n biased by the step"), ("D", "none", "not steady"),
                  ("x", "k", "blow-up (exit 3)"), ("*", "gold", "cheapest within tolerance")]]
     fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=8)
-    fig.suptitle(f"Speed against accuracy, reference k_n = {ref['k_n']:.0e}, dt = {ref['dt_factor']:g} t_c; "
-                 f"tolerance {tolerance:g} (dashed)", fontsize=11)
+    what = "the hard-particle limit x_∞ (fit in k_n^-1/2)" if ref["fits"] else "the stiffest, finest steady run"
+    fig.suptitle(f"Speed against accuracy: deviation from {what}; tolerance {tolerance:g} (dashed)", fontsize=11)
     fig.tight_layout(rect=(0, 0.07, 1, 0.96))
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -259,9 +296,10 @@ def main(argv=None):
     ref = pick_reference(rows)
     add_deviations(rows, ref)
     os.makedirs(args.out, exist_ok=True)
-    write_csv(os.path.join(args.out, "speed_accuracy.csv"), rows, ref, ref["summary"], args.root)
+    stiffest = finest_steady(rows)[-1]
+    write_csv(os.path.join(args.out, "speed_accuracy.csv"), rows, ref, stiffest["summary"], args.root)
     chart(os.path.join(args.out, "speed_accuracy.png"), rows, ref, args.tolerance)
-    print(f"reference k_n = {ref['k_n']:g}, dt_factor = {ref['dt_factor']:g}; {len(rows)} settings")
+    print(f"reference: {ref['how']}; {len(rows)} settings")
     for key, label in OBSERVABLES:
         best = cheapest(rows, key, args.tolerance)
         print(f"  {key:20s} " + (f"k_n = {best['k_n']:g}, dt_factor = {best['dt_factor']:g}, "

@@ -88,8 +88,8 @@ void campaign_part(const config::Scene& scene, const SpeedAccuracyTable& t, doub
     const auto it = t.about.find(key);
     return it == t.about.end() ? std::string("?") : it->second;
   };
-  out << fmt::format("Campaign table {}: {}, e_n {}, {} deg, {} flowing spheres; reference (hard-particle limit) "
-                     "{}\n",
+  out << fmt::format("Campaign table {}: {}, e_n {}, {} deg, {} flowing spheres; reference (the hard-particle "
+                     "limit): {}\n",
                      t.source, about("law"), about("e_n"), about("angle_deg"), about("particles"), about("reference"));
   std::vector<std::string> differences;
   if (about("law") != model_of(scene)) differences.push_back("law " + model_of(scene));
@@ -108,7 +108,7 @@ void campaign_part(const config::Scene& scene, const SpeedAccuracyTable& t, doub
            "and pass its table with --table\n";
   }
   const double particles = static_cast<double>(scene.particles.count);
-  out << fmt::format("  cheapest setting within {:g} % of the reference, cost for this scene's {:g} spheres:\n",
+  out << fmt::format("  cheapest setting within {:g} % of the limit, cost for this scene's {:g} spheres:\n",
                      100 * tolerance, particles);
   out << "  observable            k_n     dt_factor   core-h per 1000 sqrt(d/g)   deviation\n";
   for (const auto& [key, label] : kObservables) {
@@ -122,9 +122,13 @@ void campaign_part(const config::Scene& scene, const SpeedAccuracyTable& t, doub
       continue;
     }
     const double dev = t.number(best, key + "_dev"), err = t.number(best, key + "_dev_err");
-    out << fmt::format("  {:<21} {:<7g} {:<11g} {:<27.3g} {:+6.1f} ± {:4.1f} %{}\n", label, t.number(best, "k_n"),
-                       t.number(best, "dt_factor"), t.number(best, "cost") * particles * 1000.0 / 3600.0, 100 * dev,
-                       100 * err, dev == 0.0 ? "  (the reference itself)" : err > tolerance ? "  unresolved" : "");
+    // Where the limit is zero (the coordination number) the table's deviation is x - x_inf, not a fraction.
+    const bool absolute = about("limit " + key).ends_with("deviation absolute");
+    const std::string deviation = absolute ? fmt::format("{:+7.3f} ± {:5.3f} (absolute)", dev, err)
+                                           : fmt::format("{:+6.1f} ± {:4.1f} %", 100 * dev, 100 * err);
+    out << fmt::format("  {:<21} {:<7g} {:<11g} {:<27.3g} {}{}\n", label, t.number(best, "k_n"),
+                       t.number(best, "dt_factor"), t.number(best, "cost") * particles * 1000.0 / 3600.0, deviation,
+                       dev == 0.0 ? "  (the reference itself)" : err > tolerance ? "  unresolved" : "");
   }
   out << "  (unresolved: the campaign's error bar is wider than the tolerance; longer runs would decide)\n";
   out << "  where the campaign's integration failed, or its contacts were not binary:\n";

@@ -62,6 +62,12 @@ class Advise(unittest.TestCase):
                                  f"{key} at tolerance {tolerance}")
         self.assertEqual(choices(advise(DEFAULT, "--table", self.table).stdout)["phi"], (2e7, 0.4))
 
+    def test_deviation_from_a_zero_limit_is_absolute(self):
+        # The coordination number's hard-particle limit is 0: its deviation is a number of contacts.
+        out = advise(DEFAULT, "--table", self.table, "--tolerance", "0.5").stdout
+        self.assertRegex(out, r"(?m)^  coordination +2e\+08 +0\.4 +\S+ +\+0\.2\d\d ± 0\.\d+ \(absolute\)", out)
+        self.assertRegex(out, r"(?m)^  phi +\S+ +\S+ +\S+ +\+ *\d+\.\d ± +\d+\.\d %", out)
+
     def test_failures_listed(self):
         out = advise(DEFAULT, "--table", self.table).stdout
         self.assertRegex(out, r"k_n = 200000: dt_factor 0.5: blew up")

@@ -1,11 +1,12 @@
 # SPDX-License-Identifier: MIT
 """A made-up speed-accuracy scan (the layout cluster/speed_accuracy.py writes) whose answers are known.
 
-Observables are x(k) = x_ref * (1 + A / k_n) with A = 2e5 * 0.08, the same at every dt: the deviation
-from the k_n = 2e8 reference is 0.08 at 2e5, 0.008 at 2e6, 0.0008 at 2e7. Cost is 1e-6 core-s per
+Observables are x(k) = x_inf * (1 + A k_n^-1/2) with A = 0.08 (2e5)^1/2, the same at every dt: the
+hard-particle limit is x_inf exactly, and the deviation from it 0.08 at 2e5, 0.0253 at 2e6, 0.008 at
+2e7, 0.00253 at 2e8. The coordination number instead goes to 0: 0.2 (2e8 / k_n)^1/2. Cost is 1e-6 core-s per
 particle-step: a run at (k, f) costs 1e-6 / (f t_c(k)) per particle per sqrt(d/g), t_c(k) = 5e-3 (2e5 / k)^1/2.
 Special settings: (2e5, 0.5) blew up; (2e6, 0.3) is not steady; (2e6, 0.4) has a binary-collision e_n
-off by -9 % and every dt_factor 0.5 one off by -64 %; (2e8, 0.005) is not steady (so the reference is (2e8, 0.01)).
+off by -9 % and every dt_factor 0.5 one off by -64 %; (2e8, 0.005) is not steady (so the finest steady point at 2e8 is (2e8, 0.01)).
 """
 import json
 import math
@@ -16,7 +17,7 @@ FS = [0.005, 0.01, 0.1, 0.3, 0.4, 0.5]
 REF = {"phi": 0.57, "coordination": 0.2, "T_star": 0.45, "D_star": 150.0, "nu_star": 900.0, "B_xx": 100.0,
        "B_yy": 100.0, "B_xy": -47.0, "tan_theta_measured": 0.445, "omega_ratio": -0.5, "force_ratio": 0.1,
        "q6": 0.05}
-A = 2e5 * 0.08
+A = 0.08 * math.sqrt(2e5)
 PARTICLES = 2000
 
 
@@ -26,6 +27,12 @@ def t_c(k):
 
 def cost(k, f):
     return 1e-6 / (f * t_c(k))
+
+
+def value(key, k):
+    if key == "coordination":
+        return REF[key] * math.sqrt(2e8 / k)
+    return REF[key] * (1 + A / math.sqrt(k))
 
 
 def status(k, f):
@@ -59,7 +66,7 @@ def write(root):
                 summary["failure"] = "step 8: particles 1 and 2 overlap"
             else:
                 summary["flow_state"] = st
-                bulk = {key: {"mean": x * (1 + A / k), "err": 0.01 * abs(x)} for key, x in REF.items()}
+                bulk = {key: {"mean": value(key, k), "err": 0.01 * abs(x)} for key, x in REF.items()}
                 bulk["Z"] = [{"mean": z, "err": 0.01} for z in (0.5, 0.3, 0.1, 0.3 if k == 2e5 else 0.02)]
                 summary["bulk"] = bulk
             with open(os.path.join(d, "summary.json"), "w") as fh:

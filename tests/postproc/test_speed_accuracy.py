@@ -32,17 +32,39 @@ class SpeedAccuracy(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
-    def test_reference_is_the_stiffest_finest_steady_run(self):
-        self.assertIn("# reference: k_n=2e+08 dt_factor=0.01", self.about)
-        self.assertEqual(float(self.rows[(2e8, 0.01)]["phi_dev"]), 0.0)
+    def test_reference_is_the_limit_of_the_finest_steady_runs(self):
+        ref = next(l for l in self.about if l.startswith("# reference:"))
+        self.assertIn("limit k_n -> inf", ref)
+        self.assertIn("2e+08 (dt_factor 0.01)", ref)  # (2e8, 0.005) is not steady
+        limits = {l.split(":")[0][len("# limit "):]: l.split(":", 1)[1] for l in self.about if l.startswith("# limit ")}
+        x_inf, err = (float(v) for v in limits["phi"].split(";")[0].split(",")[0].split("±"))
+        self.assertAlmostEqual(x_inf, 0.57, places=6)  # the points lie on the fitted line
+        self.assertLess(err, 0.0057)
+        self.assertTrue(limits["phi"].endswith("deviation relative"))
+        self.assertTrue(limits["coordination"].endswith("deviation absolute"))
+
+    def test_no_run_is_the_reference(self):
+        # The stiffest run is one more point, 0.00253 from the limit.
+        self.assertAlmostEqual(float(self.rows[(2e8, 0.01)]["phi_dev"]), 0.08 / math.sqrt(1000), places=5)
 
     def test_deviation_and_its_error(self):
-        x_ref = 0.57 * (1 + synthetic_scan.A / 2e8)
-        x = 0.57 * (1 + synthetic_scan.A / 2e5)
         row = self.rows[(2e5, 0.1)]
-        self.assertAlmostEqual(float(row["phi_dev"]), x / x_ref - 1, places=5)
-        self.assertAlmostEqual(float(row["phi_dev_err"]), math.hypot(0.0057 / x_ref, x * 0.0057 / x_ref ** 2),
-                               places=5)
+        self.assertAlmostEqual(float(row["phi_dev"]), 0.08, places=5)
+        x = 0.57 * 1.08
+        self.assertGreater(float(row["phi_dev_err"]), 0.0057 / 0.57)
+        self.assertLess(float(row["phi_dev_err"]), math.hypot(0.0057 / 0.57, x * 0.0057 / 0.57 ** 2))
+
+    def test_absolute_deviation_where_the_limit_is_zero(self):
+        self.assertAlmostEqual(float(self.rows[(2e8, 0.01)]["coordination_dev"]), 0.2, places=4)
+        self.assertAlmostEqual(float(self.rows[(2e6, 0.1)]["coordination_dev"]), 2.0, places=3)
+
+    def test_fewer_than_three_steady_stiffnesses_fall_back_to_the_stiffest_run(self):
+        rows = speed_accuracy.collect(self.root, None, None)
+        soft = [r for r in rows if r["k_n"] <= 2e6]
+        ref = speed_accuracy.pick_reference(soft)
+        self.assertIn("k_n=2e+06 dt_factor=0.005", ref["how"])
+        self.assertEqual(ref["fits"], {})
+        self.assertAlmostEqual(ref["values"]["phi"][0], 0.57 * (1 + 0.08 / math.sqrt(10)), places=6)
 
     def test_cost_per_particle_and_time(self):
         for (k, f), row in self.rows.items():
