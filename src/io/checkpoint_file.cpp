@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -187,28 +188,59 @@ std::string read_string_attribute(hid_t object, const std::string& name, const s
   throw std::runtime_error(line + kept);
 }
 
-}  // namespace
-
-void write_checkpoint(const std::string& path, const CheckpointData& data) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const std::string tmp = path + ".tmp";
+// The checkpoint as bytes, header included: built by HDF5's core driver in memory, without a
+// backing store. HDF5 never writes to the disk itself: a flush that fails on a full disk leaves it
+// a half-closed file, which it closes again at exit and crashes on.
+std::vector<char> checkpoint_image(const CheckpointData& data) {
+  Handle create(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  H5Pset_userblock(create.get(), kHeaderBytes);
+  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_core(access.get(), 1 << 20, false);
+  Handle h5(H5Fcreate("checkpoint (in memory)", H5F_ACC_TRUNC, create.get(), access.get()), H5Fclose);
+  bool ok = h5.ok() && write_string_attribute(h5.get(), "format", "bagnold checkpoint") &&
+            write_string_attribute(h5.get(), "format_version", std::to_string(kCheckpointFormat));
   {
-    Handle create(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
-    H5Pset_userblock(create.get(), kHeaderBytes);
-    Handle h5(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, create.get(), H5P_DEFAULT), H5Fclose);
-    if (!h5.ok()) fail_write(path, errno, std::string("cannot create ") + tmp + ": " + std::strerror(errno));
-    bool ok = write_string_attribute(h5.get(), "format", "bagnold checkpoint") &&
-              write_string_attribute(h5.get(), "format_version", std::to_string(kCheckpointFormat));
     Handle attrs(H5Gcreate2(h5.get(), "attributes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     for (const auto& [k, v] : data.attributes) ok = ok && write_string_attribute(attrs.get(), k, v);
     Handle reals(H5Gcreate2(h5.get(), "reals", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     for (const auto& [k, v] : data.reals) ok = ok && write_array(reals.get(), k, v, H5T_NATIVE_DOUBLE);
     Handle ints(H5Gcreate2(h5.get(), "integers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     for (const auto& [k, v] : data.integers) ok = ok && write_array(ints.get(), k, v, H5T_NATIVE_UINT64);
-    ok = ok && H5Fflush(h5.get(), H5F_SCOPE_GLOBAL) >= 0;
-    if (!ok) fail_write(path, errno, "HDF5 write failed");
   }
-  if (!seal(tmp) || std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, errno, std::strerror(errno));
+  ok = ok && H5Fflush(h5.get(), H5F_SCOPE_GLOBAL) >= 0;
+  // The image starts at the superblock: the user block it reserves is ours to put in front.
+  const ssize_t size = ok ? H5Fget_file_image(h5.get(), nullptr, 0) : -1;
+  std::vector<char> bytes(kHeaderBytes + static_cast<std::size_t>(std::max<ssize_t>(size, 0)));
+  if (size <= 0 || H5Fget_file_image(h5.get(), bytes.data() + kHeaderBytes, static_cast<std::size_t>(size)) != size)
+    throw std::runtime_error("cannot build the checkpoint in memory (HDF5 failed)");
+  Checksum body;
+  body.add(bytes.data() + kHeaderBytes, bytes.size() - kHeaderBytes);
+  const std::string header = header_text(kCheckpointFormat, bytes.size(), body.value());
+  std::memcpy(bytes.data(), header.data(), header.size());
+  return bytes;
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const CheckpointData& data) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::vector<char> bytes = checkpoint_image(data);
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) fail_write(path, errno, std::string("cannot create ") + tmp + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t put = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (put < 0 && errno == EINTR) continue;
+    if (put <= 0) break;
+    done += static_cast<std::size_t>(put);
+  }
+  // The data must be on disk before the rename makes it the checkpoint.
+  const bool ok = done == bytes.size() && ::fsync(fd) == 0;
+  const int error = errno;
+  ::close(fd);
+  if (!ok) fail_write(path, error, std::strerror(error));
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, errno, std::strerror(errno));
 }
 
 bool seal_checkpoint(const std::string& path) { return seal(path); }
