@@ -181,6 +181,9 @@ class Faults(unittest.TestCase):
         if os.geteuid() != 0 or shutil.which("setpriv") is None:
             self.skipTest("needs root and setpriv to run as another user (root ignores permissions)")
         nobody = ["setpriv", "--reuid=nobody", "--regid=nogroup", "--clear-groups"]
+        for path in (BINARY, SCENE, self.tmp):
+            if subprocess.run([*nobody, "test", "-r", path], capture_output=True).returncode != 0:
+                self.skipTest(f"user nobody cannot reach {path} (a checkout under a private home)")
         folder = os.path.join(self.tmp, "perm")
         os.mkdir(folder)
         os.chmod(folder, 0o777)
