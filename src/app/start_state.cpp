@@ -14,35 +14,6 @@ namespace bagnold::app {
 
 namespace {
 
-// The first line where two TOML texts differ, for the message of a mismatched restart.
-std::string first_difference(const std::string& a, const std::string& b) {
-  std::size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    const std::size_t ei = a.find('\n', i), ej = b.find('\n', j);
-    const std::string la = a.substr(i, ei - i), lb = b.substr(j, ej - j);
-    if (la != lb) return "checkpoint has '" + la + "', the scene '" + lb + "'";
-    if (ei == std::string::npos || ej == std::string::npos) break;
-    i = ei + 1;
-    j = ej + 1;
-  }
-  return "the scenes differ";
-}
-
-// A chute's trajectory does not read the [shear_box] table: it is left out of the comparison, so
-// that a checkpoint written before a shear-box key was added still continues.
-std::string chute_view(const std::string& fingerprint) {
-  std::string out;
-  bool skipping = false;
-  for (std::size_t i = 0; i < fingerprint.size();) {
-    const std::size_t end = std::min(fingerprint.find('\n', i), fingerprint.size());
-    const std::string line = fingerprint.substr(i, end - i);
-    if (!line.empty() && line.front() == '[') skipping = line.rfind("[shear_box]", 0) == 0;
-    if (!skipping) out += line + '\n';
-    i = end + 1;
-  }
-  return out;
-}
-
 std::size_t flowing(const Particles& p) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < p.n_owned; ++i) n += !p.frozen[i];
@@ -58,12 +29,13 @@ StartState start_state(const config::Scene& scene, const std::string& restart, c
     io::CheckpointData read;
     if (restart_data == nullptr) read = io::read_checkpoint(restart);  // BadCheckpoint: exit 2, as bad input
     const io::CheckpointData& data = restart_data != nullptr ? *restart_data : read;
-    const std::string expected = chute_view(trajectory_fingerprint(scene));
+    // Compared over the keys this scene's kind reads: older chute checkpoints also hold a default
+    // [shear_box] table, which no chute trajectory depends on.
     const auto it = data.attributes.find("fingerprint");
-    const std::string stored = it == data.attributes.end() ? "" : chute_view(it->second);
-    if (stored != expected)
-      throw config::InputError(restart + ": written for another scene than " + scene.source + " (" +
-                               first_difference(stored, expected) +
+    const std::string stored = it == data.attributes.end() ? "" : it->second;
+    if (const auto difference = config::first_difference(stored, trajectory_fingerprint(scene), scene.kind))
+      throw config::InputError(restart + ": written for another scene than " + scene.source + " (" + difference->path +
+                               ": the checkpoint has " + difference->a + ", the scene " + difference->b +
                                "); only run.steps, run.wall_limit, run.thermo_every and output.* may change");
     start.state = state_from_checkpoint(data, restart);
     start.layout = layout_from_checkpoint(data, start.state.particles.n_owned, restart);

@@ -353,9 +353,30 @@ const std::vector<std::string_view>& section_names() {
   return names;
 }
 
-const std::vector<std::string_view>& resolved_names() {
-  static const std::vector<std::string_view> names = {"t_c", "dt", "e_n", "gamma_n", "k_t"};
-  return names;
+bool read_by(std::string_view path, SceneKind kind) {
+  // The shear box reads its own table, the seed of its packing and where its results go; the chute
+  // reads everything but the shear box's table.
+  if (path == "scene.kind" || path == "run.seed" || path == "output.dir") return true;
+  return path.starts_with("shear_box.") == (kind == SceneKind::shear_box);
+}
+
+std::string_view kind_name(SceneKind kind) { return kind == SceneKind::chute ? "chute" : "shear_box"; }
+
+const std::vector<ResolvedValue>& resolved_values() {
+  using S = const Scene&;
+  static const std::vector<ResolvedValue> values = {
+      {"t_c", SceneKind::chute, [](S s) { return toml_float(s.resolved.t_c); }},
+      {"dt", SceneKind::chute, [](S s) { return toml_float(s.resolved.dt); }},
+      {"e_n", SceneKind::chute, [](S s) { return toml_float(s.resolved.e_n); }},
+      {"gamma_n", SceneKind::chute, [](S s) { return toml_float(s.resolved.gamma_n); }},
+      {"k_t", SceneKind::chute, [](S s) { return toml_float(s.resolved.k_t); }},
+      {"side", SceneKind::shear_box, [](S s) { return toml_float(s.resolved.side); }},
+      {"image_speed", SceneKind::shear_box, [](S s) { return toml_float(s.resolved.image_speed); }},
+      {"equilibrate_collisions", SceneKind::shear_box,
+       [](S s) { return std::to_string(s.resolved.equilibrate_collisions); }},
+      {"collisions", SceneKind::shear_box, [](S s) { return std::to_string(s.resolved.collisions); }},
+  };
+  return values;
 }
 
 std::string unknown_key_message(std::string_view path, bool is_table) {
@@ -427,20 +448,42 @@ void read_scene_table(const toml::table& root, Scene& scene, Origins& origins) {
   }
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.order < b.order; });
 
+  // The kind decides which keys are read, wherever in the file it is given.
+  const auto kind = std::find_if(items.begin(), items.end(), [](const Item& item) { return item.path == "scene.kind"; });
+  if (kind != items.end()) find_key("scene.kind")->read(*kind->node, scene, origins);
+  const auto not_read = [&](const std::string& path) {
+    const std::string name(kind_name(scene.kind));
+    const std::string hint = scene.kind == SceneKind::shear_box
+                                 ? "; a shear_box scene reads [shear_box], run.seed and output.dir"
+                                 : "; [shear_box] is read by a shear_box scene alone";
+    fail(origins, path,
+         "not read by a " + name + " scene (scene.kind = " + toml_string(name) + ", " +
+             origins.source_of("scene.kind") + ")" + hint);
+  };
+
   for (const auto& item : items) {
     if (is_section(item.path)) {
       fail(origins, item.path, "expected a table [" + item.path + "], got " + describe(*item.node));
     }
     if (item.path.starts_with("resolved.")) {
       const auto leaf = std::string_view(item.path).substr(9);
-      if (std::find(resolved_names().begin(), resolved_names().end(), leaf) == resolved_names().end()) {
-        fail(origins, item.path, "unknown key ([resolved] holds only t_c, dt, e_n, gamma_n, k_t)");
+      const auto& values = resolved_values();
+      const auto value = std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.name == leaf; });
+      if (value == values.end()) {
+        std::string names;
+        for (const auto& v : values) {
+          if (v.kind == scene.kind) names += (names.empty() ? "" : ", ") + std::string(v.name);
+        }
+        fail(origins, item.path, "unknown key ([resolved] of a " + std::string(kind_name(scene.kind)) +
+                                     " scene holds only " + names + ")");
       }
+      if (value->kind != scene.kind) not_read(item.path);
       if (!as_number(*item.node)) fail(origins, item.path, "expected a number, got " + describe(*item.node));
       continue;
     }
     const Key* key = find_key(item.path);
     if (key == nullptr) fail(origins, item.path, unknown_key_message(item.path, item.node->is_table()));
+    if (!read_by(key->path, scene.kind)) not_read(item.path);
     key->read(*item.node, scene, origins);
   }
 }

@@ -61,14 +61,27 @@ const Key* find_key(std::string_view path);
 // The sections of a scene file, in order: "scene", "particles", ... "shear_box".
 const std::vector<std::string_view>& section_names();
 
-// Output-only keys of the [resolved] table: accepted on input and recomputed, never read.
-const std::vector<std::string_view>& resolved_names();
+// Whether a scene of this kind reads the key: each kind shows and accepts only the keys it reads.
+bool read_by(std::string_view path, SceneKind kind);
+
+// "chute", "shear_box": the value of scene.kind.
+std::string_view kind_name(SceneKind kind);
+
+// Output-only keys of the [resolved] table, each of one kind: accepted on input and recomputed,
+// never read.
+struct ResolvedValue {
+  std::string_view name;  // "t_c"
+  SceneKind kind;
+  std::string (*write)(const Scene&);  // TOML value
+};
+const std::vector<ResolvedValue>& resolved_values();
 
 // "unknown key (did you mean contact.k_n?)"; "unknown table (did you mean [contact]?)" for a table.
 std::string unknown_key_message(std::string_view path, bool is_table);
 
 // Reads every key of root into scene (which holds the defaults), recording origins; throws
-// InputError for unknown keys, wrong types and values out of range, in the order of the file.
+// InputError for unknown keys, keys the scene's kind does not read, wrong types and values out of
+// range, in the order of the file.
 void read_scene_table(const toml::table& root, Scene& scene, Origins& origins);
 
 // The checks that involve several keys (validate.cpp); throws InputError naming every key involved.

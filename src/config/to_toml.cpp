@@ -6,11 +6,13 @@
 namespace bagnold::config {
 
 std::string to_toml(const Scene& scene) {
-  std::string out = "# bagnold scene: every key, defaults included.\n";
+  const std::string kind(detail::kind_name(scene.kind));
+  std::string out = "# bagnold " + kind + " scene: every key it reads, defaults included.\n";
   if (!scene.source.empty()) out += "# read from " + detail::toml_string(scene.source) + "\n";
-  out += "# [resolved] follows from the keys (A6, A7); on input it is accepted and recomputed, never read.\n";
+  out += "# [resolved] follows from the keys; on input it is accepted and recomputed, never read.\n";
   std::string_view section;
   for (const auto& key : detail::scene_keys()) {
+    if (!detail::read_by(key.path, scene.kind)) continue;
     const auto dot = key.path.find('.');
     if (key.path.substr(0, dot) != section) {
       section = key.path.substr(0, dot);
@@ -23,13 +25,10 @@ std::string to_toml(const Scene& scene) {
       out += "# " + std::string(key.absent_note) + "\n";
     }
   }
-  const auto& resolved = scene.resolved;
   out += "\n[resolved]\n";
-  out += "t_c = " + detail::toml_float(resolved.t_c) + "\n";
-  out += "dt = " + detail::toml_float(resolved.dt) + "\n";
-  out += "e_n = " + detail::toml_float(resolved.e_n) + "\n";
-  out += "gamma_n = " + detail::toml_float(resolved.gamma_n) + "\n";
-  out += "k_t = " + detail::toml_float(resolved.k_t) + "\n";
+  for (const auto& value : detail::resolved_values()) {
+    if (value.kind == scene.kind) out += std::string(value.name) + " = " + value.write(scene) + "\n";
+  }
   return out;
 }
 

@@ -19,7 +19,7 @@ void check_damping(const Scene& scene, const Origins& origins) {
          "give exactly one of contact.e_n and contact.gamma_n, not both (contact.e_n is at " +
              origins.where("contact.e_n") + ")");
   }
-  if (scene.kind == SceneKind::chute && !contact.e_n && !contact.gamma_n) {
+  if (!contact.e_n && !contact.gamma_n) {
     fail(origins, "contact.e_n",
          "give exactly one of contact.e_n and contact.gamma_n (the normal damping of a chute contact), got neither");
   }
@@ -42,12 +42,6 @@ void check_shear_box(const Scene& scene, const Origins& origins) {
     fail(origins, "shear_box.shear_rate",
          "0 (equilibrium) needs elastic particles, shear_box.e_n = 1, got shear_box.e_n = " + format_number(box.e_n) +
              " (" + origins.source_of("shear_box.e_n") + "): without shear inelastic particles cool to rest");
-  }
-  if (scene.kind != SceneKind::shear_box) return;
-  if (!scene.run.initial.empty()) {
-    fail(origins, "run.initial",
-         "a shear_box scene cannot start from a saved state: the event-driven engine has no checkpoint yet; "
-         "remove run.initial (shear_box.start = \"random\" or \"fcc\" chooses the start)");
   }
   // The side L = (N π d³/(6 φ))^(1/3) must hold 4 cells of width d (src/ed/cell_grid.hpp).
   const auto side = [&](std::int64_t count) { return std::cbrt(static_cast<double>(count) * std::numbers::pi / (6.0 * box.phi)); };
@@ -107,8 +101,11 @@ void check_tangential_damping(const Scene& scene, const Origins& origins) {
 }  // namespace
 
 void validate(const Scene& scene, const Origins& origins) {
+  if (scene.kind == SceneKind::shear_box) {
+    check_shear_box(scene, origins);
+    return;
+  }
   check_damping(scene, origins);
-  check_shear_box(scene, origins);
   check_bulk(scene, origins);
   check_tangential_damping(scene, origins);
 }

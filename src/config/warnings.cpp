@@ -40,7 +40,7 @@ void chute_flow_warnings(const Scene& scene, std::vector<std::string>& warnings)
 // the frozen flag of every particle (81 bytes), at step 0 and every snapshot_every steps.
 void output_size_warning(const Scene& scene, std::vector<std::string>& warnings) {
   const auto& output = scene.output;
-  if (scene.kind != SceneKind::chute || output.snapshot_every <= 0) return;
+  if (output.snapshot_every <= 0) return;
   const double frames = 1.0 + std::floor(static_cast<double>(scene.run.equilibrate_steps + scene.run.steps) /
                                          static_cast<double>(output.snapshot_every));
   const double particles =
@@ -58,6 +58,7 @@ void output_size_warning(const Scene& scene, std::vector<std::string>& warnings)
 
 std::vector<std::string> scene_warnings(const Scene& scene) {
   std::vector<std::string> warnings;
+  if (scene.kind != SceneKind::chute) return warnings;  // every key warned about here is the chute's
   const auto& run = scene.run;
   if (run.dt_factor > 0.1) {
     warnings.push_back("run.dt_factor: " + detail::format_number(run.dt_factor) +
@@ -74,7 +75,7 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
       (scene.parallel.grid[0] != 0 || scene.parallel.grid[1] != 0)) {
     warnings.push_back("parallel.grid: ignored by the metis partitioner");
   }
-  if (scene.kind == SceneKind::chute) chute_flow_warnings(scene, warnings);
+  chute_flow_warnings(scene, warnings);
   output_size_warning(scene, warnings);
   return warnings;
 }

@@ -61,6 +61,18 @@ class BadInput(unittest.TestCase):
         self.assert_refused(bagnold("run", os.path.join(self.tmp.name, "nope.toml"), "--out", self.out),
                             "nope.toml")
 
+    def test_a_key_of_the_other_kind_is_refused_naming_the_kind(self):
+        box = self.scene('[scene]\nkind = "shear_box"\n\n[shear_box]\nphi = 0.5\n\n[diagnostics]\nbulk = [5.0, 30.0]\n')
+        self.assert_refused(bagnold("run", box, "--out", self.out), "scene.toml:8: diagnostics.bulk:",
+                            "not read by a shear_box scene")
+        self.assert_refused(bagnold("run", os.path.join(INPUT, "shear_box.toml"), "--out", self.out,
+                                    "--set", "contact.k_n=2e6"), "--set contact.k_n:", "not read by a shear_box scene")
+        chute = self.scene('[contact]\ne_n = 0.8\n\n[shear_box]\ncount = 100\n')
+        self.assert_refused(bagnold("run", chute, "--out", self.out), "scene.toml:5: shear_box.count:",
+                            "not read by a chute scene")
+        self.assert_refused(bagnold("check", os.path.join(INPUT, "default.toml"), "--set", "shear_box.e_n=0.7"),
+                            "--set shear_box.e_n:", "not read by a chute scene")
+
     def test_wrong_type(self):
         path = self.scene('[particles]\ncount = "many"\n')
         self.assert_refused(bagnold("run", path, "--out", self.out), "scene.toml:2", "particles.count")
@@ -93,6 +105,10 @@ class Runs(unittest.TestCase):
             self.assertGreater(s["particle_steps_per_s"], 1e5)
             self.assertGreater(s["wall_s"], 0)
             self.assertEqual(s["scene"]["contact"]["k_n"], 2e5)
+            # A chute's scene holds the chute's keys alone (docs/scenes.md).
+            self.assertEqual(set(s["scene"]), {"scene", "particles", "box", "contact", "chute", "run", "neighbor",
+                                               "output", "diagnostics", "parallel", "resolved"})
+            self.assertEqual(set(s["scene"]["resolved"]), {"t_c", "dt", "e_n", "gamma_n", "k_t"})
 
     def test_snapshots_xdmf_references_every_dataset(self):
         import h5py
@@ -131,6 +147,19 @@ class ShearBox(unittest.TestCase):
     ARGS = ["--set", "shear_box.count=200", "--set", "shear_box.collisions_per_particle=300",
             "--set", "shear_box.equilibrate_collisions_per_particle=300"]
 
+    def test_check_prints_the_box_and_nothing_of_the_chute(self):
+        r = bagnold("check", os.path.join(INPUT, "shear_box.toml"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        keys = {line.split(" = ")[0] for line in r.stdout.splitlines() if " = " in line and not line.startswith("#")}
+        for chute in ("t_c", "dt", "gamma_n", "k_t", "k_n", "dt_factor", "kt_over_kn", "angle_deg", "bulk",
+                      "partitioner"):
+            self.assertNotIn(chute, keys)
+        # input/shear_box.toml: 500 spheres at phi = 0.5, shear rate 1, 2000 + 2000 collisions per particle.
+        self.assertIn("side = 8.0599597700823", r.stdout)  # (500 pi / 3)^(1/3) d
+        self.assertIn("image_speed = 8.0599597700823", r.stdout)
+        self.assertIn("equilibrate_collisions = 1000000\n", r.stdout)
+        self.assertIn("collisions = 1000000\n", r.stdout)
+
     def test_summary_and_profiles_follow_the_contract(self):
         with tempfile.TemporaryDirectory() as tmp:
             r = bagnold("run", os.path.join(INPUT, "shear_box.toml"), "--out", tmp, *self.ARGS)
@@ -154,6 +183,11 @@ class ShearBox(unittest.TestCase):
             # nu_star counts a collision once, collision_rate once per partner (PARAMETERS.md, Table III).
             self.assertAlmostEqual(s["bulk"]["collision_rate"]["mean"], 2 * s["bulk"]["nu_star"]["mean"], places=6)
             self.assertTrue(os.path.exists(os.path.join(tmp, "profiles.h5")))
+            # A shear box's scene holds the keys it reads alone (docs/scenes.md).
+            self.assertEqual(set(s["scene"]), {"scene", "run", "output", "shear_box", "resolved"})
+            self.assertEqual(set(s["scene"]["run"]), {"seed"})
+            self.assertEqual(set(s["scene"]["output"]), {"dir"})
+            self.assertEqual(s["scene"]["resolved"]["collisions"], 200 * 300)
 
     def test_inelastic_collapse_exits_3_with_verdict(self):
         # Smooth, nearly perfectly inelastic spheres: collisions pile up in a vanishing time.

@@ -186,6 +186,65 @@ class Refusals(unittest.TestCase):
         self.refused(os.path.join(self.tmp, "nope.h5"), fragment="nope.h5")
 
 
+def fnv1a64(data):
+    h = 14695981039346656037
+    for byte in data:
+        h = ((h ^ byte) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def as_written_before_issue_21(path):
+    """Gives a chute checkpoint the fingerprint of an older bagnold, which showed every key in every
+    scene: a default [shear_box] table beside the chute's, and stamps its header again."""
+    with h5py.File(path, "r+") as f:
+        attrs = f["attributes"].attrs
+        text = attrs["fingerprint"].decode()
+        old = text.replace("\n[resolved]\n", "\n[shear_box]\nphi = 0.5\ncount = 500\ne_n = 0.8\ne_t = 1.0\n"
+                           "shear_rate = 1.0\ncollisions_per_particle = 20000.0\n"
+                           "equilibrate_collisions_per_particle = 20000.0\ntc_duration = 0.0\n\n[resolved]\n")
+        assert old != text
+        del attrs["fingerprint"]
+        attrs["fingerprint"] = np.bytes_(old.encode())
+    with open(path, "r+b") as f:  # the 512-byte header of src/io/checkpoint_file.cpp
+        body = f.read()[512:]
+        header = f"bagnold checkpoint\nformat 2\nbytes {512 + len(body)}\nfnv1a64 {fnv1a64(body):016x}\n"
+        f.seek(0)
+        f.write(header.encode().ljust(512, b"\0"))
+
+
+class OldCheckpoint(unittest.TestCase):
+    """Checkpoints written when every scene showed every key still start and continue runs."""
+
+    def test_the_shipped_state_starts_the_default_scene(self):
+        with h5py.File(os.path.join(INPUT, "default_steady.h5")) as f:
+            self.assertIn(b"\n[shear_box]\n", f["attributes"].attrs["fingerprint"])  # an old one
+        with tempfile.TemporaryDirectory() as tmp:
+            r = subprocess.run([BINARY, "run", SCENE, "--set", "run.steps=20", "--set", "run.sample_every=10",
+                                "--set", "run.thermo_every=10", "--out", tmp], capture_output=True, text=True,
+                               timeout=600)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(tmp, "summary.json")) as f:
+                self.assertIn("default_steady.h5", json.load(f)["start"])
+
+    def test_a_restart_compares_the_chute_keys_alone(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            first, old = os.path.join(tmp, "first"), os.path.join(tmp, "old.h5")
+            r = bagnold("--set", "run.steps=200", "--out", first)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            shutil.copy(os.path.join(first, "checkpoint.h5"), old)
+            as_written_before_issue_21(old)
+            r = bagnold("--set", "run.steps=400", "--out", os.path.join(tmp, "changed"), "--restart", old,
+                        "--set", "chute.angle_deg=23")
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("(chute.angle_deg: the checkpoint has 24.0, the scene 23.0)", r.stderr)
+            r = bagnold("--set", "run.steps=400", "--out", os.path.join(tmp, "continued"), "--restart", old)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(tmp, "continued", "summary.json")) as f:
+                self.assertEqual(json.load(f)["steps"], 400)
+            with h5py.File(os.path.join(tmp, "continued", "checkpoint.h5")) as f:
+                self.assertNotIn(b"[shear_box]", f["attributes"].attrs["fingerprint"])
+
+
 class FullDisk(unittest.TestCase):
     """An output directory that fills up: the failing write is named and the last good
     checkpoint stays usable. Needs root to mount a small tmpfs; skipped (and says so) otherwise."""

@@ -30,7 +30,7 @@ CHUTE = {
     "nested": [[1, 2], [3]],
 }
 SHEAR = {
-    "scene": {"shear_box": {"phi": 0.5}, "chute": {"angle_deg": 24.0}},
+    "scene": {"shear_box": {"phi": 0.5}, "run": {"seed": 1}},  # a shear box reads no chute key
     "engine": "event_driven", "ranks": 1, "collisions": 20000, "wall_s": 0.5, "flow_state": "steady",
     "order": "random", "bulk": {"pressure": {"mean": 11.0, "err": 0.3}},
 }
@@ -87,7 +87,7 @@ class Collector(unittest.TestCase):
         self.assertEqual(chute["stopped_converged"], "true")
         self.assertEqual(shear["bulk.Z.2.mean"], "")  # missing: empty
         self.assertEqual(shear["engine"], "event_driven")
-        self.assertEqual(float(shear["scene.chute.angle_deg"]), 24.0)
+        self.assertEqual(shear["scene.chute.angle_deg"], "")
 
         import h5py
         with h5py.File(os.path.join(self.root, "runs.h5")) as f:
@@ -97,7 +97,9 @@ class Collector(unittest.TestCase):
             self.assertEqual(columns, list(table[0].keys()))
             self.assertEqual(sorted(t.keys()), sorted(columns))
             self.assertEqual(t["scene.chute.angle_deg"].dtype, "float64")
-            self.assertEqual(list(t["scene.chute.angle_deg"][:]), [24.0, 22.0])
+            shear_angle, chute_angle = t["scene.chute.angle_deg"][:]
+            self.assertTrue(math.isnan(shear_angle))
+            self.assertEqual(chute_angle, 22.0)
             self.assertEqual(t["timers_s.pair"][1], 0.1 + 0.2)
             self.assertTrue(math.isnan(t["bulk.Z.0.mean"][0]))
             self.assertEqual(t["bulk.Z.0.mean"][1], 0.1)

@@ -29,8 +29,9 @@ SKIP = 77
 DAEMONS = ("munged", "slurmctld", "slurmd")
 CLIENTS = ("munge", "unmunge", "sbatch", "squeue", "sinfo", "scancel", "scontrol", "srun")
 CHUTE_STEPS = 1000
-SWEEP_SETS = [f"run.steps={CHUTE_STEPS}", "shear_box.count=100", "shear_box.collisions_per_particle=200",
-              "shear_box.equilibrate_collisions_per_particle=200"]
+# The sweep's --set goes to every scene, so it sets a key both kinds read; each scene holds its own length.
+SWEEP_SETS = ["run.seed=2"]
+SHEAR_BOX_LENGTH = {"count": 100, "collisions_per_particle": 200, "equilibrate_collisions_per_particle": 200}
 CHAIN_WALL_S = 2  # run.wall_limit of each chained job; bagnold stops 5 % before it
 CHAIN_WALLS = 10  # the chain's steps, in wall limits at the sweep's speed
 
@@ -185,8 +186,11 @@ def write_scenes(tmp):
     for angle in (22, 24):
         text = re.sub(r"(?m)^angle_deg = .*$", f"angle_deg = {angle}.0", default)
         text = re.sub(r'(?m)^initial = .*$', f'initial = "{steady}"', text)
-        scenes[f"chute/a{angle}"] = text
-    scenes["shear/box"] = open(os.path.join(SOURCE, "input", "shear_box.toml")).read()
+        scenes[f"chute/a{angle}"] = re.sub(r"(?m)^steps = .*$", f"steps = {CHUTE_STEPS}", text)
+    text = open(os.path.join(SOURCE, "input", "shear_box.toml")).read()
+    for key, value in SHEAR_BOX_LENGTH.items():
+        text = re.sub(rf"(?m)^{key} = .*$", f"{key} = {value}", text)
+    scenes["shear/box"] = text
     paths = {}
     for name, text in scenes.items():
         path = os.path.join(tmp, "scenes", name + ".toml")
@@ -256,6 +260,8 @@ def main():
             s = summaries[name]
             check(s.get("steps") == CHUTE_STEPS and s.get("ranks") == 1, f"{name}: {CHUTE_STEPS} steps on 1 rank")
         check(summaries["shear/box"].get("engine") == "event_driven", "shear/box: event-driven engine")
+        check(all(s.get("scene", {}).get("run", {}).get("seed") == 2 for s in summaries.values()),
+              "sweep.sh --set run.seed=2 reached every run")
         print(f"sweep launcher: {chain_log(runs['chute/a22'])[:1]}")
 
         # 2. the chain: steps for about ten wall limits at the speed the sweep measured. Ten, not

@@ -77,14 +77,17 @@ class Refusals(unittest.TestCase):
         for word in words:
             self.assertIn(word, lines[0])
 
-    def test_run_initial_is_refused_not_ignored(self):
-        for command in ("check", "run"):
-            with tempfile.TemporaryDirectory() as tmp:
-                out = os.path.join(tmp, "out")
-                r = bagnold(command, self.SCENE, "--set", "run.initial=\"/no/such/state.h5\"", "--out", out) \
-                    if command == "run" else bagnold(command, self.SCENE, "--set", "run.initial=\"/no/such/state.h5\"")
-                self.assert_refused(r, "run.initial", "no checkpoint")
-                self.assertFalse(os.path.exists(out))
+    def test_chute_keys_are_refused_not_ignored(self):
+        # run.initial among them: the event-driven engine has no checkpoint to start from.
+        for key in ('run.initial="/no/such/state.h5"', "run.wall_limit=\"01:00:00\"", "contact.k_n=2e6",
+                    "diagnostics.bulk=[5.0, 30.0]"):
+            for command in ("check", "run"):
+                with tempfile.TemporaryDirectory() as tmp:
+                    out = os.path.join(tmp, "out")
+                    extra = ["--out", out] if command == "run" else []
+                    r = bagnold(command, self.SCENE, "--set", key, *extra)
+                    self.assert_refused(r, "--set " + key.split("=")[0], "not read by a shear_box scene")
+                    self.assertFalse(os.path.exists(out))
 
     def test_fcc_start_needs_four_n_cubed_spheres(self):
         r = bagnold("check", self.SCENE, "--set", "shear_box.start=\"fcc\"", "--set", "shear_box.count=400")

@@ -87,13 +87,20 @@ struct ShearBoxSpec {
   ShearBoxStart start = ShearBoxStart::random;  // "random" or "fcc" (count = 4 n³)
 };
 
-// Quantities derived from the keys once, at load time.
+// Quantities derived from the keys once, at load time: those of the scene's kind; the other
+// kind's stay zero.
 struct Resolved {
+  // chute (Appendix A)
   double gamma_n = 0.0;  // normal damping, A4 (A8 for Hertz)
   double e_n = 0.0;      // binary restitution, A7 (nominal for Hertz)
   double t_c = 0.0;      // binary contact time, A6 (Hertz: k'_n d^1/2, gamma'_n d^1/2)
   double dt = 0.0;       // dt_factor * t_c
   double k_t = 0.0;      // kt_over_kn * k_n
+  // shear box (Sec. II)
+  double side = 0.0;                         // box side L = (N pi d^3 / (6 phi))^(1/3) [d]
+  double image_speed = 0.0;                  // shear_rate * L: how fast the Lees-Edwards images slide [d/time]
+  std::int64_t equilibrate_collisions = 0;   // count * equilibrate_collisions_per_particle
+  std::int64_t collisions = 0;               // count * collisions_per_particle, averaged over
 };
 
 struct Scene {

@@ -73,6 +73,10 @@ inline void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.resolved.t_c, b.resolved.t_c);
   EXPECT_EQ(a.resolved.dt, b.resolved.dt);
   EXPECT_EQ(a.resolved.k_t, b.resolved.k_t);
+  EXPECT_EQ(a.resolved.side, b.resolved.side);
+  EXPECT_EQ(a.resolved.image_speed, b.resolved.image_speed);
+  EXPECT_EQ(a.resolved.equilibrate_collisions, b.resolved.equilibrate_collisions);
+  EXPECT_EQ(a.resolved.collisions, b.resolved.collisions);
 }
 
 }  // namespace bagnold::config::testing

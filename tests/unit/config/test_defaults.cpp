@@ -51,8 +51,10 @@ TEST(ConfigDefaults, ChuteSceneWithOnlyTheDampingTakesEveryDefault) {
   EXPECT_EQ(s.shear_box.tc_duration, 0.0);
 }
 
+// DESIGN.md lists the keys of both kinds in one block: its [shear_box] table is a shear box's, the
+// rest a chute's.
 TEST(ConfigDefaults, TheSceneBlockOfDesignMdParsesAsPrinted) {
-  const Scene s = parse_scene(R"(
+  const std::string block = R"(
 [scene]
 kind = "chute"
 [particles]
@@ -97,11 +99,13 @@ e_n = 0.8
 e_t = 1.0
 shear_rate = 1.0
 collisions_per_particle = 20000
-)",
-                              "design.toml");
+)";
+  const auto box_table = block.find("[shear_box]");
+  const Scene s = parse_scene(block.substr(0, box_table), "design.toml");
   EXPECT_EQ(s.contact.mu, 0.5);
   EXPECT_EQ(s.contact.kt_over_kn, 0.2857142857);
-  EXPECT_EQ(s.shear_box.collisions_per_particle, 20000.0);
+  const Scene box = parse_scene("[scene]\nkind = \"shear_box\"\n" + block.substr(box_table), "design.toml");
+  EXPECT_EQ(box.shear_box.collisions_per_particle, 20000.0);
 }
 
 TEST(ConfigDefaults, ShearBoxSceneNeedsNoContactDamping) {
@@ -109,7 +113,8 @@ TEST(ConfigDefaults, ShearBoxSceneNeedsNoContactDamping) {
   EXPECT_EQ(s.kind, SceneKind::shear_box);
   EXPECT_FALSE(s.contact.e_n);
   EXPECT_FALSE(s.contact.gamma_n);
-  EXPECT_EQ(s.resolved.e_n, s.shear_box.e_n);  // the soft contact of the same restitution
+  EXPECT_EQ(s.resolved.t_c, 0.0);  // no soft contact is resolved
+  EXPECT_GT(s.resolved.side, 0.0);
 }
 
 TEST(ConfigDefaults, IntegersAreAcceptedWhereNumbersAreExpected) {

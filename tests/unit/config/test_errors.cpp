@@ -47,7 +47,7 @@ TEST(ConfigErrors, OutOfRangeNamesFileLineKeyAndValue) {
                        "scene.toml:3: run.sample_every: expected a positive integer, got 0"));
   EXPECT_TRUE(contains(scene_error("contact.e_n = 0.8\n[neighbor]\nskin = 1.0\n"),
                        "scene.toml:3: neighbor.skin: expected a number in (0, 1), got 1.0"));
-  EXPECT_TRUE(contains(scene_error("contact.e_n = 0.8\n[shear_box]\ne_t = -1.5\n"),
+  EXPECT_TRUE(contains(scene_error("scene.kind = \"shear_box\"\n[shear_box]\ne_t = -1.5\n"),
                        "scene.toml:3: shear_box.e_t: expected a number in [-1, 1], got -1.5"));
   EXPECT_TRUE(contains(scene_error("contact.e_n = 0.8\ncontact.mu = -0.1\n"), "scene.toml:2: contact.mu:"));
 }

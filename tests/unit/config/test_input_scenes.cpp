@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Every scene shipped in input/ is valid.
+// Every scene shipped in input/ is valid: none holds a key its kind does not read.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -20,7 +20,8 @@ TEST(InputScenes, AllLoad) {
   for (const auto& path : scenes) {
     try {
       const Scene scene = load_scene(path.string());
-      EXPECT_GT(scene.resolved.dt, 0.0) << path;
+      if (scene.kind == SceneKind::chute) EXPECT_GT(scene.resolved.dt, 0.0) << path;
+      else EXPECT_GT(scene.resolved.side, 0.0) << path;
     } catch (const InputError& error) {
       ADD_FAILURE() << error.what();
     }

@@ -42,9 +42,10 @@ TEST(ConfigOverrides, ArraysAndSpacesAroundTheKey) {
 }
 
 TEST(ConfigOverrides, KeysAndTablesAbsentFromTheFileCanBeSet) {
-  const Scene s = with({"contact.mu=0.5", "shear_box.phi=0.55"});
+  const Scene s = with({"contact.mu=0.5", "neighbor.skin=0.3"});
   EXPECT_EQ(s.contact.mu, 0.5);
-  EXPECT_EQ(s.shear_box.phi, 0.55);
+  EXPECT_EQ(s.neighbor.skin, 0.3);
+  EXPECT_EQ(parse_scene("[scene]\nkind = \"shear_box\"\n", "box.toml", {"shear_box.phi=0.55"}).shear_box.phi, 0.55);
 }
 
 TEST(ConfigOverrides, TheLastOverrideOfAKeyWins) { EXPECT_EQ(with({"run.seed=3", "run.seed=4"}).run.seed, 4u); }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// to_toml(): every key, readable again to the same scene; [resolved] is recomputed on input.
+// to_toml(): every key the scene's kind reads, readable again to the same scene; [resolved] is
+// recomputed on input.
 #include <gtest/gtest.h>
 
 #include "config_test_util.hpp"
@@ -10,7 +11,7 @@ namespace {
 using testing::expect_same_scene;
 using testing::scene_error;
 
-// A scene with every key away from its default.
+// A chute with every key it reads away from its default.
 const std::string every_key = R"(
 [scene]
 kind = "chute"
@@ -52,6 +53,16 @@ stop_at_rel_error = 0.01
 partitioner = "metis"
 grid = [3, 2]
 rebalance_threshold = 1.25
+)";
+
+// A shear box with every key it reads away from its default.
+const std::string every_box_key = R"(
+[scene]
+kind = "shear_box"
+[run]
+seed = 12
+[output]
+dir = "runs/box"
 [shear_box]
 phi = 0.55
 count = 1000
@@ -67,6 +78,9 @@ TEST(ConfigRoundTrip, EveryKeyAwayFromItsDefaultReadsBackUnchanged) {
   const Scene s = parse_scene(every_key, "every.toml");
   expect_same_scene(parse_scene(to_toml(s), "printed.toml"), s);
   EXPECT_EQ(s.run.seed, 9007199254740993u);  // above 2^53: kept exact as an integer
+  const Scene box = parse_scene(every_box_key, "every_box.toml");
+  expect_same_scene(parse_scene(to_toml(box), "printed.toml"), box);
+  EXPECT_EQ(box.shear_box.tc_duration, 1e-4);
 }
 
 TEST(ConfigRoundTrip, DefaultsReadBackUnchanged) {
@@ -76,9 +90,30 @@ TEST(ConfigRoundTrip, DefaultsReadBackUnchanged) {
   expect_same_scene(parse_scene(to_toml(box), "printed.toml"), box);
 }
 
-TEST(ConfigRoundTrip, PrintsEveryKeyOfTheContractAndTheResolvedTable) {
+using Contract = std::vector<std::pair<std::string, std::vector<std::string>>>;
+
+// Every table of the contract in text holds its keys, and text has no other table.
+void expect_tables(const std::string& text, const Contract& contract) {
+  std::size_t tables = 0;
+  for (std::size_t at = text.find("\n["); at != std::string::npos; at = text.find("\n[", at + 1)) ++tables;
+  EXPECT_EQ(tables, contract.size()) << text;
+  for (const auto& [section, keys] : contract) {
+    const auto at = text.find("\n[" + section + "]\n");
+    ASSERT_NE(at, std::string::npos) << section;
+    const auto end = text.find("\n[", at + 1);
+    const std::string body = text.substr(at, end - at);
+    std::size_t lines = 0;
+    for (std::size_t nl = body.find("\n", 1); nl != std::string::npos; nl = body.find("\n", nl + 1)) {
+      lines += nl + 1 < body.size() && body[nl + 1] != '#' && body[nl + 1] != '\n';
+    }
+    EXPECT_EQ(lines, keys.size()) << body;
+    for (const auto& key : keys) EXPECT_NE(body.find("\n" + key + " = "), std::string::npos) << section << "." << key;
+  }
+}
+
+TEST(ConfigRoundTrip, AChutePrintsEveryKeyOfTheContractItReadsAndItsResolvedTable) {
   const std::string text = to_toml(parse_scene("[contact]\ne_n = 0.8\nmu = 0.5\n", "scene.toml"));
-  const std::vector<std::pair<std::string, std::vector<std::string>>> contract = {
+  expect_tables(text, {
       {"scene", {"kind"}},
       {"particles", {"count"}},
       {"box", {"base_x", "base_z"}},
@@ -87,22 +122,46 @@ TEST(ConfigRoundTrip, PrintsEveryKeyOfTheContractAndTheResolvedTable) {
       {"run",
        {"dt_factor", "equilibrate_steps", "steps", "sample_every", "thermo_every", "seed", "initial", "wall_limit"}},
       {"neighbor", {"skin"}},
-      {"output", {"dir", "snapshot_every", "checkpoint_every"}},
+      {"output", {"dir", "snapshot_every", "checkpoint_every", "size_warning_gb"}},
       {"diagnostics", {"bin_width", "bulk", "stop_at_rel_error"}},
       {"parallel", {"partitioner", "grid", "rebalance_threshold"}},
+      {"resolved", {"t_c", "dt", "e_n", "gamma_n", "k_t"}},
+  });
+  EXPECT_NE(text.find("# gamma_n not given"), std::string::npos);
+}
+
+TEST(ConfigRoundTrip, AShearBoxPrintsOnlyTheKeysItReadsAndTheBoxItResolves) {
+  const std::string text = to_toml(parse_scene("[scene]\nkind = \"shear_box\"\n", "scene.toml"));
+  expect_tables(text, {
+      {"scene", {"kind"}},
+      {"run", {"seed"}},
+      {"output", {"dir"}},
       {"shear_box",
        {"phi", "count", "e_n", "e_t", "shear_rate", "collisions_per_particle", "equilibrate_collisions_per_particle",
-        "tc_duration"}},
-      {"resolved", {"t_c", "dt", "e_n", "gamma_n", "k_t"}},
-  };
-  for (const auto& [section, keys] : contract) {
-    const auto at = text.find("\n[" + section + "]\n");
-    ASSERT_NE(at, std::string::npos) << section;
-    const auto end = text.find("\n[", at + 1);
-    const std::string body = text.substr(at, end - at);
-    for (const auto& key : keys) EXPECT_NE(body.find("\n" + key + " = "), std::string::npos) << section << "." << key;
+        "tc_duration", "start"}},
+      {"resolved", {"side", "image_speed", "equilibrate_collisions", "collisions"}},
+  });
+  // No chute quantity: contact time, time step, damping, tangential stiffness.
+  for (const std::string chute : {"t_c", "dt", "gamma_n", "k_t", "k_n", "dt_factor"}) {
+    std::string line = "\n";  // built up: GCC 12 warns falsely (-Wrestrict) on "\n" + chute
+    line += chute;
+    line += " = ";
+    EXPECT_EQ(text.find(line), std::string::npos) << chute;
   }
-  EXPECT_NE(text.find("# gamma_n not given"), std::string::npos);
+}
+
+TEST(ConfigRoundTrip, AShearBoxResolvesItsBox) {
+  const Scene box = parse_scene("[scene]\nkind = \"shear_box\"\n[shear_box]\ncount = 500\nphi = 0.5\n"
+                                "shear_rate = 2.0\ncollisions_per_particle = 20000\n"
+                                "equilibrate_collisions_per_particle = 1000.5\n",
+                                "box.toml");
+  // L^3 = N pi / (6 phi) = 523.599 d^3: L = 8.0600 d (Sec. II: N spheres at volume fraction phi).
+  EXPECT_NEAR(box.resolved.side, 8.0600, 0.00005);
+  EXPECT_NEAR(box.resolved.image_speed, 16.1200, 0.0001);
+  EXPECT_EQ(box.resolved.collisions, 10000000);
+  EXPECT_EQ(box.resolved.equilibrate_collisions, 500250);
+  EXPECT_EQ(box.resolved.t_c, 0.0);  // nothing of the chute is resolved
+  EXPECT_EQ(box.resolved.dt, 0.0);
 }
 
 TEST(ConfigRoundTrip, ResolvedTableIsAcceptedButRecomputed) {
@@ -116,7 +175,8 @@ TEST(ConfigRoundTrip, ResolvedTableIsAcceptedButRecomputed) {
 
 TEST(ConfigRoundTrip, ResolvedTableHoldsOnlyItsOwnNumbers) {
   EXPECT_EQ(scene_error("[contact]\ne_n = 0.8\n[resolved]\nk_n = 1.0\n"),
-            "scene.toml:4: resolved.k_n: unknown key ([resolved] holds only t_c, dt, e_n, gamma_n, k_t)");
+            "scene.toml:4: resolved.k_n: unknown key ([resolved] of a chute scene holds only t_c, dt, e_n, gamma_n, "
+            "k_t)");
   EXPECT_EQ(scene_error("[contact]\ne_n = 0.8\n[resolved]\ndt = \"small\"\n"),
             "scene.toml:4: resolved.dt: expected a number, got \"small\"");
 }
