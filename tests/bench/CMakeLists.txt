@@ -16,3 +16,8 @@ add_test(NAME bench.chute_vs_lammps.smoke
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_vs_lammps.sh --smoke
                  --bench $<TARGET_FILE:chute_bench> --cache ${CMAKE_CURRENT_BINARY_DIR}/smoke)
 set_tests_properties(bench.chute_vs_lammps.smoke PROPERTIES LABELS bench TIMEOUT 120)
+
+# builds.py: one round of the default chute (200 steps) and the default shear box on this build.
+add_test(NAME bench.builds.smoke
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/builds.py --runs 1 --steps 200 this=$<TARGET_FILE:bagnold>)
+set_tests_properties(bench.builds.smoke PROPERTIES LABELS bench TIMEOUT 120)
