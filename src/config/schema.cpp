@@ -449,7 +449,8 @@ void read_scene_table(const toml::table& root, Scene& scene, Origins& origins) {
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.order < b.order; });
 
   // The kind decides which keys are read, wherever in the file it is given.
-  const auto kind = std::find_if(items.begin(), items.end(), [](const Item& item) { return item.path == "scene.kind"; });
+  const auto kind =
+      std::find_if(items.begin(), items.end(), [](const Item& item) { return item.path == "scene.kind"; });
   if (kind != items.end()) find_key("scene.kind")->read(*kind->node, scene, origins);
   const auto not_read = [&](const std::string& path) {
     const std::string name(kind_name(scene.kind));

@@ -45,7 +45,8 @@ TEST(SceneKinds, TextsCompareOverTheKeysOfTheirKind) {
   EXPECT_FALSE(first_difference(before, now, SceneKind::chute));
   EXPECT_FALSE(first_difference(to_toml(parse_scene(chute, "elsewhere/b.toml")), now, SceneKind::chute));
 
-  const auto stiffer = first_difference(now, to_toml(parse_scene(chute, "a.toml", {"contact.k_n=2e6"})), SceneKind::chute);
+  const std::string stiff = to_toml(parse_scene(chute, "a.toml", {"contact.k_n=2e6"}));
+  const auto stiffer = first_difference(now, stiff, SceneKind::chute);
   ASSERT_TRUE(stiffer);
   EXPECT_EQ(stiffer->path, "contact.k_n");
   EXPECT_EQ(stiffer->a, "200000.0");
