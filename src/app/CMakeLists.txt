@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-target_sources(bagnold PRIVATE advise.cpp block_regroup.cpp escape_check.cpp launch.cpp main.cpp run_chute.cpp run_shear_box.cpp scene_json.cpp resources.cpp
+target_sources(bagnold PRIVATE advise.cpp block_regroup.cpp escape_check.cpp launch.cpp main.cpp run_chute.cpp run_options.cpp
+                               run_shear_box.cpp scene_json.cpp resources.cpp shear_box_checkpoint.cpp
                                output_dir.cpp start_state.cpp state_checkpoint.cpp stop_request.cpp thermo.cpp version.cpp)
 
 # The default chute's speed-accuracy table, compiled in: `bagnold advise` works from any folder.

@@ -19,6 +19,7 @@
 #include "resources.hpp"
 #include "run_chute.hpp"
 #include "run_shear_box.hpp"
+#include "state_checkpoint.hpp"
 #include "stop_request.hpp"
 #include "version.hpp"
 #include "warnings.hpp"
@@ -144,15 +145,9 @@ int main(int argc, char** argv) {
       if (mpi.rank() == 0) std::cout << bagnold::config::to_toml(scene);
       return 0;
     }
+    if (checkpoint) bagnold::app::refuse_other_kind(scene, *checkpoint, restart);
     const std::string out = out_dir.empty() ? scene.output.dir : out_dir;
     const bagnold::app::OutputClaim claim(out, {!restart.empty(), overwrite}, bagnold::parallel::Communicator::world());
-    if (scene.kind == bagnold::config::SceneKind::shear_box) {
-      // The event-driven engine does not stop on signals yet: they keep their default action.
-      bagnold::app::restore_default_signals();
-      // The event-driven engine is serial: rank 0 runs the box, the other ranks have nothing to do.
-      if (mpi.rank() != 0) return 0;
-      return bagnold::app::run_shear_box(scene, out, mpi.size());
-    }
     bagnold::app::RunOptions options;
     options.out_dir = out;
     options.restart = restart;
@@ -162,6 +157,11 @@ int main(int argc, char** argv) {
     options.scene_path = scene_path;
     options.launch = bagnold::app::launch_command(launcher, mpi.size());
     options.binary = argc > 0 ? argv[0] : "bagnold";
+    if (scene.kind == bagnold::config::SceneKind::shear_box) {
+      // The event-driven engine is serial: rank 0 runs the box, the other ranks have nothing to do.
+      if (mpi.rank() != 0) return 0;
+      return bagnold::app::run_shear_box(scene, options);
+    }
     bagnold::app::run_chute(scene, options);
     return 0;
   } catch (const bagnold::config::InputError& e) {

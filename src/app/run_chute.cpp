@@ -27,7 +27,6 @@
 #include "bagnold/setup/chute.hpp"
 #include "block_regroup.hpp"
 #include "escape_check.hpp"
-#include "launch.hpp"
 #include "scene_json.hpp"
 #include "start_state.hpp"
 #include "state_checkpoint.hpp"
@@ -60,22 +59,6 @@ void check_on_all(const parallel::Communicator& comm, Check&& check) {
   }
   failure = comm.first_message(failure);
   if (!failure.empty()) throw dem::NumericalFailure(failure);
-}
-
-// The command that continues this run from OUT/checkpoint.h5, as the shell reads it back; the
-// overrides travel in the checkpoint.
-std::string continue_command(const config::Scene& scene, const RunOptions& options) {
-  std::string command = options.launch.empty() ? "" : options.launch + " ";
-  const std::string scene_path = options.scene_path.empty() ? scene.source : options.scene_path;
-  command += shell_quote(options.binary) + " run " + shell_quote(scene_path) + " --out " + shell_quote(options.out_dir) +
-             " --restart " + shell_quote(options.out_dir + "/checkpoint.h5");
-  return command;
-}
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string text;
-  for (const auto& line : lines) text += line + "\n";
-  return text;
 }
 
 }  // namespace
@@ -196,7 +179,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     io::CheckpointData data = gather_checkpoint(scene, state, stats.pack(), statistics_block,
                                                 engine.has_ownership() ? &engine.ownership() : nullptr, comm);
     if (comm.rank() != 0) return;
-    data.attributes["overrides"] = joined(options.overrides);
+    data.attributes["overrides"] = overrides_text(options.overrides);
     data.attributes["launch"] = options.launch;
     data.attributes["continue"] = continue_command(scene, options);
     data.attributes["origin"] = start.run_origin;

@@ -1,14 +1,20 @@
 // SPDX-License-Identifier: MIT
 #include "run_shear_box.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <optional>
 #include <spdlog/spdlog.h>
 
 #include "bagnold/config/load.hpp"
 #include "bagnold/ed/shear_box.hpp"
+#include "bagnold/io/checkpoint_file.hpp"
 #include "bagnold/io/json_file.hpp"
 #include "bagnold/io/profiles.hpp"
 #include "scene_json.hpp"
+#include "shear_box_checkpoint.hpp"
+#include "state_checkpoint.hpp"
+#include "stop_request.hpp"
 #include "warnings.hpp"
 
 namespace bagnold::app {
@@ -28,19 +34,76 @@ std::string anisotropy_key(const std::string& name) {
 
 }  // namespace
 
-int run_shear_box(const config::Scene& scene, const std::string& out_dir, int ranks) {
+int run_shear_box(const config::Scene& scene, const RunOptions& options) {
+  const StopRequest stop_request(scene.run.wall_limit);  // the wall limit counts from here
   print_warnings(scene, 0);  // rank 0 alone runs the box
+  const int ranks = options.ranks;
   if (ranks > 1) spdlog::warn("warning: the event-driven engine is serial; rank 0 runs the box, {} ranks idle", ranks - 1);
   const auto& spec = scene.shear_box;
+  const std::string& out_dir = options.out_dir;
   spdlog::info("shear box: {} rough inelastic hard spheres, phi = {}, e_n = {}, e_t = {}, shear rate {}",
                spec.count, spec.phi, spec.e_n, spec.e_t, spec.shear_rate);
+  // Every input is checked before anything is written.
+  std::optional<ed::ShearBoxState> resume;
+  std::string origin = "packing";
+  if (options.restart_data) {
+    refuse_other_shear_box(scene, *options.restart_data, options.restart);
+    resume = shear_box_state_from_checkpoint(*options.restart_data, options.restart);
+    const auto it = options.restart_data->attributes.find("origin");
+    origin = it == options.restart_data->attributes.end() ? "restart " + options.restart : it->second;
+    spdlog::info("start: restart {} at collision {}", options.restart, resume->engine.stats.collisions);
+  }
   std::filesystem::create_directories(out_dir);  // fail now, not after the run
+
+  const auto per_particle = [&](double c) {
+    return static_cast<std::uint64_t>(std::llround(c * static_cast<double>(spec.count)));
+  };
+  const std::uint64_t planned =
+      per_particle(spec.equilibrate_collisions_per_particle) + per_particle(spec.collisions_per_particle);
+  auto write_checkpoint = [&](const ed::ShearBoxState& state, bool finished) {
+    io::CheckpointData data = shear_box_checkpoint(scene, state);
+    data.attributes["overrides"] = overrides_text(options.overrides);
+    data.attributes["launch"] = options.launch;
+    data.attributes["continue"] = continue_command(scene, options);
+    data.attributes["origin"] = origin;
+    data.attributes["progress"] =
+        "collision " + std::to_string(state.engine.stats.collisions) + " of about " + std::to_string(planned);
+    data.attributes["finished"] = finished ? "1" : "0";
+    io::write_checkpoint(out_dir + "/checkpoint.h5", data);
+  };
+  // output.checkpoint_every counts collisions (equilibration included), from the run's start.
+  const auto every = static_cast<std::uint64_t>(std::max<std::int64_t>(scene.output.checkpoint_every, 0));
+  std::uint64_t next_checkpoint = every;
+  if (resume && every > 0) next_checkpoint = (resume->engine.stats.collisions / every + 1) * every;
+  std::uint64_t checkpoint_collisions = resume ? resume->engine.stats.collisions : ~0ull;
+  ed::ShearBoxHooks hooks;
+  hooks.progress = [](const std::string& line) { spdlog::info("{}", line); };
+  hooks.pause = [&](std::uint64_t collisions, const ed::StateMaker& state) {
+    const std::string reason = stop_request.poll([](bool flag) { return flag; });
+    if (!reason.empty()) {
+      if (checkpoint_collisions != collisions) write_checkpoint(state(), false);
+      spdlog::info("stopped at collision {} of about {} ({}); checkpoint in {}/checkpoint.h5, with the run's {} --set "
+                   "override{}. Continue with:\n  {}",
+                   collisions, planned, reason, out_dir, options.overrides.size(),
+                   options.overrides.size() == 1 ? "" : "s", continue_command(scene, options));
+      return true;
+    }
+    if (every > 0 && collisions >= next_checkpoint) {
+      write_checkpoint(state(), false);
+      checkpoint_collisions = collisions;
+      next_checkpoint = (collisions / every + 1) * every;
+    }
+    return false;
+  };
+  hooks.finished = [&](const ed::StateMaker& state) { write_checkpoint(state(), true); };
   ed::ShearBoxResult r;
   try {
-    r = ed::run_shear_box(spec, scene.run.seed, [](const std::string& line) { spdlog::info("{}", line); });
+    r = ed::run_shear_box(spec, scene.run.seed, hooks, resume ? &*resume : nullptr);
   } catch (const std::invalid_argument& e) {
+    if (resume) throw io::BadCheckpoint(options.restart + ": " + e.what());
     throw config::InputError(scene.source + ": " + e.what());
   }
+  if (r.stopped) return 0;
 
   nlohmann::json summary;
   summary["scene"] = scene_json(scene);

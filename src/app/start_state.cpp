@@ -14,20 +14,6 @@ namespace bagnold::app {
 
 namespace {
 
-// The first line where two TOML texts differ, for the message of a mismatched restart.
-std::string first_difference(const std::string& a, const std::string& b) {
-  std::size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    const std::size_t ei = a.find('\n', i), ej = b.find('\n', j);
-    const std::string la = a.substr(i, ei - i), lb = b.substr(j, ej - j);
-    if (la != lb) return "checkpoint has '" + la + "', the scene '" + lb + "'";
-    if (ei == std::string::npos || ej == std::string::npos) break;
-    i = ei + 1;
-    j = ej + 1;
-  }
-  return "the scenes differ";
-}
-
 // A chute's trajectory does not read the [shear_box] table: it is left out of the comparison, so
 // that a checkpoint written before a shear-box key was added still continues.
 std::string chute_view(const std::string& fingerprint) {

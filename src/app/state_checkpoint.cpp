@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bagnold/config/load.hpp"
+#include "checkpoint_entries.hpp"
 
 namespace bagnold::app {
 
@@ -23,22 +24,34 @@ std::vector<Vec3> unflatten(const std::vector<double>& v) {
   return out;
 }
 
-template <class Map>
-const auto& need(const Map& map, const std::string& key, const std::string& path) {
-  const auto it = map.find(key);
-  if (it == map.end()) throw io::BadCheckpoint(path + ": damaged checkpoint (no " + key + ")");
-  return it->second;
-}
-
-// A one-element entry.
-template <class Map>
-auto scalar(const Map& map, const std::string& key, const std::string& path) {
-  const auto& values = need(map, key, path);
-  if (values.size() != 1) throw io::BadCheckpoint(path + ": damaged checkpoint (" + key + " is not one value)");
-  return values[0];
-}
-
 }  // namespace
+
+std::string scene_kind_name(config::SceneKind kind) { return kind == config::SceneKind::shear_box ? "shear_box" : "chute"; }
+
+std::string checkpoint_kind(const io::CheckpointData& data) {
+  const auto it = data.attributes.find("kind");
+  return it == data.attributes.end() ? "chute" : it->second;  // written before the shear box had checkpoints
+}
+
+void refuse_other_kind(const config::Scene& scene, const io::CheckpointData& data, const std::string& path) {
+  const std::string kind = checkpoint_kind(data), wanted = scene_kind_name(scene.kind);
+  if (kind != wanted)
+    throw config::InputError(path + ": a " + kind + " checkpoint, but " + scene.source + " is a " + wanted +
+                             " scene (scene.kind): continue it with the scene it was written for");
+}
+
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const std::size_t ei = a.find('\n', i), ej = b.find('\n', j);
+    const std::string la = a.substr(i, ei - i), lb = b.substr(j, ej - j);
+    if (la != lb) return "checkpoint has '" + la + "', the scene '" + lb + "'";
+    if (ei == std::string::npos || ej == std::string::npos) break;
+    i = ei + 1;
+    j = ej + 1;
+  }
+  return "the scenes differ";
+}
 
 std::string trajectory_fingerprint(const config::Scene& scene) {
   config::Scene s = scene;
@@ -61,6 +74,7 @@ io::CheckpointData local_checkpoint(const config::Scene& scene, const dem::State
   io::CheckpointData d;
   d.attributes["scene"] = config::to_toml(scene);
   d.attributes["fingerprint"] = trajectory_fingerprint(scene);
+  d.attributes["kind"] = "chute";
   d.integers["id"].assign(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));
   d.integers["frozen"].assign(p.frozen.begin(), p.frozen.begin() + static_cast<std::ptrdiff_t>(n));
   d.reals["position"] = flatten(p.position, n);
@@ -185,11 +199,11 @@ StoredLayout layout_from_checkpoint(const io::CheckpointData& d, std::size_t par
   const auto owner = d.integers.find("ownership_owner");
   if (owner == d.integers.end()) return layout;
   parallel::OwnershipMap map;
-  const std::uint64_t nx = scalar(d.integers, "ownership_nx", path);
+  const std::uint64_t nx = scalar_entry(d.integers, "ownership_nx", path);
   if (nx < 1 || nx > owner->second.size()) throw io::BadCheckpoint(path + ": damaged checkpoint (ownership map)");
   map.nx = static_cast<int>(nx);
-  map.lx = scalar(d.reals, "ownership_lx", path);
-  map.y_edges = need(d.reals, "ownership_y_edges", path);
+  map.lx = scalar_entry(d.reals, "ownership_lx", path);
+  map.y_edges = need_entry(d.reals, "ownership_y_edges", path);
   map.owner.assign(owner->second.begin(), owner->second.end());
   const auto ranks = layout.rank_counts.size();
   const bool edges_ok = std::all_of(map.y_edges.begin(), map.y_edges.end(), [](double y) { return std::isfinite(y); }) &&
@@ -202,20 +216,22 @@ StoredLayout layout_from_checkpoint(const io::CheckpointData& d, std::size_t par
 }
 
 dem::State state_from_checkpoint(const io::CheckpointData& d, const std::string& path) {
+  if (const std::string kind = checkpoint_kind(d); kind != "chute")
+    throw io::BadCheckpoint(path + ": holds a " + kind + " state, not a chute's");
   dem::State s;
-  const auto& id = need(d.integers, "id", path);
+  const auto& id = need_entry(d.integers, "id", path);
   const std::size_t n = id.size();
-  const auto position = unflatten(need(d.reals, "position", path));
-  const auto velocity = unflatten(need(d.reals, "velocity", path));
-  const auto spin = unflatten(need(d.reals, "spin", path));
-  const auto force = unflatten(need(d.reals, "force", path));
-  const auto torque = unflatten(need(d.reals, "torque", path));
-  const auto& frozen = need(d.integers, "frozen", path);
-  const auto& offset = need(d.integers, "contacts_offset", path);
-  const auto& partner = need(d.integers, "contacts_partner", path);
-  const auto u_t = unflatten(need(d.reals, "contacts_u_t", path));
-  const auto& gravity = need(d.reals, "gravity", path);
-  const auto& box = need(d.reals, "box", path);
+  const auto position = unflatten(need_entry(d.reals, "position", path));
+  const auto velocity = unflatten(need_entry(d.reals, "velocity", path));
+  const auto spin = unflatten(need_entry(d.reals, "spin", path));
+  const auto force = unflatten(need_entry(d.reals, "force", path));
+  const auto torque = unflatten(need_entry(d.reals, "torque", path));
+  const auto& frozen = need_entry(d.integers, "frozen", path);
+  const auto& offset = need_entry(d.integers, "contacts_offset", path);
+  const auto& partner = need_entry(d.integers, "contacts_partner", path);
+  const auto u_t = unflatten(need_entry(d.reals, "contacts_u_t", path));
+  const auto& gravity = need_entry(d.reals, "gravity", path);
+  const auto& box = need_entry(d.reals, "box", path);
   const bool consistent = position.size() == n && velocity.size() == n && spin.size() == n &&
                           force.size() == n && torque.size() == n && frozen.size() == n &&
                           offset.size() == n + 1 && partner.size() == u_t.size() &&
@@ -230,7 +246,7 @@ dem::State state_from_checkpoint(const io::CheckpointData& d, const std::string&
     throw io::BadCheckpoint(path + ": damaged checkpoint (particle ids or frozen flags)");
   for (const char* key : {"position", "velocity", "spin", "force", "torque", "position_at_build", "contacts_u_t",
                           "gravity", "box", "time"}) {
-    const auto& values = need(d.reals, key, path);
+    const auto& values = need_entry(d.reals, key, path);
     if (!std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); }))
       throw io::BadCheckpoint(path + ": damaged checkpoint (" + key + " is not finite)");
   }
@@ -249,16 +265,16 @@ dem::State state_from_checkpoint(const io::CheckpointData& d, const std::string&
   s.contacts.offset.assign(offset.begin(), offset.end());
   s.contacts.partner_id = partner;
   s.contacts.u_t = u_t;
-  s.position_at_build = unflatten(need(d.reals, "position_at_build", path));
+  s.position_at_build = unflatten(need_entry(d.reals, "position_at_build", path));
   if (!s.position_at_build.empty() && s.position_at_build.size() != n)
     throw io::BadCheckpoint(path + ": damaged checkpoint (array sizes disagree)");
   s.gravity = {gravity[0], gravity[1], gravity[2]};
   s.box = {box[0], box[1], box[2]};
-  s.time = scalar(d.reals, "time", path);
-  const std::uint64_t step = scalar(d.integers, "step", path);
+  s.time = scalar_entry(d.reals, "time", path);
+  const std::uint64_t step = scalar_entry(d.integers, "step", path);
   if (step > static_cast<std::uint64_t>(INT64_MAX)) throw io::BadCheckpoint(path + ": damaged checkpoint (step)");
   s.step = static_cast<std::int64_t>(step);
-  s.forces_current = scalar(d.integers, "forces_current", path) != 0;
+  s.forces_current = scalar_entry(d.integers, "forces_current", path) != 0;
   return s;
 }
 

@@ -26,7 +26,7 @@ io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::Stat
                                      const parallel::OwnershipMap* ownership, const parallel::Communicator& comm);
 
 // The state stored in a checkpoint, all ranks' particles; throws io::BadCheckpoint when arrays
-// do not fit together.
+// do not fit together or the checkpoint is not a chute's.
 dem::State state_from_checkpoint(const io::CheckpointData& data, const std::string& path);
 
 // How the checkpoint's particles were shared: particles per rank, in file order (one rank for a
@@ -49,5 +49,16 @@ std::vector<double> restored_statistics(const io::CheckpointData& data, std::siz
 
 // The scene keys that decide the trajectory; a restart refuses a checkpoint whose differ.
 std::string trajectory_fingerprint(const config::Scene& scene);
+
+// The first line where two TOML texts (a checkpoint's fingerprint, the scene's) differ, for the
+// message of a mismatched restart.
+std::string first_difference(const std::string& stored, const std::string& expected);
+
+// "chute" or "shear_box": the engine a checkpoint's state is for (its attribute "kind"; a
+// checkpoint without one is a chute's).
+std::string checkpoint_kind(const io::CheckpointData& data);
+std::string scene_kind_name(config::SceneKind kind);
+// Throws config::InputError (exit 2, one line) when the checkpoint is for another kind of scene.
+void refuse_other_kind(const config::Scene& scene, const io::CheckpointData& data, const std::string& path);
 
 }  // namespace bagnold::app

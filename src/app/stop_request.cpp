@@ -34,11 +34,6 @@ void install_stop_signals() {
   for (const int signal : kStopSignals) set_action(signal, on_signal);
 }
 
-void restore_default_signals() {
-  for (const int signal : kStopSignals) set_action(signal, SIG_DFL);
-  if (g_signal != 0) std::raise(g_signal);
-}
-
 int stop_signal() { return g_signal; }
 
 std::string signal_name(int signal) {

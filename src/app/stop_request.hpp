@@ -14,8 +14,6 @@ namespace bagnold::app {
 // Installs the handlers (SA_RESTART: no system call fails half done); a second SIGINT ends the
 // process at once, for a user who does not want to wait for the checkpoint.
 void install_stop_signals();
-// Gives the signals back their default action; one already received is raised again.
-void restore_default_signals();
 // The signal received so far (0 = none), and its name.
 int stop_signal();
 std::string signal_name(int signal);

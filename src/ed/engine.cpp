@@ -87,9 +87,7 @@ Engine::Engine(const EngineParams& params, std::vector<Vec3> positions, std::vec
     kin_[i] = {r, 0.0, v, 0, -1};
   }
   spin_ = std::move(spins);
-  const std::size_t most = kMostCells * static_cast<std::size_t>(grid_.capacity()) + CellGrid::kCopyWidth;
-  candidates_.reserve(most);
-  contact_time_.resize(most + kLanes - 1);
+  allocate_scratch();
   event_.resize(n);
   last_collision_.assign(n, -kNever);
   burst_.assign(n, 0);
@@ -99,6 +97,12 @@ Engine::Engine(const EngineParams& params, std::vector<Vec3> positions, std::vec
   for (std::size_t i = 0; i < n; ++i) sum_u2 += norm2(peculiar_velocity(i));
   mean_free_time_ = enskog_mean_free_time(volume_fraction(), n ? kMass * sum_u2 / (3.0 * n) : 0.0, diameter());
   rebuild();
+}
+
+void Engine::allocate_scratch() {
+  const std::size_t most = kMostCells * static_cast<std::size_t>(grid_.capacity()) + CellGrid::kCopyWidth;
+  candidates_.reserve(most);
+  contact_time_.resize(most + kLanes - 1);
 }
 
 double Engine::volume_fraction() const {

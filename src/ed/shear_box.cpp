@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -69,6 +70,16 @@ std::string collapse_advice(const config::ShearBoxSpec& s) {
   return advice.str();
 }
 
+EngineParams engine_params(const config::ShearBoxSpec& spec, double length) {
+  EngineParams params;
+  params.length = length;
+  params.e_n = spec.e_n;
+  params.e_t = spec.e_t;
+  params.shear_rate = spec.shear_rate;
+  params.tc_duration = spec.tc_duration;
+  return params;
+}
+
 // Initial fluctuations at temperature T about the streaming flow, spins about −γ̇/2 (Fig. 16).
 Engine start_engine(const config::ShearBoxSpec& spec, const Packing& packing, std::mt19937_64& rng) {
   const std::size_t n = packing.positions.size();
@@ -89,13 +100,26 @@ Engine start_engine(const config::ShearBoxSpec& spec, const Packing& packing, st
     velocities[i] -= mean;
     velocities[i].x += gamma * (packing.positions[i].y - 0.5 * packing.length);
   }
-  EngineParams params;
-  params.length = packing.length;
-  params.e_n = spec.e_n;
-  params.e_t = spec.e_t;
-  params.shear_rate = gamma;
-  params.tc_duration = spec.tc_duration;
-  return Engine(params, packing.positions, std::move(velocities), std::move(spins));
+  return Engine(engine_params(spec, packing.length), packing.positions, std::move(velocities), std::move(spins));
+}
+
+// A saved state that this spec can continue: as many particles, and the blocks its stage has.
+void check_saved(const ShearBoxState& s, std::size_t n) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("saved shear-box state: " + what); };
+  if (s.engine.id.size() != n)
+    bad("holds " + std::to_string(s.engine.id.size()) + " particles, shear_box.count is " + std::to_string(n));
+  const std::size_t begun = s.blocks.size();
+  const bool averaged = s.stage != ShearBoxStage::equilibrate;
+  const std::size_t closed = s.stage == ShearBoxStage::done ? begun : (begun > 0 ? begun - 1 : 0);
+  const bool blocks_fit = s.stage == ShearBoxStage::equilibrate ? begun == 0
+                          : s.stage == ShearBoxStage::average   ? begun >= 1 && begun <= kSubBlocks
+                                                                : begun == kSubBlocks;
+  if (!blocks_fit) bad("its averaging blocks do not fit its stage");
+  for (std::size_t b = 0; b < closed; ++b)
+    if (s.blocks[b].samples == 0) bad("a closed averaging block without snapshots");
+  if (averaged && !(std::isfinite(s.dt_sample) && s.dt_sample > 0.0 && std::isfinite(s.next_sample) &&
+                    std::isfinite(s.t_average) && s.wn_unit > 0.0 && std::isfinite(s.wn_unit)))
+    bad("its sampling interval");
 }
 
 double instantaneous_temperature(const Engine& engine) {
@@ -107,8 +131,12 @@ double instantaneous_temperature(const Engine& engine) {
 
 class Stage {
  public:
-  Stage(std::string name, const Progress& progress, std::uint64_t begin, std::uint64_t end)
-      : name_(std::move(name)), progress_(progress), begin_(begin), end_(end) {}
+  // now: the collision count it is entered at (later than begin in a continued run).
+  Stage(std::string name, const Progress& progress, std::uint64_t begin, std::uint64_t end, std::uint64_t now)
+      : name_(std::move(name)), progress_(progress), begin_(begin), end_(end) {
+    if (end_ > begin_ && now > begin_)
+      next_ = 0.1 * (std::floor(10.0 * static_cast<double>(now - begin_) / static_cast<double>(end_ - begin_)) + 1.0);
+  }
   void report(const Engine& engine, double collisions_per_s) {
     if (!progress_ || end_ == begin_) return;
     const double done = static_cast<double>(engine.collisions() - begin_) / static_cast<double>(end_ - begin_);
@@ -139,21 +167,34 @@ MeanErr mean_err(const std::vector<double>& values) {
   return m;
 }
 
-ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t seed, const Progress& progress) {
+Engine continued_engine(const config::ShearBoxSpec& spec, const ShearBoxState& saved) {
+  validate(spec);
+  const auto n = static_cast<std::size_t>(spec.count);
+  check_saved(saved, n);
+  return Engine(engine_params(spec, box_length(n, spec.phi)), saved.engine);
+}
+
+ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t seed, const ShearBoxHooks& hooks,
+                             const ShearBoxState* resume) {
   validate(spec);
   using clock = std::chrono::steady_clock;
   const auto wall_start = clock::now();
   const auto n = static_cast<std::size_t>(spec.count);
+  const Progress& progress = hooks.progress;
   ShearBoxResult result;
 
-  const Packing packing = spec.start == config::ShearBoxStart::fcc ? fcc_lattice(n, spec.phi)
-                                                                   : random_packing(n, spec.phi, seed, {}, progress);
-  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
-  Engine engine = start_engine(spec, packing, rng);
+  auto start = [&] {
+    const Packing packing = spec.start == config::ShearBoxStart::fcc ? fcc_lattice(n, spec.phi)
+                                                                     : random_packing(n, spec.phi, seed, {}, progress);
+    std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+    return start_engine(spec, packing, rng);
+  };
+  Engine engine = resume ? continued_engine(spec, *resume) : start();
+  const std::uint64_t collisions_before = engine.collisions();
   const auto run_start = clock::now();
   auto rate = [&] {
     const double s = std::chrono::duration<double>(clock::now() - run_start).count();
-    return s > 0.0 ? static_cast<double>(engine.collisions()) / s : 0.0;
+    return s > 0.0 ? static_cast<double>(engine.collisions() - collisions_before) / s : 0.0;
   };
   auto finish = [&](const std::string& state, const std::string& message) {
     result.flow_state = state;
@@ -162,8 +203,8 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
     result.collisions_per_s = rate();
     return result;
   };
-  ClockWatch watch(0, 0.0);
-  std::string reference = "at the start of the run";
+  ClockWatch watch = resume ? ClockWatch(resume->watch) : ClockWatch(0, 0.0);
+  std::string reference = resume ? resume->reference : "at the start of the run";
   // One call of the engine, stopping at the end of a clock window to look at it; false on a failure.
   RunStatus failed = RunStatus::ok;
   std::string stall;
@@ -189,58 +230,97 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
   };
   const auto per_particle = [&](double c) { return static_cast<std::uint64_t>(std::llround(c * static_cast<double>(n))); };
   const std::uint64_t sort_interval = std::max<std::uint64_t>(per_particle(kSortEvery), 1);
-  std::uint64_t next_sort = sort_interval;
+  std::uint64_t next_sort = resume ? resume->next_sort : sort_interval;
   auto keep_sorted = [&] {
     if (engine.collisions() < next_sort) return;
     engine.sort_by_cell();
     next_sort = engine.collisions() + sort_interval;
   };
 
-  // Equilibration.
+  // Everything the run depends on from here, for ShearBoxHooks::pause.
+  ShearBoxStage stage = resume ? resume->stage : ShearBoxStage::equilibrate;
+  std::uint64_t first = resume ? resume->first : 0;
+  double t_average = resume ? resume->t_average : 0.0;
+  double dt_sample = resume ? resume->dt_sample : 0.0;
+  double next_sample = resume ? resume->next_sample : 0.0;
+  ShearBoxRecorder recorder = resume ? ShearBoxRecorder(resume->wn_unit, resume->blocks) : ShearBoxRecorder(1.0);
+  const StateMaker state = [&] {
+    ShearBoxState s;
+    s.engine = engine.state();
+    s.stage = stage;
+    s.next_sort = next_sort;
+    s.watch = watch.reading();
+    s.reference = reference;
+    s.first = first;
+    s.t_average = t_average;
+    s.dt_sample = dt_sample;
+    s.next_sample = next_sample;
+    s.wn_unit = recorder.wn_unit();
+    s.blocks = recorder.blocks();
+    return s;
+  };
+  auto stop_asked = [&] { return hooks.pause && hooks.pause(engine.collisions(), state); };
+  auto stopped = [&] {
+    result.stopped = true;
+    result.wall_s = std::chrono::duration<double>(clock::now() - wall_start).count();
+    result.collisions_per_s = rate();
+    return result;
+  };
+
   const std::uint64_t equilibrated = per_particle(spec.equilibrate_collisions_per_particle);
-  Stage equilibrate("equilibrate", progress, 0, equilibrated);
-  while (engine.collisions() < equilibrated) {
-    if (!step(std::min(equilibrated, next_sort), kForever, nullptr)) return fail();
-    keep_sorted();
-    equilibrate.report(engine, rate());
+  if (stage == ShearBoxStage::equilibrate) {
+    Stage equilibrate("equilibrate", progress, 0, equilibrated, engine.collisions());
+    if (stop_asked()) return stopped();
+    while (engine.collisions() < equilibrated) {
+      if (!step(std::min(equilibrated, next_sort), kForever, nullptr)) return fail();
+      keep_sorted();
+      equilibrate.report(engine, rate());
+      if (stop_asked()) return stopped();
+    }
+    // Snapshots every dt_sample in the averaging: about one per N collisions, two mean free times.
+    if (equilibrated > 0) {
+      dt_sample = engine.time() * static_cast<double>(n) / static_cast<double>(equilibrated);
+    } else {
+      const double t0 = engine.time();
+      while (engine.collisions() < n)
+        if (!step(n, kForever, nullptr)) return fail();
+      dt_sample = engine.time() - t0;
+    }
+    reference = watch.last() > 0.0 ? "just before production" : "at the start of production";
+    watch.rebase();
+    recorder = ShearBoxRecorder(std::sqrt(instantaneous_temperature(engine)));
+    first = engine.collisions();
+    t_average = next_sample = engine.time();
+    stage = ShearBoxStage::average;
   }
 
   // Averaging: kSubBlocks sub-blocks of equal collision count, kPerBlock of them to each of the
-  // kBlocks blocks; snapshots every dt_sample (about one per N collisions, two mean free times).
-  double dt_sample;
-  if (equilibrated > 0) {
-    dt_sample = engine.time() * static_cast<double>(n) / static_cast<double>(equilibrated);
-  } else {
-    const double t0 = engine.time();
-    while (engine.collisions() < n)
-      if (!step(n, kForever, nullptr)) return fail();
-    dt_sample = engine.time() - t0;
-  }
-  reference = watch.last() > 0.0 ? "just before production" : "at the start of production";
-  watch.rebase();
-  ShearBoxRecorder recorder(std::sqrt(instantaneous_temperature(engine)));
-  const std::uint64_t first = engine.collisions();
+  // kBlocks blocks. A continued run goes on in the sub-block it stopped in.
   const std::uint64_t total = std::max<std::uint64_t>(per_particle(spec.collisions_per_particle), kSubBlocks);
-  Stage averaging("average", progress, first, first + total);
-  const double t_average = engine.time();
-  double next_sample = engine.time();
-  for (int sub = 0; sub < kSubBlocks; ++sub) {
-    const std::uint64_t end = first + total * static_cast<std::uint64_t>(sub + 1) / kSubBlocks;
-    recorder.begin_block(engine.time());
-    while (engine.collisions() < end) {
-      if (!step(std::min(end, next_sort), next_sample, &recorder)) return fail();
-      if (engine.time() >= next_sample) {
-        recorder.sample(engine);
-        next_sample += dt_sample;
+  if (stage == ShearBoxStage::average) {
+    Stage averaging("average", progress, first, first + total, engine.collisions());
+    const int begun = static_cast<int>(recorder.blocks().size());
+    for (int sub = std::max(begun - 1, 0); sub < kSubBlocks; ++sub) {
+      const std::uint64_t end = first + total * static_cast<std::uint64_t>(sub + 1) / kSubBlocks;
+      if (sub >= begun) recorder.begin_block(engine.time());
+      while (engine.collisions() < end) {
+        if (!step(std::min(end, next_sort), next_sample, &recorder)) return fail();
+        if (engine.time() >= next_sample) {
+          recorder.sample(engine);
+          next_sample += dt_sample;
+        }
+        keep_sorted();
+        averaging.report(engine, rate());
+        if (stop_asked()) return stopped();
       }
-      keep_sorted();
-      averaging.report(engine, rate());
+      if (recorder.blocks().back().samples == 0) recorder.sample(engine);
+      recorder.end_block(engine.time());
     }
-    if (recorder.blocks().back().samples == 0) recorder.sample(engine);
-    recorder.end_block(engine.time());
+    stage = ShearBoxStage::done;
   }
   const std::string overlap = engine.find_overlap();
   if (!overlap.empty()) return finish("overlap", overlap);
+  if (hooks.finished) hooks.finished(state);
 
   // Summary: the verdict from the sub-blocks, the bulk values from the blocks.
   const BoxDescription box{n, engine.length(), spec.shear_rate};

@@ -17,3 +17,6 @@ add_test(NAME safety COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_s
                              ${PROJECT_SOURCE_DIR}/input)
 set_tests_properties(safety PROPERTIES LABELS cli TIMEOUT 900
                      ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+add_test(NAME shear_box_restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_shear_box_restart.py
+                                        $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR}/input)
+set_tests_properties(shear_box_restart PROPERTIES LABELS cli TIMEOUT 900)

@@ -7,9 +7,10 @@ set(fuzz_main $<IF:$<BOOL:${BAGNOLD_FUZZ}>,,${CMAKE_CURRENT_SOURCE_DIR}/replay_m
 add_executable(fuzz_scene fuzz_scene.cpp ${fuzz_main})
 target_link_libraries(fuzz_scene PRIVATE bagnold_config)
 
-add_executable(fuzz_checkpoint fuzz_checkpoint.cpp ${PROJECT_SOURCE_DIR}/src/app/state_checkpoint.cpp ${fuzz_main})
+add_executable(fuzz_checkpoint fuzz_checkpoint.cpp ${PROJECT_SOURCE_DIR}/src/app/state_checkpoint.cpp
+                               ${PROJECT_SOURCE_DIR}/src/app/shear_box_checkpoint.cpp ${fuzz_main})
 target_link_libraries(fuzz_checkpoint PRIVATE bagnold_io bagnold_config bagnold_diagnostics bagnold_dem
-                                              bagnold_parallel)
+                                              bagnold_parallel bagnold_ed)
 
 if(BAGNOLD_FUZZ)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)

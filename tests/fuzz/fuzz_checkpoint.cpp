@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Fuzz target: any bytes as a checkpoint file, taken as far as a run takes it before stepping:
-// the file, the particle state, the rank layout, the scene it carries and its statistics.
+// the file, the particle state, the rank layout, the scene it carries and its statistics; for a
+// shear box's, its state and the engine continued from it.
 // Everything must be accepted or refused with BadCheckpoint / InputError; nothing may crash.
 // With BAGNOLD_FUZZ_SEAL=1 in the environment each input is given a valid header first, so that
 // mutations get past the checksum into HDF5 and into the validation behind it.
@@ -12,7 +13,9 @@
 #include <fstream>
 #include <string>
 
+#include "../../src/app/shear_box_checkpoint.hpp"
 #include "../../src/app/state_checkpoint.hpp"
+#include "bagnold/ed/shear_box.hpp"
 #include "bagnold/config/load.hpp"
 #include "bagnold/diagnostics/bins.hpp"
 #include "bagnold/diagnostics/chute_statistics.hpp"
@@ -20,9 +23,23 @@
 
 namespace {
 
+// A shear box's: the state, and the engine built from it under the scene it carries.
+void load_shear_box_as_a_run_would(const bagnold::io::CheckpointData& data, const std::string& path) {
+  using namespace bagnold;
+  const ed::ShearBoxState state = app::shear_box_state_from_checkpoint(data, path);
+  const auto scene_text = data.attributes.find("scene");
+  if (scene_text == data.attributes.end()) return;
+  const config::Scene scene = config::parse_scene(scene_text->second, path);
+  try {
+    (void)ed::continued_engine(scene.shear_box, state);
+  } catch (const std::invalid_argument&) {  // a run refuses it as a BadCheckpoint
+  }
+}
+
 void load_as_a_run_would(const std::string& path) {
   using namespace bagnold;
   const io::CheckpointData data = io::read_checkpoint(path);
+  if (app::checkpoint_kind(data) == "shear_box") return load_shear_box_as_a_run_would(data, path);
   const dem::State state = app::state_from_checkpoint(data, path);
   (void)app::layout_from_checkpoint(data, state.particles.n_owned, path);
   const auto scene_text = data.attributes.find("scene");

@@ -17,6 +17,14 @@ class BondOrder {
   void add(const Vec3& n);
   void merge(const BondOrder& other);
   std::uint64_t bonds() const { return bonds_; }
+  // The running sums, to save and restore (shear_box_state.hpp).
+  const diagnostics::Harmonics6& sum() const { return sum_; }
+  static BondOrder restored(const diagnostics::Harmonics6& sum, std::uint64_t bonds) {
+    BondOrder b;
+    b.sum_ = sum;
+    b.bonds_ = bonds;
+    return b;
+  }
   // Q6 = [4π/13 Σ_m |⟨Y_6m⟩|²]^(1/2), ⟨·⟩ the mean over the bonds added (Eq. 3).
   double q6() const;
 

@@ -72,6 +72,17 @@ class ClockWatch {
   std::uint64_t window() const { return window_; }
   double fraction() const { return fraction_; }
 
+  // The open window and the τ's so far, to save and restore (shear_box_state.hpp).
+  struct Reading {
+    std::uint64_t start = 0;
+    double start_time = 0.0, reference = 0.0, last = 0.0;
+  };
+  Reading reading() const { return {start_, start_time_, reference_, last_}; }
+  explicit ClockWatch(const Reading& r) : ClockWatch(r.start, r.start_time) {
+    reference_ = r.reference;
+    last_ = r.last;
+  }
+
  private:
   std::uint64_t window_;
   double fraction_;

@@ -85,6 +85,8 @@ class CellGrid {
   // Cell of a position already wrapped into [0, L)³ (clamped against round-off at L).
   int cell_of(const Vec3& r) const;
 
+  // A particle's place among its cell's members (−1: in none).
+  std::int32_t slot_of(std::int32_t particle) const { return slot_of_[particle]; }
   std::span<const std::int32_t> members(int cell) const {
     const std::int32_t* b = block(cell);
     return {b + 1, static_cast<std::size_t>(b[0])};

@@ -56,6 +56,7 @@
 #include "bagnold/ed/cell_grid.hpp"
 #include "bagnold/ed/collision_rule.hpp"
 #include "bagnold/ed/contact_scan.hpp"
+#include "bagnold/ed/engine_state.hpp"
 #include "bagnold/ed/event_tree.hpp"
 #include "bagnold/ed/lees_edwards.hpp"
 
@@ -99,17 +100,16 @@ class CollisionObserver {
   virtual void on_boundary_crossing(const BoundaryCrossing&) {}
 };
 
-struct EngineStats {
-  std::uint64_t collisions = 0, crossings = 0, stale_events = 0, window_events = 0;
-  std::uint64_t time_reversals = 0;    // events found earlier than the clock: must stay 0
-  double largest_contact_error = 0.0;  // max |r_ij/σ − 1| over collisions
-};
-
 class Engine {
  public:
   // Positions are wrapped into the box; velocities are lab-frame (streaming included); spins ω.
   Engine(const EngineParams& params, std::vector<Vec3> positions, std::vector<Vec3> velocities,
          std::vector<Vec3> spins);
+  // Continues from a saved state (engine_state.hpp) under the same params; throws
+  // std::invalid_argument naming what does not fit together.
+  Engine(const EngineParams& params, const EngineState& saved);
+  // The state between two calls of run(), to continue from.
+  EngineState state() const;
 
   // Processes events until the total collision count reaches until_collisions or the next event lies
   // beyond until_time (the clock then stops at until_time), or a failure.
@@ -191,6 +191,7 @@ class Engine {
     tree_.update(i, collision ? e.collision_time : e.crossing_time, collision ? e.partner : -1);
   }
   void rebuild();  // cells, predictions and tree from the present state
+  void allocate_scratch();
   RunStatus collide(std::int32_t i, std::int32_t j, CollisionObserver* observer);
   void cross(std::int32_t i, CollisionObserver* observer);
   void pass_window_event();

@@ -47,6 +47,11 @@ class LeesEdwards {
     set_interval(shear_rate_ > 0.0 ? k_ + 1 : k_ - 1, t);
   }
 
+  // The interval k and the time it began: with them a restart is in the same interval, to the bit.
+  std::int64_t interval() const { return k_; }
+  double interval_begin() const { return t_event_; }
+  void restore(std::int64_t k, double begin) { set_interval(k, begin); }
+
   // Brings a pair separation dr = r_i − r_j and relative velocity dv = v_i − v_j at time t to the
   // nearest image: first through the sliding y faces, then the plain periodic x and z faces.
   void minimum_image(Vec3& dr, Vec3& dv, double t) const {

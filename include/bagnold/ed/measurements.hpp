@@ -48,6 +48,9 @@ class ShearBoxRecorder : public CollisionObserver {
  public:
   // wn_unit: the velocity unit of the f(w_n) bins (wn_distribution.hpp).
   explicit ShearBoxRecorder(double wn_unit) : wn_unit_(wn_unit) {}
+  // Continues the blocks of a saved run, the last one open.
+  ShearBoxRecorder(double wn_unit, std::vector<Block> blocks) : wn_unit_(wn_unit), blocks_(std::move(blocks)) {}
+  double wn_unit() const { return wn_unit_; }
 
   void begin_block(double time);
   void end_block(double time);

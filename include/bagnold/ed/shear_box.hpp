@@ -17,6 +17,8 @@
 
 #include "bagnold/config/scene.hpp"
 #include "bagnold/ed/box_state.hpp"
+#include "bagnold/ed/engine.hpp"
+#include "bagnold/ed/shear_box_state.hpp"
 
 namespace bagnold::ed {
 
@@ -30,6 +32,7 @@ struct ShearBoxResult {
   std::string flow_state;
   std::string order;            // "random" or "ordered": ordered when Q6 > kOrderedQ6
   std::string failure_message;  // one line explaining a failure (empty if none)
+  bool stopped = false;          // ShearBoxHooks::pause asked to stop: nothing below is filled in
   std::uint64_t collisions = 0;  // in the averaging stage
   double wall_s = 0;             // whole run, packing included
   double collisions_per_s = 0;   // equilibration + averaging collisions over their wall time
@@ -51,6 +54,19 @@ struct ShearBoxResult {
 inline constexpr double kOrderedQ6 = 0.15;
 
 using Progress = std::function<void(const std::string& line)>;
+// Makes the state to save (a copy of every array: call it only to save).
+using StateMaker = std::function<ShearBoxState()>;
+
+struct ShearBoxHooks {
+  Progress progress;
+  // Asked at the start of equilibration and at every pause of the engine after it, at most
+  // kClockWindow collisions apart, with the collision count so far (equilibration included): true
+  // stops the run there (ShearBoxResult::stopped); a run continued from that state ends as one that
+  // never stopped.
+  std::function<bool(std::uint64_t collisions, const StateMaker& state)> pause;
+  // Once, when the averaging is over and found no overlap: the final state.
+  std::function<void(const StateMaker& state)> finished;
+};
 
 // Mean and one standard deviation (n − 1) of block values.
 MeanErr mean_err(const std::vector<double>& values);
@@ -58,7 +74,13 @@ MeanErr mean_err(const std::vector<double>& values);
 inline constexpr const char* kErrorConvention =
     "err = one standard deviation of the block means (the paper's bar is mean ± err)";
 
-// Throws std::invalid_argument naming the shear_box key of a bad spec.
-ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t seed, const Progress& progress);
+// The engine that a state saved by this spec continues; throws std::invalid_argument naming what
+// does not fit (the spec's particle count, the stage's blocks, the engine's arrays).
+Engine continued_engine(const config::ShearBoxSpec& spec, const ShearBoxState& saved);
+
+// Throws std::invalid_argument naming the shear_box key of a bad spec, or what does not fit in a
+// saved state. `resume`: a state saved by this spec and seed to continue from (no packing then).
+ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t seed, const ShearBoxHooks& hooks,
+                             const ShearBoxState* resume = nullptr);
 
 }  // namespace bagnold::ed

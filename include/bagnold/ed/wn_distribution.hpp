@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace bagnold::ed {
@@ -34,6 +35,19 @@ class WnDistribution {
   void add(double w_n);
   void merge(const WnDistribution& other);
   std::uint64_t count() const { return count_; }
+  // The histogram as it stands, to save and restore (shear_box_state.hpp).
+  double unit() const { return unit_; }
+  double bin_width() const { return bin_width_; }
+  const std::vector<std::uint64_t>& counts() const { return counts_; }
+  double sum_w2() const { return sum_w2_; }
+  static WnDistribution restored(double unit, double bin_width, std::vector<std::uint64_t> counts,
+                                 std::uint64_t count, double sum_w2) {
+    WnDistribution w(unit, 0, bin_width);
+    w.counts_ = std::move(counts);
+    w.count_ = count;
+    w.sum_w2_ = sum_w2;
+    return w;
+  }
 
   // Bin edges, in units of √(T/m), and f (area 1 over the bins).
   std::vector<double> edges(double temperature) const;

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// A shear-box run's state (ed/shear_box_state.hpp) <-> the checkpoint file's arrays, and the
+// checks a restart makes before it continues one. The checkpoint has the attribute kind =
+// "shear_box"; per-particle arrays are in the engine's present order (x, y, z interleaved).
+#pragma once
+
+#include <string>
+
+#include "bagnold/config/scene.hpp"
+#include "bagnold/ed/shear_box_state.hpp"
+#include "bagnold/io/checkpoint_file.hpp"
+
+namespace bagnold::app {
+
+// The state's arrays and the scene's attributes (scene, fingerprint, kind); the caller adds
+// how the run was started and how far it is.
+io::CheckpointData shear_box_checkpoint(const config::Scene& scene, const ed::ShearBoxState& state);
+
+// Throws io::BadCheckpoint (exit 2) when an entry is missing or does not fit the others.
+ed::ShearBoxState shear_box_state_from_checkpoint(const io::CheckpointData& data, const std::string& path);
+
+// Throws config::InputError (exit 2) unless the checkpoint was written for this scene's trajectory
+// (only run.steps, run.wall_limit, run.thermo_every and output.* may change).
+void refuse_other_shear_box(const config::Scene& scene, const io::CheckpointData& data, const std::string& path);
+
+}  // namespace bagnold::app
