@@ -5,6 +5,7 @@ start file is refused with exit 2 and one line, within seconds, writing nothing,
 on two; a run too big for this machine's memory is refused before allocation with its estimate;
 output above output.size_warning_gb is warned about; a blow-up names the last checkpoint to go on
 from; a frictionless e_n = 0.9 chute that keeps accelerating gets the verdict "accelerating".
+The shear box's checkpoints take the same damage (DamagedShearBoxCheckpoints).
 Usage: test_hardening.py BAGNOLD_BINARY INPUT_DIR BAD_SCENES_DIR"""
 import glob
 import json
@@ -106,6 +107,48 @@ class DamagedStartFiles(Refusals):
 
     def test_a_directory_as_checkpoint(self):
         self.assert_refused(self.start_from(self.tmp.name), "not a file")
+
+
+class DamagedShearBoxCheckpoints(DamagedStartFiles):
+    """The shear box's reader (--restart; it has no run.initial) against the same damage."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.made = tempfile.TemporaryDirectory()
+        cls.good = os.path.join(cls.made.name, "good", "checkpoint.h5")
+        r = bagnold("run", os.path.join(INPUT, "shear_box.toml"), "--out", os.path.dirname(cls.good),
+                    "--set", "shear_box.count=62", "--set", "shear_box.equilibrate_collisions_per_particle=20",
+                    "--set", "shear_box.collisions_per_particle=40")
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.made.cleanup()
+
+    def start_from(self, path):
+        return bagnold("run", os.path.join(INPUT, "shear_box.toml"), "--out", self.out, "--restart", path)
+
+    def damaged(self, name, change):
+        path = os.path.join(self.tmp.name, name)
+        with open(self.good, "rb") as f:
+            data = bytearray(f.read())
+        with open(path, "wb") as f:
+            f.write(change(data))
+        return path
+
+    def test_every_sixteenth_truncation(self):
+        size = os.path.getsize(self.good)
+        for k in range(1, 16):
+            path = self.damaged(f"cut{k}.h5", lambda d: d[:size * k // 16])
+            self.assert_refused(self.start_from(path), path)
+
+    def test_flipped_bytes_in_header_and_body(self):
+        for at in (0, 20, 40, 600, 5000, 30000):
+            def flip(d, at=at):
+                d[at] ^= 0x04
+                return d
+            path = self.damaged(f"flip{at}.h5", flip)
+            self.assert_refused(self.start_from(path), path)
 
 
 class Resources(Refusals):

@@ -5,8 +5,8 @@ by run.wall_limit (a chain of segments, as SLURM runs it) or killed after a peri
 (output.checkpoint_every, in collisions) continues with the printed command or --restart to the
 result of an uninterrupted run: summary.json but for its timing fields (and the settings of the
 segments: run.wall_limit, output.*), every dataset and attribute of profiles.h5 (the scene attribute
-apart, for the same reason) and every array of the final checkpoint. A checkpoint of another kind or another scene is refused
-with exit 2 and one line.
+apart, for the same reason) and every array of the final checkpoint. A checkpoint of another kind or another scene, or one
+damaged behind a valid checksum, is refused with exit 2 and one line.
 Usage: test_shear_box_restart.py BAGNOLD_BINARY INPUT_DIR"""
 import json
 import os
@@ -59,6 +59,22 @@ def arrays(directory):
         out = {f"{group}/{k}": f[group][k][()] for group in ("reals", "integers") for k in f[group]}
         out["finished"] = f["attributes"].attrs["finished"]
     return out
+
+
+def fnv1a64(data):
+    h = 14695981039346656037
+    for b in data:
+        h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def reseal(path):
+    """Rewrites the 512-byte header of a checkpoint changed with h5py (src/io/checkpoint_file.cpp)."""
+    with open(path, "r+b") as f:
+        data = f.read()
+        text = "bagnold checkpoint\nformat 2\nbytes %d\nfnv1a64 %016x\n" % (len(data), fnv1a64(data[512:]))
+        f.seek(0)
+        f.write(text.encode().ljust(512, b"\0"))
 
 
 def stop_command(stdout):
@@ -159,6 +175,36 @@ class ShearBoxRestart(unittest.TestCase):
         self.assertEqual(len(lines), 1, r.stderr)
         self.assertIn(fragment, lines[0])
         self.assertFalse(os.path.exists(out), "a refused restart writes nothing")
+
+    def test_sealed_but_inconsistent_states_are_refused(self):
+        """Damage that passes the checksum (written by h5py, header rewritten) is found by the reader
+        or by the engine it builds."""
+        def value(name, v):
+            def change(f):
+                data = f[name][()]
+                data[0] = v
+                del f[name]
+                f[name] = data
+            return change
+        changes = {"missing_cell": lambda f: f["integers"].__delitem__("cell"),
+                   "short_partner": lambda f: (lambda d: (f["integers"].__delitem__("partner"),
+                                                          f["integers"].create_dataset("partner", data=d[:-1])))(
+                                                              f["integers"]["partner"][()]),
+                   "cell_outside": value("integers/cell", 2**40),
+                   "slot_out_of_sequence": value("integers/slot", 99),
+                   "stage": value("integers/stage", 7),
+                   "position_nan": value("reals/position", float("nan")),
+                   "blocks_cut": lambda f: (lambda d: (f["reals"].__delitem__("blocks"),
+                                                       f["reals"].create_dataset("blocks", data=d[:-1])))(
+                                                           f["reals"]["blocks"][()])}
+        for name, change in changes.items():
+            with self.subTest(damage=name):
+                path = os.path.join(self.tmp, name + ".h5")
+                shutil.copy(os.path.join(self.whole, "checkpoint.h5"), path)
+                with h5py.File(path, "r+") as f:
+                    change(f)
+                reseal(path)
+                self.refused("--restart", path, fragment=path)
 
     def test_a_checkpoint_of_another_scene_is_refused(self):
         self.refused("--restart", os.path.join(self.whole, "checkpoint.h5"), "--set", "shear_box.e_n=0.7",
