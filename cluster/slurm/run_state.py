@@ -5,7 +5,8 @@
 "STATE STEPS TARGET":
   new        nothing to continue from: start the run
   resumable  DIR/checkpoint.h5 is there and the run has not reached TARGET: --restart from it
-  done       summary.json shows TARGET steps (or statistics converged, or an event-driven run ended)
+  done       summary.json shows TARGET steps (or statistics converged, or an event-driven run ended:
+             the shear box writes its summary only at the end; stopped, it leaves a checkpoint alone)
   failed     summary.json records a numerical failure (exit 3): do not continue
 TARGET = run.equilibrate_steps + run.steps of the scene on stdin (the chute's summary "steps"
 counts both); STEPS = summary.json "steps" (0 when there is none).

@@ -170,6 +170,8 @@ class RunState(unittest.TestCase):
 
     def test_event_driven_run_is_done_once_it_has_a_summary(self):
         self.assertEqual(self.state(kind="shear_box"), ["new", "0", "0"])
+        # Stopped (wall limit, signal): a checkpoint and no summary yet.
+        self.assertEqual(self.state(kind="shear_box", checkpoint=True), ["resumable", "0", "0"])
         self.assertEqual(self.state(kind="shear_box", summary={"engine": "event_driven"}), ["done", "0", "0"])
 
 

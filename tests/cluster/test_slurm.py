@@ -5,7 +5,8 @@ configuration (own munge socket and key, free ports, state under a temporary fol
   1. a job-array sweep (cluster/slurm/sweep.sh) over two tiny chutes (22 and 24 degrees, 1000 steps,
      1 task each, srun when it offers pmix, else mpirun) and one tiny event-driven shear box;
   2. one chained run on 2 tasks (mpirun) whose wall limit is a few times shorter than its stepping time, so it
-     checkpoints, submits its successor and continues until run.steps;
+     checkpoints, submits its successor and continues until run.steps; and a chained shear box on 1 task,
+     whose summary.json must equal that of the same box run in one go;
   3. the same sweep again, which finds every run done and only says so;
 then cluster/collect.py, and checks: every run has a summary.json, the chained run reached its
 step count over >= 2 jobs, the CSV and the HDF5 have one row per run with the values set.
@@ -290,6 +291,41 @@ def main():
         check(bool(log) and log[-1].get("state") == "done"
               and all(j.get("state") == "interrupted" and j.get("next") for j in log[:-1]),
               "chain: each job but the last submitted a successor, the last is done")
+
+        # 2b. a shear-box chain on 1 task, about four wall limits at the sweep's collision rate (its
+        # runs are short, so the rate is a low estimate); it must end as the same box run in one go
+        # does (summary.json but for its timing fields).
+        box_rate = summaries["shear/box"].get("collisions_per_s", 0)
+        box_per_particle = int(min(2e4, max(2e3, 4 * CHAIN_WALL_S * box_rate / 100)))
+        box_sets = ["--set", "shear_box.count=100", "--set", "shear_box.equilibrate_collisions_per_particle=200",
+                    "--set", f"shear_box.collisions_per_particle={box_per_particle}"]
+        box_run = os.path.join(tmp, "box_chain", "run")
+        os.makedirs(os.path.dirname(box_run))
+        r = subprocess.run(["sbatch", "--parsable", "--ntasks=1", "--time=5:00",
+                            f"--output={os.path.dirname(box_run)}/slurm-%j.out",
+                            os.path.join(SOURCE, "cluster", "slurm", "run.sbatch"), scenes["shear/box"], box_run,
+                            *box_sets], env=chain_env, capture_output=True, text=True, timeout=60)
+        check(r.returncode == 0, f"shear-box chain submitted ({r.stderr.strip()})")
+        check(wait_until_idle(slurm, 240), f"shear-box chain done within 240 s ({slurm.jobs()})")
+        log = chain_log(box_run)
+        print("shear-box chain: " + ", ".join(f"{j.get('job')}:{j.get('state')}" for j in log))
+        check(len(log) >= 2 and log[-1].get("state") == "done"
+              and all(j.get("state") == "interrupted" and j.get("next") for j in log[:-1]),
+              f"shear-box chain: {len(log)} >= 2 jobs, each but the last submitted a successor")
+        whole = os.path.join(tmp, "box_whole")
+        r = subprocess.run([BINARY, "run", scenes["shear/box"], *box_sets, "--out", whole], capture_output=True,
+                           text=True, timeout=300)
+
+        def box_summary(run):
+            path = os.path.join(run, "summary.json")
+            s = json.load(open(path)) if os.path.exists(path) else {}
+            for key in ("wall_s", "collisions_per_s"):
+                s.pop(key, None)
+            s.get("scene", {}).get("run", {}).pop("wall_limit", None)
+            s.get("scene", {}).pop("output", None)
+            return s
+        check(r.returncode == 0 and box_summary(whole) and box_summary(whole) == box_summary(box_run),
+              "shear-box chain: summary.json as the uninterrupted run's")
 
         # 3. the same sweep again: nothing left to do
         r = subprocess.run(sweep_cmd, env=env, capture_output=True, text=True, timeout=60)
