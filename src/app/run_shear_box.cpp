@@ -75,7 +75,7 @@ int run_shear_box(const config::Scene& scene, const RunOptions& options) {
   const auto every = static_cast<std::uint64_t>(std::max<std::int64_t>(scene.output.checkpoint_every, 0));
   std::uint64_t next_checkpoint = every;
   if (resume && every > 0) next_checkpoint = (resume->engine.stats.collisions / every + 1) * every;
-  std::uint64_t checkpoint_collisions = resume ? resume->engine.stats.collisions : ~0ull;
+  std::uint64_t checkpoint_collisions = ~0ull;  // of the last checkpoint this run wrote
   ed::ShearBoxHooks hooks;
   hooks.progress = [](const std::string& line) { spdlog::info("{}", line); };
   hooks.pause = [&](std::uint64_t collisions, const ed::StateMaker& state) {
