@@ -99,7 +99,8 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   dem::Engine engine(scene, state, comm);
   if (start.layout.ownership) engine.adopt_ownership(*start.layout.ownership);
   // Every rank bins from the same origin: the top of the whole base.
-  diagnostics::ChuteStatistics stats(scene, diagnostics::chute_bins(scene, comm.max(diagnostics::base_top(state.particles))));
+  const double base_top = comm.max(diagnostics::base_top(state.particles));
+  diagnostics::ChuteStatistics stats(scene, diagnostics::chute_bins(scene, base_top));
   const std::size_t statistics_block = diagnostics::BinSums(stats.bins().count).values().size();
   const diagnostics::SumAll sum_all = [&comm](std::vector<double>& v) { comm.sum(v); };
 
@@ -126,7 +127,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     }
     if (!stats.unpack(mine)) throw config::InputError(options.restart + ": its statistics do not fit this scene's bins");
   }
-  const EscapeBounds escape = escape_bounds(scene, comm.max(diagnostics::base_top(state.particles)));
+  const EscapeBounds escape = escape_bounds(scene, base_top);
   check_on_all(comm, [&] { check_escape(scene, state, escape, true); });
 
   nlohmann::json summary;
@@ -215,6 +216,12 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     }
     frame.total = comm.max(rows);
     frame.diameter = kDiameter;
+    frame.attributes = {{"units", "d = m = g = 1: lengths in d, masses in m, times in sqrt(d/g); box_x, box_z "
+                                  "the periodic lengths"},
+                        {"frame", "x flow (down the incline), y normal to the base, z vorticity (across the flow); "
+                                  "periodic in x and z"},
+                        {"base_top_is", "highest frozen-particle centre + d/2: where profiles.h5's y starts"}};
+    frame.numbers = {{"box_x", {state.box.lx}}, {"box_z", {state.box.lz}}, {"base_top", {base_top}}};
     io::append_snapshot(out + "/snapshots.h5", out + "/snapshots.xmf", frame);
   };
   const std::int64_t snapshot_every = scene.output.snapshot_every;

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bagnold/config/load.hpp"
+#include "bagnold/ed/packing.hpp"
 #include "bagnold/ed/shear_box.hpp"
 #include "bagnold/io/checkpoint_file.hpp"
 #include "bagnold/io/json_file.hpp"
@@ -141,7 +142,9 @@ int run_shear_box(const config::Scene& scene, const RunOptions& options) {
     profiles.datasets.push_back({"collisions/wn_edges", {r.wn_edges.size()}, r.wn_edges, "bin edges of w_n/sqrt(T/m)"});
   }
   profiles.attributes = {{"scene", config::to_toml(scene)}, {"units", "d = m = 1, time 1/shear rate"},
-                         {"engine", "event_driven"}};
+                         {"engine", "event_driven"}, {"frame", kShearBoxFrame}};
+  profiles.numbers = {{"box_length", {ed::box_length(static_cast<std::size_t>(spec.count), spec.phi)}},
+                      {"shear_rate", {spec.shear_rate}}};
   if (!profiles.datasets.empty()) io::write_profiles(out_dir + "/profiles.h5", profiles);
 
   if (!r.failure_message.empty()) {

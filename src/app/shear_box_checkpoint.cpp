@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bagnold/config/load.hpp"
+#include "bagnold/ed/packing.hpp"
 #include "checkpoint_entries.hpp"
 #include "state_checkpoint.hpp"
 
@@ -79,6 +80,9 @@ io::CheckpointData shear_box_checkpoint(const config::Scene& scene, const ed::Sh
   d.attributes["fingerprint"] = trajectory_fingerprint(scene);
   d.attributes["kind"] = "shear_box";
   d.attributes["collapse_reference"] = s.reference;
+  d.attributes["units"] = "d = m = 1, time 1/shear rate";
+  d.attributes["frame"] = kShearBoxFrame;
+  d.reals["box_length"] = {ed::box_length(e.id.size(), scene.shear_box.phi)};
   d.integers["id"] = widened(e.id);
   d.reals["position"] = flat(e.position);
   d.reals["own_time"] = e.own_time;

@@ -12,6 +12,11 @@
 
 namespace bagnold::app {
 
+// The axes of the shear box, as its files state them.
+inline constexpr const char* kShearBoxFrame =
+    "x flow (u_x = shear_rate (y - L/2)), y gradient (Lees-Edwards: the images above and below slide by "
+    "+-shear_rate L t in x), z vorticity; a cube of side box_length, periodic";
+
 // The state's arrays and the scene's attributes (scene, fingerprint, kind); the caller adds
 // how the run was started and how far it is.
 io::CheckpointData shear_box_checkpoint(const config::Scene& scene, const ed::ShearBoxState& state);

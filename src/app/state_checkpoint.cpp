@@ -75,6 +75,9 @@ io::CheckpointData local_checkpoint(const config::Scene& scene, const dem::State
   d.attributes["scene"] = config::to_toml(scene);
   d.attributes["fingerprint"] = trajectory_fingerprint(scene);
   d.attributes["kind"] = "chute";
+  d.attributes["units"] = "d = m = g = 1: lengths in d, masses in m, times in sqrt(d/g)";
+  d.attributes["frame"] = "x flow (down the incline), y normal to the base, z vorticity (across the flow); box = "
+                          "(periodic length in x, in z, lowest y); gravity tilted by the chute angle";
   d.integers["id"].assign(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));
   d.integers["frozen"].assign(p.frozen.begin(), p.frozen.begin() + static_cast<std::ptrdiff_t>(n));
   d.reals["position"] = flatten(p.position, n);

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "bagnold/diagnostics/profile_file.hpp"
 
-#include <spdlog/fmt/fmt.h>
-
 #include "bagnold/diagnostics/bulk.hpp"
 #include "bagnold/diagnostics/profiles.hpp"
 
@@ -90,14 +88,17 @@ io::ProfileFile profile_file(const Reduced& r, const std::string& scene_toml) {
   add("series/kinetic_energy", {energy.size()}, energy, "kinetic energy per flowing particle, with rotation [m g d]");
   add("series/mass_flux", {flux.size()}, flux, "sum m u_x / (lx lz) over the flowing particles");
 
+  // Numbers as numbers, at full precision: readers compute with them.
+  file.numbers = {{"y_origin", {r.bins.y_base}},
+                  {"bin_width", {r.bins.width}},
+                  {"bulk", {r.bulk[0], r.bulk[1]}},
+                  {"samples", {static_cast<double>(total.samples())}},
+                  {"blocks", {static_cast<double>(r.blocks.size())}}};
   file.attributes = {
       {"scene", scene_toml},
       {"units", "d = m = g = 1"},
-      {"y_origin", fmt::format("highest frozen-particle centre + d/2 = {:.6f}", r.bins.y_base)},
-      {"bin_width", fmt::format("{}", r.bins.width)},
-      {"bulk", fmt::format("[{}, {}]", r.bulk[0], r.bulk[1])},
-      {"samples", fmt::format("{}", total.samples())},
-      {"blocks", fmt::format("{}", r.blocks.size())},
+      {"y_origin_is", "highest frozen-particle centre + d/2, in the lab frame; profiles' y is above it"},
+      {"frame", "x flow, y normal to the base, z vorticity (across the flow)"},
       {"stress_sign", "Cauchy, tension positive (Eq. 1: d sigma_yx/dy = -rho g sin theta, "
                       "d sigma_yy/dy = rho g cos theta); row = plane normal, column = force"}};
   return file;

@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <string>
+#include <vector>
 
 namespace bagnold::io {
 
@@ -32,6 +33,14 @@ inline bool write_string_attribute(hid_t object, const std::string& name, const 
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle attr(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   return attr.ok() && H5Awrite(attr.get(), type.get(), value.c_str()) >= 0;
+}
+
+// Writes a number (one value: a scalar attribute) or a short list of numbers; false on failure.
+inline bool write_number_attribute(hid_t object, const std::string& name, const std::vector<double>& values) {
+  const hsize_t n = values.size();
+  Handle space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle attr(H5Acreate2(object, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  return attr.ok() && H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, values.data()) >= 0;
 }
 
 }  // namespace bagnold::io

@@ -42,6 +42,8 @@ void write_profiles(const std::string& path, const ProfileFile& file, MPI_Comm c
     Handle h5(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
     check(h5.get() >= 0, tmp, "create");
     for (const auto& [name, value] : file.attributes) write_string_attribute(h5.get(), name, value, tmp);
+    for (const auto& [name, values] : file.numbers)
+      check(write_number_attribute(h5.get(), name, values), tmp, "attribute " + name);
 
     Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
     H5Pset_create_intermediate_group(lcpl.get(), 1);

@@ -2,6 +2,7 @@
 #include "bagnold/io/snapshot_file.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <sstream>
 #include <map>
@@ -75,6 +76,19 @@ std::uint64_t read_rows(hid_t snapshots, std::int64_t step) {
   return static_cast<std::uint64_t>(H5Sget_simple_extent_npoints(space.get()));
 }
 
+// The shortest text that reads back as the same double: a time in the XDMF file is the time of
+// its snapshot, not one rounded to an ostream's 6 digits.
+std::string exact(double value) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  return {text, end};
+}
+
+// Replaces an attribute of the root group (a file appended to already has it).
+void replace_attribute(hid_t file, const std::string& name) {
+  if (H5Aexists(file, name.c_str()) > 0) H5Adelete(file, name.c_str());
+}
+
 // XDMF 3 temporal collection: one Polyvertex grid per step, data items pointing into the HDF5 file.
 void write_xdmf(const std::string& xmf_path, const std::string& h5_name,
                 const std::vector<std::pair<std::int64_t, std::pair<double, std::uint64_t>>>& frames) {
@@ -91,7 +105,7 @@ void write_xdmf(const std::string& xmf_path, const std::string& h5_name,
       };
       const std::string n1 = std::to_string(n), n3 = n1 + " 3";
       out << "   <Grid Name=\"step " << step << "\" GridType=\"Uniform\">\n"
-          << "    <Time Value=\"" << time << "\"/>\n"
+          << "    <Time Value=\"" << exact(time) << "\"/>\n"
           << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
           << "    <Geometry GeometryType=\"XYZ\">\n" << item("position", n3, "Float", 8) << "    </Geometry>\n";
       for (const char* v : {"velocity", "spin"})
@@ -130,6 +144,14 @@ void append_snapshot(const std::string& h5_path, const std::string& xmf_path, co
                             : H5Gcreate2(h5.get(), "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                      H5Gclose);
     check(snapshots.ok(), h5_path, "group /snapshots");
+    for (const auto& [key, value] : frame.attributes) {
+      replace_attribute(h5.get(), key);
+      check(write_string_attribute(h5.get(), key, value), h5_path, "attribute " + key);
+    }
+    for (const auto& [key, values] : frame.numbers) {
+      replace_attribute(h5.get(), key);
+      check(write_number_attribute(h5.get(), key, values), h5_path, "attribute " + key);
+    }
     const std::string name = std::to_string(frame.step);
     if (H5Lexists(snapshots.get(), name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(snapshots.get(), name.c_str(), H5P_DEFAULT);
     Handle group(H5Gcreate2(snapshots.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);

@@ -114,6 +114,20 @@ class Runs(unittest.TestCase):
                 ids = f["snapshots/400/id"][()]
                 self.assertTrue((ids == range(len(ids))).all(), "rows sorted by id")
                 self.assertEqual(int(f["snapshots/400/frozen"][()].sum()), 50)
+                # Times in the XDMF file are the snapshots' own, to the last bit.
+                for grid in grids:
+                    step = grid.get("Name").split()[1]
+                    self.assertEqual(float(grid.find("Time").get("Value")), f[f"snapshots/{step}"].attrs["time"])
+                # The file says what its numbers mean.
+                self.assertIn("sqrt(d/g)", f.attrs["units"].decode())
+                self.assertIn("y normal to the base", f.attrs["frame"].decode())
+                self.assertEqual((float(f.attrs["box_x"]), float(f.attrs["box_z"])), (5.0, 5.0))
+            with h5py.File(os.path.join(tmp, "profiles.h5")) as f:
+                self.assertEqual(float(f.attrs["bin_width"]), 1.0)
+                self.assertEqual(int(f.attrs["blocks"]), 4)
+                bulk = list(f.attrs["bulk"])  # the scene's [5, 35], the top cut at the highest bin
+                self.assertEqual(len(bulk), 2)
+                self.assertEqual(bulk[0], 5.0)
 
     def test_blow_up_exits_3_and_names_particle_step_and_parameter(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// profiles.h5: named arrays of doubles and string attributes, written into one HDF5 file. The
+// profiles.h5: named arrays of doubles, string and numeric attributes, written into one HDF5 file. The
 // writer knows no physics: the diagnostics module decides what goes in (DESIGN.md, output).
 #pragma once
 
@@ -22,6 +22,7 @@ struct Dataset {
 struct ProfileFile {
   std::vector<Dataset> datasets;
   std::vector<std::pair<std::string, std::string>> attributes;  // on the root group
+  std::vector<std::pair<std::string, std::vector<double>>> numbers;  // numeric attributes on the root group
 };
 
 // Creates (truncates) path. Once MPI is initialised the call is collective over comm: every rank

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bagnold::io {
@@ -24,6 +25,9 @@ struct SnapshotFrame {
   std::vector<double> spin;          // 3 per particle
   std::vector<std::uint8_t> frozen;  // 1 per particle
   double diameter = 1.0;
+  // What the numbers mean (units, frame, box), on the file's root group; rewritten with each frame.
+  std::vector<std::pair<std::string, std::string>> attributes;
+  std::vector<std::pair<std::string, std::vector<double>>> numbers;
 };
 
 // Appends the frame to h5_path (created if missing) and rewrites xmf_path to list every frame in

@@ -55,6 +55,19 @@ void round_trip(const std::string& path) {
   ASSERT_GE(file, 0);
   EXPECT_EQ(read_attribute(file, "units"), "d = m = g = 1");
   EXPECT_EQ(read_attribute(file, "scene"), "[scene]\nkind = \"chute\"\n");
+  // Numeric attributes are numbers (HDF5 doubles), at full precision.
+  for (const auto& [name, values] : content.numbers) {
+    const hid_t attr = H5Aopen(file, name.c_str(), H5P_DEFAULT);
+    ASSERT_GE(attr, 0) << name;
+    const hid_t type = H5Aget_type(attr);
+    EXPECT_EQ(H5Tget_class(type), H5T_FLOAT) << name;
+    std::vector<double> back(values.size());
+    H5Aread(attr, H5T_NATIVE_DOUBLE, back.data());
+    EXPECT_EQ(back, values) << name;
+    H5Tclose(type);
+    H5Aclose(attr);
+  }
+  EXPECT_EQ(content.numbers.size(), 5u);  // y_origin, bin_width, bulk, samples, blocks
   for (const io::Dataset& d : content.datasets) {
     const std::vector<double> back = read_doubles(file, d.name.c_str());
     ASSERT_EQ(back.size(), d.values.size()) << d.name;

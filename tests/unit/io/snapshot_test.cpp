@@ -18,7 +18,9 @@ namespace {
 io::SnapshotFrame frame(std::int64_t step, const std::vector<std::uint64_t>& ids) {
   io::SnapshotFrame f;
   f.step = step;
-  f.time = 0.5 * step;
+  f.time = 0.5 * step + 1e-9;  // more digits than an ostream's default 6
+  f.attributes = {{"units", "d = m = g = 1"}};
+  f.numbers = {{"box_x", {20.0 + step}}};
   f.total = ids.size();
   f.id = ids;
   for (std::uint64_t id : ids) {
@@ -76,8 +78,17 @@ TEST(Snapshots, SortedByIdAndListedInXdmf) {
     H5Dclose(set);
   }
   EXPECT_EQ(items, 2u * 6u);  // two frames: position, velocity, spin, id, frozen, diameter
-  EXPECT_NE(xml.find("<Time Value=\"10\"/>"), std::string::npos);
-  EXPECT_NE(xml.find("<Time Value=\"5\"/>"), std::string::npos);
+  // Each time exactly as the snapshot's (shortest round-trip text), not to 6 digits.
+  EXPECT_NE(xml.find("<Time Value=\"10.000000001\"/>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<Time Value=\"5.000000001\"/>"), std::string::npos);
+  // The file says what its numbers mean; a later frame's attributes replace an earlier's.
+  double box_x = 0.0;
+  const hid_t attr = H5Aopen(file, "box_x", H5P_DEFAULT);
+  ASSERT_GE(attr, 0);
+  H5Aread(attr, H5T_NATIVE_DOUBLE, &box_x);
+  H5Aclose(attr);
+  EXPECT_EQ(box_x, 40.0);
+  EXPECT_GT(H5Aexists(file, "units"), 0);
   H5Fclose(file);
   std::filesystem::remove_all(dir);
 }
