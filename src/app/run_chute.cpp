@@ -27,7 +27,6 @@
 #include "bagnold/setup/chute.hpp"
 #include "block_regroup.hpp"
 #include "escape_check.hpp"
-#include "launch.hpp"
 #include "scene_json.hpp"
 #include "start_state.hpp"
 #include "state_checkpoint.hpp"
@@ -60,22 +59,6 @@ void check_on_all(const parallel::Communicator& comm, Check&& check) {
   }
   failure = comm.first_message(failure);
   if (!failure.empty()) throw dem::NumericalFailure(failure);
-}
-
-// The command that continues this run from OUT/checkpoint.h5, as the shell reads it back; the
-// overrides travel in the checkpoint.
-std::string continue_command(const config::Scene& scene, const RunOptions& options) {
-  std::string command = options.launch.empty() ? "" : options.launch + " ";
-  const std::string scene_path = options.scene_path.empty() ? scene.source : options.scene_path;
-  command += shell_quote(options.binary) + " run " + shell_quote(scene_path) + " --out " + shell_quote(options.out_dir) +
-             " --restart " + shell_quote(options.out_dir + "/checkpoint.h5");
-  return command;
-}
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string text;
-  for (const auto& line : lines) text += line + "\n";
-  return text;
 }
 
 }  // namespace
@@ -116,7 +99,8 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   dem::Engine engine(scene, state, comm);
   if (start.layout.ownership) engine.adopt_ownership(*start.layout.ownership);
   // Every rank bins from the same origin: the top of the whole base.
-  diagnostics::ChuteStatistics stats(scene, diagnostics::chute_bins(scene, comm.max(diagnostics::base_top(state.particles))));
+  const double base_top = comm.max(diagnostics::base_top(state.particles));
+  diagnostics::ChuteStatistics stats(scene, diagnostics::chute_bins(scene, base_top));
   const std::size_t statistics_block = diagnostics::BinSums(stats.bins().count).values().size();
   const diagnostics::SumAll sum_all = [&comm](std::vector<double>& v) { comm.sum(v); };
 
@@ -143,7 +127,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     }
     if (!stats.unpack(mine)) throw config::InputError(options.restart + ": its statistics do not fit this scene's bins");
   }
-  const EscapeBounds escape = escape_bounds(scene, comm.max(diagnostics::base_top(state.particles)));
+  const EscapeBounds escape = escape_bounds(scene, base_top);
   check_on_all(comm, [&] { check_escape(scene, state, escape, true); });
 
   nlohmann::json summary;
@@ -196,7 +180,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     io::CheckpointData data = gather_checkpoint(scene, state, stats.pack(), statistics_block,
                                                 engine.has_ownership() ? &engine.ownership() : nullptr, comm);
     if (comm.rank() != 0) return;
-    data.attributes["overrides"] = joined(options.overrides);
+    data.attributes["overrides"] = overrides_text(options.overrides);
     data.attributes["launch"] = options.launch;
     data.attributes["continue"] = continue_command(scene, options);
     data.attributes["origin"] = start.run_origin;
@@ -232,6 +216,12 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     }
     frame.total = comm.max(rows);
     frame.diameter = kDiameter;
+    frame.attributes = {{"units", "d = m = g = 1: lengths in d, masses in m, times in sqrt(d/g); box_x, box_z "
+                                  "the periodic lengths"},
+                        {"frame", "x flow (down the incline), y normal to the base, z vorticity (across the flow); "
+                                  "periodic in x and z"},
+                        {"base_top_is", "highest frozen-particle centre + d/2: where profiles.h5's y starts"}};
+    frame.numbers = {{"box_x", {state.box.lx}}, {"box_z", {state.box.lz}}, {"base_top", {base_top}}};
     io::append_snapshot(out + "/snapshots.h5", out + "/snapshots.xmf", frame);
   };
   const std::int64_t snapshot_every = scene.output.snapshot_every;
