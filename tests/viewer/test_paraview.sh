@@ -16,8 +16,8 @@ png=${4:-$work/default_chute.png}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 skip() { echo "SKIP: $*"; exit 77; }
 
-if ! dpkg-query -W -f='${Status}\n' paraview python3-paraview xvfb 2>/dev/null | grep -c "install ok installed" |
-     grep -qx 3; then
+if ! dpkg-query -W -f='${Status}\n' paraview python3-paraview xvfb xauth 2>/dev/null |
+     grep -c "install ok installed" | grep -qx 4; then
   [[ $(id -u) -eq 0 ]] || sudo -n true 2>/dev/null ||
     skip "ParaView is not installed and installing needs root: run cluster/install_deps.sh --viewer"
   start=$SECONDS
