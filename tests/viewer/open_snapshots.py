@@ -2,7 +2,8 @@
 # pvbatch side of test_paraview.sh: opens DIR/snapshots.xmf with each of ParaView's XDMF readers,
 # checks what they read against DIR/snapshots.h5 and DIR/summary.json, and renders the last frame.
 #
-#   pvbatch open_snapshots.py DIR PNG
+#   pvbatch open_snapshots.py DIR            check (no display needed)
+#   pvbatch open_snapshots.py DIR PNG        render the last frame (needs an X display)
 #
 # Checked for every reader and every saved step: one point per particle (summary.json's flowing +
 # base particles; frozen set on the base ones),
@@ -88,7 +89,7 @@ def render(reader, t, png):
 
 
 def main():
-    out, png = sys.argv[1], sys.argv[2]
+    out = sys.argv[1]
     with open(f"{out}/summary.json") as f:
         summary = json.load(f)
     n = int(summary["particles"]) + int(summary["base_particles"])
@@ -99,13 +100,12 @@ def main():
     frames = dict(sorted(frames.items()))
     if len(frames) < 2:
         fail(f"snapshots.h5 holds {len(frames)} snapshots; the test needs a time series of at least 2")
-    last = None
+    if len(sys.argv) > 2:
+        render(XDMFReader(FileNames=[f"{out}/snapshots.xmf"]), list(frames.values())[-1]["time"], sys.argv[2])
+        print(f"rendered {sys.argv[2]}")
+        return
     for name, make in READERS.items():
-        reader = make(f"{out}/snapshots.xmf")
-        check_reader(name, reader, frames, n, int(summary["base_particles"]))
-        last = last or reader
-    render(last, list(frames.values())[-1]["time"], png)
-    print(f"rendered {png}")
+        check_reader(name, make(f"{out}/snapshots.xmf"), frames, n, int(summary["base_particles"]))
 
 
 main()

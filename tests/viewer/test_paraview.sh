@@ -32,17 +32,22 @@ rm -rf "$work" && mkdir -p "$work"
   --set output.snapshot_every=500 >"$work/run.log" 2>&1 || { cat "$work/run.log"; exit 1; }
 
 # Debian's pvbatch renders through X (GLX): a virtual X server where there is no display.
-# xvfb-run -a takes the first free display from -n on: start from one of our own (other jobs on the
-# machine may be starting theirs), and try a second one if the X connection was refused.
+env -u DISPLAY pvbatch "$here/open_snapshots.py" "$work/run"
+
+# Debian's pvbatch renders through X (GLX): a virtual X server where there is no display. On the
+# shared development VM a quarter to a half of all X connections to Xvfb fail in their setup
+# (xcb_connect: XCB_CONN_ERROR, Xvfb logging nothing) and VTK then aborts with "bad X server
+# connection": only that is tried again, up to 6 times.
 display=()
-for try in 1 2; do
+for try in 1 2 3 4 5 6; do
   [[ -n ${DISPLAY:-} ]] || display=(xvfb-run -a -n $((100 + ($$ + try * 7) % 800)) -s "-screen 0 1024x1024x24")
   rc=0
   "${display[@]}" pvbatch "$here/open_snapshots.py" "$work/run" "$png" >"$work/pvbatch.log" 2>&1 || rc=$?
-  grep -q "bad X server connection" "$work/pvbatch.log" && ((try == 1)) && { echo "X refused; again"; continue; }
+  ((rc != 0)) && grep -q "bad X server connection" "$work/pvbatch.log" && ((try < 6)) && continue
   break
 done
 grep -v '^\s*$' "$work/pvbatch.log" | head -40
 ((rc == 0)) || { echo "FAIL: pvbatch exited $rc"; exit 1; }
+((try == 1)) || echo "rendered at try $try (X connection refused before)"
 [[ -s $png ]] || { echo "FAIL: no picture at $png"; exit 1; }
 echo "picture: $png ($(stat -c %s "$png") bytes)"
