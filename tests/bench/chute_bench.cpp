@@ -8,8 +8,8 @@
 //       DIR/params.txt (the resolved contact parameters, "key value" lines, for the LAMMPS input).
 //   chute_bench time --state DIR [--scene S] [--set k=v ...] [--dt DT] [--steps N] [--no-coulomb]
 //       loads DIR/state.bin without contact history (LAMMPS cannot read it either), times N steps
-//       and prints "key value" lines: particle_steps_per_s, peak_rss_bytes, bytes_per_particle,
-//       mean_vx, ke_per_particle, ...
+//       and prints "key value" lines: particle_steps_per_s (per wall second), particle_steps_per_cpu_s
+//       (per user CPU second), peak_rss_bytes, bytes_per_particle, mean_vx, ke_per_particle, ...
 //
 // Counting: particles = every particle the force loop handles, flowing + frozen base (as LAMMPS's
 // atom-steps/s counts all atoms). Timed: the N calls of Engine::step, the first of which includes
@@ -45,6 +45,14 @@ long peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss * 1024L;  // Linux: KiB
+}
+
+// User CPU seconds of the process, as LAMMPS's Timer counts them (its "% CPU use" of the loop): on a
+// shared machine the rate per CPU second is less disturbed by the other jobs than the rate per wall second.
+double user_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec);
 }
 
 struct Options {
@@ -229,14 +237,17 @@ int time_steps(const Options& o, const std::string& dir, std::int64_t steps, lon
   const std::size_t n = state.particles.n_owned;
   print_flow("start_", flow_of(state.particles));
   dem::Engine engine(scene, state);
+  const double cpu0 = user_cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (std::int64_t s = 0; s < steps; ++s) engine.step();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = user_cpu_seconds() - cpu0;
   const long rss = peak_rss_bytes();
   const auto& t = engine.timers();
   std::printf("code bagnold\nparticles %zu\nsteps %lld\ndt %.17g\nlaw %s\nseconds %.6f\n", n,
               static_cast<long long>(steps), engine.dt(), scene.contact.mu ? "coulomb" : "no_coulomb", wall);
   std::printf("particle_steps_per_s %.6e\n", static_cast<double>(n) * steps / wall);
+  std::printf("cpu_seconds %.6f\nparticle_steps_per_cpu_s %.6e\n", cpu, static_cast<double>(n) * steps / cpu);
   std::printf("rebuilds %llu\npairs %zu\n", static_cast<unsigned long long>(engine.rebuilds()), engine.list().pairs());
   std::printf("time_pair %.4f\ntime_neighbor %.4f\ntime_integrate %.4f\ntime_ghosts %.4f\n", t.pair, t.neighbor,
               t.integrate, t.ghosts);

@@ -3,8 +3,8 @@
 # bagnold against LAMMPS on the same chute, one core each.
 #
 #   tests/bench/chute_vs_lammps.sh [--steps N] [--runs K] [--no-coulomb] [--newton on|off|auto]
-#                                  [--develop-steps N] [--cache DIR] [--bench PATH] [--lammps PATH]
-#                                  [--reprepare] [--smoke]
+#                                  [--develop-steps N] [--cache DIR] [--bench PATH] [--bench-v3 PATH]
+#                                  [--lammps PATH ...] [--reprepare] [--smoke]
 #
 # Scene (tests/bench/chute.toml, both codes): 8000 flowing + 400 frozen base particles, base
 # 20 d x 10 d periodic in x and z, linear spring-dashpot k_n = 2e5, gamma_n = 50 (e_n = 0.883),
@@ -29,23 +29,34 @@
 # then --develop-steps (default 20000 = 2 sqrt(d/g)) tilted steps at dt = 1e-4 so that the flow
 # has started (mean v_x ~ 0.3 sqrt(gd), accelerating: not steady); the state (ids, positions,
 # velocities, spins, frozen; no contact history, which LAMMPS cannot read) is written for both
-# codes. Then --runs (default 5) alternating timed runs of --steps (default 20000) steps each,
-# pinned to core 0.
+# codes. Then --runs (default 5) rounds of timed runs of --steps (default 20000) steps, every code
+# once per round in the same order, pinned to core 0.
 #
-# Reported: particle-steps/s per core counting every particle the force loop handles (flowing +
-# base; LAMMPS's atom-steps likewise), LAMMPS from its "Loop time" (setup excluded), bagnold from
-# its step loop (the first step includes its neighbor build); the median and min-max of the runs,
-# and the ratio of each bagnold run to the LAMMPS run after it.
+# Codes: bagnold built -O3 -march=native (build/bench); LAMMPS built from Debian's source package with
+# the same flags (cluster/build_lammps.sh, under ~/.cache/bagnold/lammps) and Debian's binary package
+# (lmp in PATH: -O2, generic x86-64); where build_lammps.sh also made its -march=x86-64-v3 build,
+# bagnold built for x86-64-v3 (build/bench-v3) and that LAMMPS. --lammps PATH (repeatable) replaces
+# the list of LAMMPS builds.
+#
+# Reported: particle-steps per user CPU second and per wall second, counting every particle the
+# force loop handles (flowing + base; LAMMPS's atom-steps likewise), LAMMPS over its "Loop time"
+# (setup excluded; CPU time = Loop time x its "% CPU use", the user time its Timer reads), bagnold
+# over its step loop (getrusage user time; the first step includes its neighbor build); the median
+# and min-max of the runs per code. Ratios are per CPU second, which the other jobs of a shared
+# machine disturb less than wall time: each bagnold run over each LAMMPS run of the same round
+# (x86-64-v3 against x86-64-v3, the native build against the others), and of the medians.
 # Memory per particle: peak RSS (GNU time %M, else bagnold's getrusage) / particles, and "net":
 # bagnold peak RSS minus its RSS at the start of main, LAMMPS peak RSS minus that of an lmp that
 # reads no data (MPI and libraries only); LAMMPS's own "Per MPI rank memory allocation" too.
-# The last line is exactly: ratio_vs_lammps <median(bagnold) / median(LAMMPS)> (nan without LAMMPS).
+# The last line is exactly: ratio_vs_lammps <median(bagnold) / median(LAMMPS)>, bagnold's native
+# build against the first LAMMPS listed (the same-flags build where there is one; nan without LAMMPS).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
 steps=20000 runs=5 coulomb=1 newton=auto develop=20000 smoke=0 reprepare=0
-cache="$root/build/bench/chute_state" bench="" lammps=$(command -v lmp || true)
+cache="$root/build/bench/chute_state" bench="" bench_v3="" lammps_given=()
+lammps_root=${BAGNOLD_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/bagnold}/lammps
 scene_args=(--dt 1e-4)
 
 while [[ $# -gt 0 ]]; do
@@ -57,7 +68,8 @@ while [[ $# -gt 0 ]]; do
     --develop-steps) develop=$2; shift 2 ;;
     --cache) cache=$2; shift 2 ;;
     --bench) bench=$2; shift 2 ;;
-    --lammps) lammps=$2; shift 2 ;;
+    --bench-v3) bench_v3=$2; shift 2 ;;
+    --lammps) lammps_given+=("$2"); shift 2 ;;
     --reprepare) reprepare=1; shift ;;
     --smoke) smoke=1; shift ;;
     -h|--help) sed -n '3,8p' "$0"; exit 0 ;;
@@ -72,23 +84,45 @@ if [[ $smoke == 1 ]]; then
 fi
 
 # ---- tools ---------------------------------------------------------------------------------------
-if [[ -z $bench ]]; then
-  bench="$root/build/bench/tests/bench/chute_bench"
-  if [[ ! -f $root/build/bench/CMakeCache.txt ]]; then
-    cmake -S "$root" -B "$root/build/bench" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_CXX_FLAGS_RELEASE="-O3 -march=native -DNDEBUG" >/dev/null
+build_bench() {  # $1 build dir, $2 -march target -> path of chute_bench there
+  local dir=$root/build/$1
+  if [[ ! -f $dir/CMakeCache.txt ]]; then
+    cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CXX_FLAGS_RELEASE="-O3 -march=$2 -DNDEBUG" >/dev/null
   fi
-  if ! cmake --build "$root/build/bench" --target chute_bench -j2 >"$root/build/bench/chute_bench_build.log" 2>&1; then
-    [[ -x $bench ]] || { cat "$root/build/bench/chute_bench_build.log" >&2; exit 1; }
-    echo "note: building chute_bench failed (see build/bench/chute_bench_build.log); using the existing binary"
+  if ! cmake --build "$dir" --target chute_bench -j2 >"$dir/chute_bench_build.log" 2>&1; then
+    [[ -x $dir/tests/bench/chute_bench ]] || { cat "$dir/chute_bench_build.log" >&2; exit 1; }
+    echo "note: building chute_bench failed (see $dir/chute_bench_build.log); using the existing binary" >&2
+  fi
+  echo "$dir/tests/bench/chute_bench"
+}
+[[ -n $bench ]] || bench=$(build_bench bench native)
+[[ -x $bench ]] || { echo "chute_vs_lammps.sh: no chute_bench at $bench" >&2; exit 1; }
+
+# The codes, run in this order in every round: "label|kind|path". LAMMPS: --lammps PATH (each one
+# given), else every build found: Debian's package (lmp in PATH) and cluster/build_lammps.sh's.
+codes=("bagnold -O3 -march=native|bagnold|$bench")
+if ((${#lammps_given[@]})); then
+  for l in "${lammps_given[@]}"; do codes+=("LAMMPS $l|lammps|$l"); done
+else
+  src_build() { ls -d "$lammps_root"/*/"$1"/lmp 2>/dev/null | tail -1 || true; }
+  l=$(src_build native)
+  [[ -x $l ]] && codes+=("LAMMPS -O3 -march=native (Debian source)|lammps|$l")
+  l=$(command -v lmp || true)
+  [[ -n $l ]] && codes+=("LAMMPS Debian binary|lammps|$l")
+  l=$(src_build x86-64-v3)
+  if [[ -x $l && ( -n $bench_v3 || $smoke == 0 ) ]]; then
+    [[ -n $bench_v3 ]] || bench_v3=$(build_bench bench-v3 x86-64-v3)
+    codes+=("LAMMPS -O3 -march=x86-64-v3 (Debian source)|lammps|$l")
   fi
 fi
-[[ -x $bench ]] || { echo "chute_vs_lammps.sh: no chute_bench at $bench" >&2; exit 1; }
-if [[ -z $lammps || ! -x $lammps ]]; then
+[[ -z $bench_v3 ]] || codes+=("bagnold -O3 -march=x86-64-v3|bagnold|$bench_v3")
+n_lammps=$(printf '%s\n' "${codes[@]}" | grep -c '|lammps|' || true)
+if ((n_lammps == 0)); then
   if [[ $smoke == 1 ]]; then
-    echo "LAMMPS not found: bagnold only"; lammps=""
+    echo "LAMMPS not found: bagnold only"
   else
-    echo "chute_vs_lammps.sh: LAMMPS (lmp) not found; install Debian's lammps or pass --lammps" >&2; exit 1
+    echo "chute_vs_lammps.sh: LAMMPS not found; run cluster/install_deps.sh --bench or pass --lammps" >&2; exit 1
   fi
 fi
 pin=()
@@ -116,105 +150,136 @@ xmu=$(param mu)
 nc_flag=()
 if [[ $coulomb == 0 ]]; then xmu=1e4; nc_flag=(--no-coulomb); fi
 
-# ---- one run of each code ----------------------------------------------------------------------
+# ---- one run of a code -----------------------------------------------------------------------------
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 get() { awk -v k="$1" '$1 == k { print $2; exit }' "$2"; }
 
-run_bagnold() {  # -> $work/bagnold.out
-  "${pin[@]}" "${gnu_time[@]}" "$bench" time --state "$cache" "${scene_args[@]}" "${nc_flag[@]}" --steps "$1" \
-    >"$work/bagnold.out" 2>&1
+run_bagnold() {  # $1 binary, $2 steps -> $work/run.out
+  "${pin[@]}" "${gnu_time[@]}" "$1" time --state "$cache" "${scene_args[@]}" "${nc_flag[@]}" --steps "$2" \
+    >"$work/run.out" 2>&1
 }
-run_lammps() {  # $1 steps, $2 newton -> $work/lammps.out with "key value" lines appended
-  (cd "$cache" && "${pin[@]}" "${gnu_time[@]}" "$lammps" -nocite -log none -in "$here/chute.lmp" \
-    -var data lammps.data -var steps "$1" -var newton "$2" -var kn "$(param k_n)" -var kt "$(param k_t)" \
+run_lammps() {  # $1 binary, $2 steps, $3 newton -> $work/run.out with "key value" lines appended
+  (cd "$cache" && "${pin[@]}" "${gnu_time[@]}" "$1" -nocite -log none -in "$here/chute.lmp" \
+    -var data lammps.data -var steps "$2" -var newton "$3" -var kn "$(param k_n)" -var kt "$(param k_t)" \
     -var gamman "$(param gamma_n)" -var xmu "$xmu" -var dt "$(param dt)" -var skin "$(param skin)" \
-    -var gx "$(param gravity_x)" -var gy "$(param gravity_y)" -var gz "$(param gravity_z)") >"$work/lammps.out" 2>&1 \
-    || { cat "$work/lammps.out" >&2; echo "chute_vs_lammps.sh: LAMMPS failed" >&2; exit 1; }
-  awk '/^Loop time of/ && $9 > 0 { printf "particle_steps_per_s %.6e\n", $12 * $9 / $4 }
+    -var gx "$(param gravity_x)" -var gy "$(param gravity_y)" -var gz "$(param gravity_z)") >"$work/run.out" 2>&1 \
+    || { cat "$work/run.out" >&2; echo "chute_vs_lammps.sh: LAMMPS ($1) failed" >&2; exit 1; }
+  # Loop time is wall; "% CPU use" is the loop's user CPU time over it (LAMMPS's Timer).
+  awk '/^Loop time of/ && $9 > 0 { wall = $4; rate = $12 * $9 / $4; printf "particle_steps_per_s %.6e\n", rate }
+       /% CPU use with/ { pct = $1; sub("%", "", pct) }
        /^Per MPI rank memory allocation/ { print "lammps_mbytes", $(NF-1) }
        /^Neighbor list builds/ { print "rebuilds", $NF }
-       /^bench mean_vx/ { print "mean_vx", $3; print "ke_per_particle", $5; print "ke_rot_per_particle", $7 }' \
-    "$work/lammps.out" >>"$work/lammps.out"
+       /^bench mean_vx/ { print "mean_vx", $3; print "ke_per_particle", $5; print "ke_rot_per_particle", $7 }
+       END { if (pct > 0) printf "particle_steps_per_cpu_s %.6e\n", rate * 100 / pct }' \
+    "$work/run.out" >>"$work/run.out"
+}
+run_code() {  # $1 "label|kind|path", $2 steps, $3 newton
+  local kind path
+  IFS='|' read -r _ kind path <<<"$1"
+  if [[ $kind == bagnold ]]; then run_bagnold "$path" "$2"; else run_lammps "$path" "$2" "$3"; fi
 }
 median() { sort -g | awk '{ a[NR] = $1 } END { if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 minmax() { sort -g | awk 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.4g-%.4g", lo, hi }'; }
 mps() { awk '{ printf "%.3f", $1 / 1e6 }'; }
 mps_lines() { awk '{ printf "%.3f\n", $1 / 1e6 }'; }
+label() { cut -d'|' -f1 <<<"$1"; }
 
 echo "chute: $n_particles particles (flowing + base), $steps steps per run, $runs runs per code," \
   "$([[ $coulomb == 1 ]] && echo "Coulomb cap mu = $xmu" || echo "no Coulomb cap")," \
-  "pinned: ${pin[*]:-no}, OMP_NUM_THREADS=1"
+  "pinned: ${pin[*]:-no}, OMP_NUM_THREADS=1; load average $(cut -d' ' -f1-3 /proc/loadavg)"
+for c in "${codes[@]}"; do echo "code: $(label "$c"): $(cut -d'|' -f3 <<<"$c")"; done
 
-# LAMMPS's newton setting: the faster of on and off, from two short alternating trials each.
-if [[ -n $lammps && $newton == auto ]]; then
+# LAMMPS's newton setting: the faster of on and off for the first LAMMPS, from two short alternating
+# trials each (per CPU second), used for every LAMMPS build.
+first_lammps=$(printf '%s\n' "${codes[@]}" | grep -m1 '|lammps|' || true)
+if [[ -n $first_lammps && $newton == auto ]]; then
   trial=$(( steps < 2000 ? steps : 2000 ))
   declare -A trial_rates=([on]="" [off]="")
   for _ in 1 2; do
     for nw in off on; do
-      run_lammps "$trial" "$nw"
-      trial_rates[$nw]+="$(get particle_steps_per_s "$work/lammps.out") "
+      run_code "$first_lammps" "$trial" "$nw"
+      trial_rates[$nw]+="$(get particle_steps_per_cpu_s "$work/run.out") "
     done
   done
   on=$(tr ' ' '\n' <<<"${trial_rates[on]}" | grep . | median)
   off=$(tr ' ' '\n' <<<"${trial_rates[off]}" | grep . | median)
   newton=$(awk -v a="$on" -v b="$off" 'BEGIN { print (a > b) ? "on" : "off" }')
-  echo "LAMMPS newton trial ($trial steps, 2 runs each): on $(mps <<<"$on") M, off $(mps <<<"$off") M particle-steps/s -> newton $newton"
+  echo "LAMMPS newton trial ($(label "$first_lammps"), $trial steps, 2 runs each): on $(mps <<<"$on") M," \
+    "off $(mps <<<"$off") M particle-steps per CPU s -> newton $newton"
 fi
 
-b_rates=() l_rates=()
+# Rounds: every code once per round, in the same order; $work/<code index>.{cpu,wall} hold the rates.
 for ((r = 1; r <= runs; r++)); do
-  run_bagnold "$steps"
-  b_rates+=("$(get particle_steps_per_s "$work/bagnold.out")")
-  [[ $r == 1 ]] && cp "$work/bagnold.out" "$work/bagnold.first"
-  line="run $r: bagnold $(mps <<<"${b_rates[-1]}") M particle-steps/s"
-  if [[ -n $lammps ]]; then
-    run_lammps "$steps" "$newton"
-    l_rates+=("$(get particle_steps_per_s "$work/lammps.out")")
-    [[ $r == 1 ]] && cp "$work/lammps.out" "$work/lammps.first"
-    line+=", LAMMPS $(mps <<<"${l_rates[-1]}") M particle-steps/s (newton $newton)"
-  fi
+  line="run $r:"
+  for i in "${!codes[@]}"; do
+    run_code "${codes[i]}" "$steps" "$newton"
+    get particle_steps_per_cpu_s "$work/run.out" >>"$work/$i.cpu"
+    get particle_steps_per_s "$work/run.out" >>"$work/$i.wall"
+    [[ $r == 1 ]] && cp "$work/run.out" "$work/$i.first"
+    line+=" $(label "${codes[i]}") $(tail -1 "$work/$i.cpu" | mps) M/CPU s ($(tail -1 "$work/$i.wall" | mps) M/wall s);"
+  done
   echo "$line"
 done
 
 # ---- summary ---------------------------------------------------------------------------------------
-b_med=$(printf '%s\n' "${b_rates[@]}" | median)
-echo "bagnold: median $(mps <<<"$b_med") M particle-steps/s per core, spread" \
-  "$(printf '%s\n' "${b_rates[@]}" | mps_lines | minmax) M;" \
-  "rebuilds $(get rebuilds "$work/bagnold.first") in $steps steps"
-bf=$work/bagnold.first
-b_rss=$(get maxrss_kb "$bf")
-b_bpp=$(get bytes_per_particle "$bf")
-[[ -n $b_rss ]] && b_bpp=$(awk -v k="$b_rss" -v n="$n_particles" 'BEGIN { printf "%.0f", k * 1024 / n }')
-echo "bagnold memory: peak RSS $b_bpp bytes/particle, net $(get net_bytes_per_particle "$bf") bytes/particle" \
-  "(peak - RSS at start of main); pair $(get time_pair "$bf") s, neighbor $(get time_neighbor "$bf") s," \
-  "integrate $(get time_integrate "$bf") s, ghosts $(get time_ghosts "$bf") s"
-if [[ -z $lammps ]]; then
+echo "particle-steps per user CPU second (per wall second), median and min-max of $runs runs; load average" \
+  "now $(cut -d' ' -f1-3 /proc/loadavg):"
+for i in "${!codes[@]}"; do
+  IFS='|' read -r name kind path <<<"${codes[i]}"
+  f=$work/$i.first
+  echo "  $name: $(median <"$work/$i.cpu" | mps) M ($(mps_lines <"$work/$i.cpu" | minmax)) per CPU s," \
+    "$(median <"$work/$i.wall" | mps) M ($(mps_lines <"$work/$i.wall" | minmax)) per wall s;" \
+    "rebuilds $(get rebuilds "$f") in $steps steps"
+  rss=$(get maxrss_kb "$f")
+  if [[ $kind == bagnold ]]; then
+    bpp=$(get bytes_per_particle "$f")
+    [[ -n $rss ]] && bpp=$(awk -v k="$rss" -v n="$n_particles" 'BEGIN { printf "%.0f", k * 1024 / n }')
+    echo "    memory: peak RSS $bpp bytes/particle, net $(get net_bytes_per_particle "$f") bytes/particle" \
+      "(peak - RSS at start of main); pair $(get time_pair "$f") s, neighbor $(get time_neighbor "$f") s," \
+      "integrate $(get time_integrate "$f") s, ghosts $(get time_ghosts "$f") s"
+  else
+    own=$(awk -v m="$(get lammps_mbytes "$f")" -v n="$n_particles" 'BEGIN { printf "%.0f", m * 1048576 / n }')
+    if [[ -n $rss ]]; then
+      base_kb=$("${gnu_time[@]}" "$path" -nocite -log none -screen none -in /dev/null 2>&1 | awk '$1 == "maxrss_kb" { print $2 }')
+      echo "    memory: peak RSS $(awk -v k="$rss" -v n="$n_particles" 'BEGIN { printf "%.0f", k * 1024 / n }')" \
+        "bytes/particle, net $(awk -v k="$rss" -v b="$base_kb" -v n="$n_particles" 'BEGIN { printf "%.0f", (k - b) * 1024 / n }')" \
+        "bytes/particle (peak - RSS of an lmp without data), own accounting $own bytes/particle"
+    else
+      echo "    memory: own accounting (Per MPI rank memory allocation) $own bytes/particle"
+    fi
+  fi
+done
+if ((n_lammps == 0)); then
   echo "ratio_vs_lammps nan"
   exit 0
 fi
-l_med=$(printf '%s\n' "${l_rates[@]}" | median)
-echo "LAMMPS: median $(mps <<<"$l_med") M particle-steps/s per core, spread" \
-  "$(printf '%s\n' "${l_rates[@]}" | mps_lines | minmax) M;" \
-  "rebuilds $(get rebuilds "$work/lammps.first") in $steps steps"
-lf=$work/lammps.first
-l_rss=$(get maxrss_kb "$lf")
-l_own=$(awk -v m="$(get lammps_mbytes "$lf")" -v n="$n_particles" 'BEGIN { printf "%.0f", m * 1048576 / n }')
-if [[ -n $l_rss ]]; then
-  base_kb=$("${gnu_time[@]}" "$lammps" -nocite -log none -screen none -in /dev/null 2>&1 | awk '$1 == "maxrss_kb" { print $2 }')
-  echo "LAMMPS memory: peak RSS $(awk -v k="$l_rss" -v n="$n_particles" 'BEGIN { printf "%.0f", k * 1024 / n }')" \
-    "bytes/particle, net $(awk -v k="$l_rss" -v b="$base_kb" -v n="$n_particles" 'BEGIN { printf "%.0f", (k - b) * 1024 / n }')" \
-    "bytes/particle (peak - RSS of an lmp without data), own accounting $l_own bytes/particle"
-else
-  echo "LAMMPS memory: own accounting (Per MPI rank memory allocation) $l_own bytes/particle"
-fi
 # Same state, same steps: the flows should agree closely (not bitwise).
 for k in mean_vx ke_per_particle ke_rot_per_particle; do
-  awk -v k="$k" -v s="$(get "start_$k" "$bf")" -v b="$(get "$k" "$bf")" -v l="$(get "$k" "$lf")" \
-    'BEGIN { printf "physics after the same steps: %s start %.6g, bagnold %.6g, LAMMPS %.6g, relative difference %.2e\n",
-             k, s, b, l, (b - l) / (l != 0 ? l : 1) }'
+  line="physics after the same steps: $k start $(get "start_$k" "$work/0.first"), bagnold $(get "$k" "$work/0.first")"
+  for i in "${!codes[@]}"; do
+    [[ ${codes[i]} == *'|lammps|'* ]] || continue
+    line+=", $(label "${codes[i]}") $(awk -v b="$(get "$k" "$work/0.first")" -v l="$(get "$k" "$work/$i.first")" \
+      'BEGIN { printf "%.6g (relative difference %.2e)", l, (b - l) / (l != 0 ? l : 1) }')"
+  done
+  echo "$line"
 done
-# Each run of bagnold against the LAMMPS run that followed it: the spread of the ratio itself.
-pairs=$(for ((r = 0; r < ${#b_rates[@]}; r++)); do awk -v b="${b_rates[r]}" -v l="${l_rates[r]}" 'BEGIN { printf "%.3f\n", b / l }'; done)
-echo "ratio run by run: $(tr '\n' ' ' <<<"$pairs")(min-max $(minmax <<<"$pairs"), median $(median <<<"$pairs"))"
-awk -v b="$b_med" -v l="$l_med" 'BEGIN { printf "ratio_vs_lammps %.4f\n", b / l }'
+# Each bagnold build against each LAMMPS run of the same round (v3 against v3, native against the
+# others): the spread of the ratio itself, per CPU second; the medians' ratio last.
+ratio_of() {  # $1 bagnold index, $2 LAMMPS index
+  local pairs
+  pairs=$(paste "$work/$1.cpu" "$work/$2.cpu" | awk '{ printf "%.3f\n", $1 / $2 }')
+  echo "ratio $(label "${codes[$1]}") / $(label "${codes[$2]}"), run by run: $(tr '\n' ' ' <<<"$pairs")(min-max" \
+    "$(minmax <<<"$pairs"), median $(median <<<"$pairs")); of the medians $(awk -v b="$(median <"$work/$1.cpu")" \
+    -v l="$(median <"$work/$2.cpu")" 'BEGIN { printf "%.3f", b / l }')"
+}
+v3=""
+for i in "${!codes[@]}"; do [[ ${codes[i]} == *x86-64-v3*'|bagnold|'* ]] && v3=$i; done
+for i in "${!codes[@]}"; do
+  [[ ${codes[i]} == *'|lammps|'* ]] || continue
+  if [[ -n $v3 && ${codes[i]} == *x86-64-v3* ]]; then ratio_of "$v3" "$i"; else ratio_of 0 "$i"; fi
+done
+# The last line: bagnold's release build against the first LAMMPS found (the same-flags build where
+# cluster/build_lammps.sh made one), medians per CPU second.
+l=$(( $(printf '%s\n' "${codes[@]}" | grep -n -m1 '|lammps|' | cut -d: -f1) - 1 ))
+awk -v b="$(median <"$work/0.cpu")" -v l="$(median <"$work/$l.cpu")" 'BEGIN { printf "ratio_vs_lammps %.4f\n", b / l }'
