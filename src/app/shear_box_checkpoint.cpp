@@ -88,6 +88,7 @@ io::CheckpointData shear_box_checkpoint(const config::Scene& scene, const ed::Sh
   d.reals["own_time"] = e.own_time;
   d.reals["velocity"] = flat(e.velocity);
   d.reals["spin"] = flat(e.spin);
+  for (const char* key : {"position", "velocity", "spin"}) d.columns[key] = 3;  // (N, 3)
   d.integers["collision_count"] = widened(e.collision_count);
   d.integers["cell"] = widened(e.cell);
   d.integers["slot"] = widened(e.slot);

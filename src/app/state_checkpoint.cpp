@@ -164,6 +164,7 @@ io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::Stat
     d.attributes = local.attributes;
   }
   d.integers["rank_counts"] = counts;
+  for (const char* key : kPerParticleReals) d.columns[key] = 3;  // (N, 3): vectors stay vectors in h5py
   if (comm.size() > 1) {
     // Each rank's own sums too (all of the same length): a restart on as many ranks gives each
     // its own back, so that the statistics, like the particles, continue bit for bit.

@@ -89,8 +89,8 @@ void verify_header(const std::string& path) {
     // format = "bagnold checkpoint" near the start; any other HDF5 file is someone else's.
     if (!mentions_magic(fd))
       throw BadCheckpoint(path + ": not a bagnold checkpoint (an HDF5 file without bagnold's header)");
-    throw BadCheckpoint(path + ": checkpoint format version 1, this bagnold reads version " +
-                        std::to_string(kCheckpointFormat));
+    throw BadCheckpoint(path + ": checkpoint format version 1, this bagnold reads versions " +
+                        std::to_string(kOldestCheckpointFormat) + " to " + std::to_string(kCheckpointFormat));
   }
   if (got < static_cast<ssize_t>(sizeof kMagic - 1) || std::strncmp(text, kMagic, sizeof kMagic - 1) != 0)
     throw BadCheckpoint(path + ": not a bagnold checkpoint");
@@ -99,9 +99,10 @@ void verify_header(const std::string& path) {
   const char* fields = text + sizeof kMagic - 1;
   if (std::sscanf(fields, "format %lld", &version) != 1)
     throw BadCheckpoint(path + ": damaged checkpoint (header)");
-  if (version != kCheckpointFormat)
+  if (version < kOldestCheckpointFormat || version > kCheckpointFormat)
     throw BadCheckpoint(path + ": checkpoint format version " + std::to_string(version) +
-                        ", this bagnold reads version " + std::to_string(kCheckpointFormat));
+                        ", this bagnold reads versions " + std::to_string(kOldestCheckpointFormat) + " to " +
+                        std::to_string(kCheckpointFormat));
   // Parsed, then compared byte for byte with the header those values give: nothing else passes.
   if (std::sscanf(fields, "format %*d\nbytes %llu\nfnv1a64 %llx", &bytes, &hash) != 2 ||
       header_text(version, bytes, hash) != std::string(text, kHeaderBytes))
@@ -128,9 +129,11 @@ bool seal(const std::string& path) {
 }
 
 template <class T>
-bool write_array(hid_t group, const std::string& name, const std::vector<T>& v, hid_t type) {
+bool write_array(hid_t group, const std::string& name, const std::vector<T>& v, hid_t type, std::size_t columns) {
   const hsize_t n = v.size();
-  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  const bool rows = columns > 1 && n % columns == 0;
+  const hsize_t dims[2] = {rows ? n / columns : n, columns};
+  Handle space(H5Screate_simple(rows ? 2 : 1, dims, nullptr), H5Sclose);
   Handle set(H5Dcreate2(group, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
              H5Dclose);
   return set.ok() && (n == 0 || H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
@@ -203,9 +206,13 @@ std::vector<char> checkpoint_image(const CheckpointData& data) {
     Handle attrs(H5Gcreate2(h5.get(), "attributes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     for (const auto& [k, v] : data.attributes) ok = ok && write_string_attribute(attrs.get(), k, v);
     Handle reals(H5Gcreate2(h5.get(), "reals", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-    for (const auto& [k, v] : data.reals) ok = ok && write_array(reals.get(), k, v, H5T_NATIVE_DOUBLE);
+    auto columns = [&](const std::string& name) {
+      const auto it = data.columns.find(name);
+      return it == data.columns.end() ? std::size_t{1} : it->second;
+    };
+    for (const auto& [k, v] : data.reals) ok = ok && write_array(reals.get(), k, v, H5T_NATIVE_DOUBLE, columns(k));
     Handle ints(H5Gcreate2(h5.get(), "integers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-    for (const auto& [k, v] : data.integers) ok = ok && write_array(ints.get(), k, v, H5T_NATIVE_UINT64);
+    for (const auto& [k, v] : data.integers) ok = ok && write_array(ints.get(), k, v, H5T_NATIVE_UINT64, columns(k));
   }
   ok = ok && H5Fflush(h5.get(), H5F_SCOPE_GLOBAL) >= 0;
   // The image starts at the superblock: the user block it reserves is ours to put in front.

@@ -7,6 +7,7 @@ one line) without touching the output directory.
 Usage: test_restart.py BAGNOLD_BINARY INPUT_DIR"""
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -175,7 +176,7 @@ class Refusals(unittest.TestCase):
             with open(p, "r+b") as f:
                 header = f.read(512)
                 f.seek(0)
-                f.write(header.replace(b"format 2\n", b"format 9\n"))
+                f.write(re.sub(rb"format \d+\n", b"format 9\n", header))
         self.refused(self.damaged_copy("version.h5", version), fragment="version 9,")
 
     def test_other_scene(self):

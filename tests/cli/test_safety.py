@@ -244,7 +244,7 @@ class LeavingTheBed(unittest.TestCase):
             def fast(f, speed=speed):
                 v = f["reals"]["velocity"][()]
                 moving = np.flatnonzero(f["integers"]["frozen"][()] == 0)
-                v[3 * moving[7] + 1] = speed
+                v.reshape(-1)[3 * moving[7] + 1] = speed  # flat (format 2) or (N, 3) (format 3)
                 f["reals"]["velocity"][...] = v
             r = self.run_from(self.crafted(f"fast{speed:g}", fast))
             line = one_line(self, r, 3, "particle", "step 0", "run.initial")
@@ -255,7 +255,7 @@ class LeavingTheBed(unittest.TestCase):
             v = f["reals"]["velocity"][()].reshape(-1, 3)
             top = int(np.argmax(x[:, 1]))
             v[top] = [0.0, 30.0, 0.0]  # below the speed bound, far above any free surface soon
-            f["reals"]["velocity"][...] = v.ravel()
+            f["reals"]["velocity"][...] = v.reshape(f["reals"]["velocity"].shape)
             f.attrs["top_id"] = int(f["integers"]["id"][top])
         path = self.crafted("shot", shot)
         r = self.run_from(path)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The checkpoint file: named one-dimensional arrays and string attributes in HDF5, behind a header
+// The checkpoint file: named arrays (flat, or rows of vectors) and string attributes in HDF5, behind a header
 // with the format version and a checksum over the whole file. Written atomically (temporary file,
 // flush, rename: the previous checkpoint stays in place until the new one is complete); verified on
 // read. Knows no physics: dem::State <-> CheckpointData lives with the caller.
@@ -14,12 +14,17 @@
 namespace bagnold::io {
 
 // 2: a 512-byte header (format, size, checksum of the whole file) in the HDF5 user block.
-inline constexpr std::int64_t kCheckpointFormat = 2;
+// 3: per-particle vectors as (N, 3) datasets. Both are read (arrays come back flat either way).
+inline constexpr std::int64_t kCheckpointFormat = 3;
+inline constexpr std::int64_t kOldestCheckpointFormat = 2;
 
 struct CheckpointData {
   std::map<std::string, std::string> attributes;
   std::map<std::string, std::vector<double>> reals;
   std::map<std::string, std::vector<std::uint64_t>> integers;
+  // Arrays written as rows of this many values, (size / columns, columns): 3 for vectors. An array
+  // not named here is one-dimensional. Not filled by the reader.
+  std::map<std::string, std::size_t> columns;
 };
 
 // A checkpoint that cannot be used: missing, truncated, damaged, another format version.

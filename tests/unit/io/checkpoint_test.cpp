@@ -22,6 +22,8 @@ io::CheckpointData sample() {
   d.attributes["empty"] = "";
   d.reals["position"] = {0.5, -1.25, 3.0e300, 4.9e-324};
   d.reals["none"] = {};
+  d.reals["velocity"] = {1, 2, 3, 4, 5, 6};
+  d.columns["velocity"] = 3;
   d.integers["id"] = {0, 7, 18446744073709551615ULL};
   return d;
 }
@@ -67,9 +69,40 @@ TEST_F(CheckpointFile, RoundTripIsExact) {
   EXPECT_EQ(back.integers, want.integers);
 }
 
+TEST_F(CheckpointFile, VectorsAreStoredAsRowsOfThree) {
+  const hid_t file = H5Fopen(good_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  auto dims_of = [&](const char* path) {
+    const hid_t set = H5Dopen2(file, path, H5P_DEFAULT);
+    const hid_t space = H5Dget_space(set);
+    hsize_t dims[2] = {0, 0};
+    const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+    H5Sclose(space);
+    H5Dclose(set);
+    return std::vector<hsize_t>(dims, dims + rank);
+  };
+  EXPECT_EQ(dims_of("reals/velocity"), (std::vector<hsize_t>{2, 3}));
+  EXPECT_EQ(dims_of("reals/position"), (std::vector<hsize_t>{4}));  // not named in columns: flat
+  H5Fclose(file);
+}
+
+// Format 2 wrote every array flat: the shipped start state of the default chute is one, and reads.
+TEST(CheckpointFormat2, TheShippedDefaultStateStillReads) {
+  const std::string path = BAGNOLD_INPUT_DIR "/default_steady.h5";
+  std::ifstream in(path, std::ios::binary);
+  std::string head(32, '\0');
+  in.read(head.data(), 32);
+  ASSERT_EQ(head.rfind("bagnold checkpoint\nformat 2\n", 0), 0u) << "the shipped state is not format 2 any more";
+  const io::CheckpointData d = io::read_checkpoint(path);
+  const std::size_t n = d.integers.at("id").size();
+  EXPECT_GT(n, 2000u);
+  EXPECT_EQ(d.reals.at("position").size(), 3 * n);
+  EXPECT_EQ(d.reals.at("velocity").size(), 3 * n);
+}
+
 TEST_F(CheckpointFile, StartsWithTheHeaderAndIsAnHdf5FileBehindIt) {
   ASSERT_GT(bytes_.size(), 512u);
-  EXPECT_EQ(bytes_.rfind("bagnold checkpoint\nformat 2\nbytes " + std::to_string(bytes_.size()) + "\n", 0), 0u);
+  EXPECT_EQ(bytes_.rfind("bagnold checkpoint\nformat 3\nbytes " + std::to_string(bytes_.size()) + "\n", 0), 0u);
   EXPECT_GT(H5Fis_hdf5(good_.c_str()), 0);  // h5py and h5dump still open it
 }
 
@@ -99,8 +132,8 @@ TEST_F(CheckpointFile, ABodyFlipIsNamedAsAChecksumMismatch) {
 
 TEST_F(CheckpointFile, AnotherFormatVersionIsNamed) {
   std::string other = bytes_;
-  other.replace(other.find("format 2"), 8, "format 7");
-  EXPECT_NE(refusal(write_bytes("v7.h5", other)).find("format version 7, this bagnold reads version 2"),
+  other.replace(other.find("format 3"), 8, "format 7");
+  EXPECT_NE(refusal(write_bytes("v7.h5", other)).find("format version 7, this bagnold reads versions 2 to 3"),
             std::string::npos);
   // A format-1 file was a bare HDF5 file, without the header.
   EXPECT_NE(refusal(write_bytes("v1.h5", bytes_.substr(512))).find("format version 1"), std::string::npos);
