@@ -104,10 +104,9 @@ if [[ "$job" != local ]]; then
     wall_limit=$(printf '%02d:%02d:%02d' $((w / 3600)) $((w % 3600 / 60)) $((w % 60)))
   fi
 fi
-# The event-driven shear box cannot checkpoint, and does not read run.wall_limit: it gets none.
-kind=$(sed -n 's/^kind = "\(.*\)"$/\1/p' <<<"$resolved" | head -n 1)
+# Both engines checkpoint at run.wall_limit and are continued by the next job.
 limit_set=()
-[[ -n "$wall_limit" && "$kind" != shear_box ]] && limit_set=(--set "run.wall_limit=\"$wall_limit\"")
+[[ -n "$wall_limit" ]] && limit_set=(--set "run.wall_limit=\"$wall_limit\"")
 
 # --- launch -------------------------------------------------------------------------------
 launch=${BAGNOLD_LAUNCH:-auto}

@@ -131,6 +131,8 @@ int main(int argc, char** argv) {
     std::optional<bagnold::io::CheckpointData> checkpoint;
     if (*run && !restart.empty()) {
       checkpoint = bagnold::io::read_checkpoint(restart);  // BadCheckpoint: exit 2
+      // The kinds first: the stored overrides of another kind's run name keys this scene does not read.
+      bagnold::app::refuse_other_kind(bagnold::config::load_scene(scene_path, overrides), *checkpoint, restart);
       overrides = bagnold::app::merge_overrides(stored_overrides(*checkpoint), overrides);
     }
     const auto scene = bagnold::config::load_scene(scene_path, overrides);
@@ -145,7 +147,6 @@ int main(int argc, char** argv) {
       if (mpi.rank() == 0) std::cout << bagnold::config::to_toml(scene);
       return 0;
     }
-    if (checkpoint) bagnold::app::refuse_other_kind(scene, *checkpoint, restart);
     const std::string out = out_dir.empty() ? scene.output.dir : out_dir;
     const bagnold::app::OutputClaim claim(out, {!restart.empty(), overwrite}, bagnold::parallel::Communicator::world());
     bagnold::app::RunOptions options;

@@ -354,9 +354,12 @@ const std::vector<std::string_view>& section_names() {
 }
 
 bool read_by(std::string_view path, SceneKind kind) {
-  // The shear box reads its own table, the seed of its packing and where its results go; the chute
-  // reads everything but the shear box's table.
-  if (path == "scene.kind" || path == "run.seed" || path == "output.dir") return true;
+  // The shear box reads its own table, the seed of its packing, where its results go and when to
+  // checkpoint (output.checkpoint_every in collisions, run.wall_limit); the chute reads everything
+  // but the shear box's table.
+  if (path == "scene.kind" || path == "run.seed" || path == "output.dir" || path == "output.checkpoint_every" ||
+      path == "run.wall_limit")
+    return true;
   return path.starts_with("shear_box.") == (kind == SceneKind::shear_box);
 }
 
@@ -455,7 +458,7 @@ void read_scene_table(const toml::table& root, Scene& scene, Origins& origins) {
   const auto not_read = [&](const std::string& path) {
     const std::string name(kind_name(scene.kind));
     const std::string hint = scene.kind == SceneKind::shear_box
-                                 ? "; a shear_box scene reads [shear_box], run.seed and output.dir"
+                                 ? "; a shear_box scene reads [shear_box], run.seed, run.wall_limit, output.dir and output.checkpoint_every"
                                  : "; [shear_box] is read by a shear_box scene alone";
     fail(origins, path,
          "not read by a " + name + " scene (scene.kind = " + toml_string(name) + ", " +

@@ -15,10 +15,10 @@ const std::string box = "[scene]\nkind = \"shear_box\"\n";
 TEST(SceneKinds, AChuteKeyInAShearBoxIsRefusedNamingTheKind) {
   EXPECT_EQ(scene_error(box + "[contact]\nk_n = 2e6\n"),
             "scene.toml:4: contact.k_n: not read by a shear_box scene (scene.kind = \"shear_box\", scene.toml:2); "
-            "a shear_box scene reads [shear_box], run.seed and output.dir");
-  EXPECT_EQ(scene_error(box, {"run.wall_limit=\"23:00:00\""}),
-            "--set run.wall_limit: not read by a shear_box scene (scene.kind = \"shear_box\", scene.toml:2); "
-            "a shear_box scene reads [shear_box], run.seed and output.dir");
+            "a shear_box scene reads [shear_box], run.seed, run.wall_limit, output.dir and output.checkpoint_every");
+  EXPECT_EQ(scene_error(box, {"run.steps=1000"}),
+            "--set run.steps: not read by a shear_box scene (scene.kind = \"shear_box\", scene.toml:2); "
+            "a shear_box scene reads [shear_box], run.seed, run.wall_limit, output.dir and output.checkpoint_every");
 }
 
 TEST(SceneKinds, AShearBoxKeyInAChuteIsRefusedNamingTheKind) {
