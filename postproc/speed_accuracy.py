@@ -16,11 +16,13 @@ summary. Writes
 Cost is core-seconds per flowing particle per sqrt(d/g) of simulated flow, start-up excluded where the
 probe measured it. The reference is the hard-particle limit: for each observable, x_inf of the fit
 x(k) = x_inf + a k^-1/2 (postproc/limit.py) over one point per stiffness, the steady run at that
-k_n's finest step (the step's own error is then smallest; the chart shows what coarser steps add).
+k_n's finest step (the step's own error is then smallest; the chart shows what coarser steps add),
+except where the hard-particle model fixes the limit (KNOWN_LIMITS: coordination 0). A large
+chi^2/dof in the table's header says the points do not follow k^-1/2; the error is scaled by it.
 The stiffest run is one more point, not the reference. Deviation is x / x_inf - 1, its error
-combining the run's block error and x_inf's; where x_inf is not distinguishable from zero (within
-2 of its errors: the coordination number, whose hard-particle limit is 0) the deviation is the
-absolute difference x - x_inf instead, and the table says so. With fewer than 3 steady
+combining the run's block error and x_inf's; where x_inf is zero or not distinguishable from it
+(within 2 of its errors) the deviation is the absolute difference x - x_inf instead, and the
+table says so. With fewer than 3 steady
 stiffnesses there is no fit: the reference falls back to the stiffest, finest steady run, and
 the table's header says that too.
 A setting is marked where the
@@ -60,6 +62,10 @@ OBSERVABLES = [("phi", "φ"), ("coordination", "coordination number"), ("T_star"
                ("tan_theta_measured", "−σ_xy/σ_yy"), ("omega_ratio", "Ω_z/γ̇"), ("force_ratio", "force ratio"),
                ("q6", "Q6")]
 MULTIBODY_Z3 = 0.1
+# Limits the hard-particle model fixes: its collisions are instantaneous, so no two particles touch
+# at an instant. The coordination number does not follow k^-1/2 over 2e5-2e8 (multibody contact
+# at the soft end): a fit in k^-1/2 would put a finite limit where the model's is 0.
+KNOWN_LIMITS = {"coordination": 0.0}
 
 
 def point_name(name):
@@ -135,6 +141,9 @@ def pick_reference(rows):
     ref, fits = {}, {}
     if len(points) >= MIN_STIFFNESSES:
         for key, _ in OBSERVABLES:
+            if key in KNOWN_LIMITS:
+                ref[key] = (KNOWN_LIMITS[key], 0.0, "absolute")
+                continue
             pts = [(r["k_n"], r[key], r[key + "_err"]) for r in points if math.isfinite(r[key])]
             x, e, chi2 = limit_fit(*zip(*pts)) if pts else (math.nan, math.nan, math.nan)
             ref[key] = (x, e, "absolute" if abs(x) <= 2 * e else "relative")
@@ -193,7 +202,7 @@ def write_csv(path, rows, ref, scene_summary, root):
         for key, _ in OBSERVABLES:
             x0, e0, kind = ref["values"][key]
             fit = ref["fits"].get(key)
-            chi2 = f", chi2/dof {fit[2]:.3g}" if fit else ""
+            chi2 = f", chi2/dof {fit[2]:.3g}" if fit else " (the hard-particle model's)" if key in KNOWN_LIMITS else ""
             f.write(f"# limit {key}: {fmt(x0)} ± {fmt(e0)}{chi2}; deviation {kind}\n")
         f.write(f"# scan: {os.path.abspath(root)}; cost commits {', '.join(commits)}\n")
         f.write(f"# run lengths (sqrt(d/g), equilibration included): {', '.join(str(x) for x in lengths)}\n")

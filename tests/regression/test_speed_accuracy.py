@@ -51,8 +51,10 @@ class Rerun(unittest.TestCase):
             about = [line for line in f if line.startswith("#")]
         for key in ("law", "e_n", "angle_deg", "particles", "start", "reference", "scan"):
             self.assertTrue(any(line.startswith(f"# {key}:") for line in about), key)
-        ref = [r for r in self.rows if r["phi_dev"] == 0.0]
-        self.assertEqual(len(ref), 1)
+        # The reference is the hard-particle limit, one fit per observable, not one of the runs.
+        self.assertTrue(any(line.startswith("# reference: limit k_n -> inf") for line in about))
+        for key in OBSERVABLES:
+            self.assertTrue(any(line.startswith(f"# limit {key}:") for line in about), key)
 
     def test_rerun_inside_the_stored_error_bars(self):
         # 7 sqrt(d/g) is under 6 batches of 5 correlation times (about 0.4 sqrt(d/g)) for the drift
