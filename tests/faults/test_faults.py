@@ -6,7 +6,8 @@ followed by the continuation a user would make (--restart from the checkpoint, o
 where no checkpoint was written yet), and then compares summary.json (but for the timing fields)
 and profiles.h5 byte for byte with one uninterrupted run:
   - SIGKILL, SIGTERM, SIGINT, SIGUSR1 at random moments (pour, start-up, step loop, writing,
-    after the end) on 1 and 2 ranks, delivered to the whole process group as scancel does;
+    after the end) on 1 and 2 ranks, delivered to the launcher and every process it started, as
+    scancel does;
   - the disk filling up at a random moment (a small tmpfs; needs root, else skipped and said so);
   - write permission taken from the output folder at a random moment (the run as user nobody,
     so that the permission holds; needs root to switch user, else skipped).
@@ -47,6 +48,34 @@ def command(out, ranks=1, user=()):
     restart = ["--restart", os.path.join(out, "checkpoint.h5")] if os.path.exists(
         os.path.join(out, "checkpoint.h5")) else []
     return [*user, *launcher(ranks), BINARY, "run", SCENE, *RUN, "--out", out, *restart]
+
+
+def descendants(pid):
+    """Every process below pid: Open MPI starts its ranks in process groups of their own."""
+    children = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                continue
+            children.setdefault(ppid, []).append(int(entry))
+    out, todo = [], [pid]
+    while todo:
+        for child in children.get(todo.pop(), []):
+            out.append(child)
+            todo.append(child)
+    return out
+
+
+def deliver(proc, sig):
+    """The signal to the launcher and every process it started, as scancel sends it to a job step."""
+    for pid in [proc.pid, *descendants(proc.pid)]:
+        try:
+            os.kill(pid, sig)
+        except ProcessLookupError:
+            pass
 
 
 def checkpoint_step(out):
@@ -119,7 +148,7 @@ class Faults(unittest.TestCase):
             try:
                 proc.wait(timeout=when)
             except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, sig)
+                deliver(proc, sig)
             stdout, stderr = proc.communicate(timeout=300)
             story += f" exit {proc.returncode};"
             caught = sig.name in stdout or "done:" in stdout  # named, unless the run had ended first
@@ -167,8 +196,10 @@ class Faults(unittest.TestCase):
             stdout, stderr = proc.communicate(timeout=300)
             story += f" exit {proc.returncode}: {stderr.strip().splitlines()[-1] if proc.returncode else 'done'};"
             if proc.returncode != 0:  # it met the full disk: named as such, nothing lost
-                self.assertEqual(proc.returncode, 1, story + stderr)
-                self.assertIn("disk full", stderr.strip().splitlines()[-1], story)
+                last = stderr.strip().splitlines()[-1]
+                # Before any work the folder check meets it (exit 2, nothing done), else a write (exit 1).
+                self.assertIn(proc.returncode, (1, 2), story + stderr)
+                self.assertTrue("disk full" in last or "No space left on device" in last, story)
             self.assertGreaterEqual(checkpoint_step(out), before, "a checkpoint was lost: " + story)
             os.remove(filler)
             if not finished(out):
@@ -202,7 +233,8 @@ class Faults(unittest.TestCase):
         stdout, stderr = proc.communicate(timeout=300)
         story += f" exit {proc.returncode}: {stderr.strip().splitlines()[-1] if proc.returncode else 'done'};"
         if proc.returncode != 0:  # it met the folder it cannot write: said in one line, nothing lost
-            self.assertEqual(proc.returncode, 1, story + stderr)
+            # Before any work the folder check meets it (exit 2, nothing done), else a write (exit 1).
+            self.assertIn(proc.returncode, (1, 2), story + stderr)
             last = stderr.strip().splitlines()[-1]
             self.assertTrue(last.startswith("bagnold:"), story + stderr)
             self.assertIn(out, last, story)
