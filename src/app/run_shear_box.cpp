@@ -48,7 +48,8 @@ int run_shear_box(const config::Scene& scene, const RunOptions& options) {
   std::optional<ed::ShearBoxState> resume;
   std::string origin = "packing";
   if (options.restart_data) {
-    refuse_other_shear_box(scene, *options.restart_data, options.restart);
+    refuse_other_kind(scene, *options.restart_data, options.restart);
+    refuse_other_scene(scene, *options.restart_data, options.restart);
     resume = shear_box_state_from_checkpoint(*options.restart_data, options.restart);
     const auto it = options.restart_data->attributes.find("origin");
     origin = it == options.restart_data->attributes.end() ? "restart " + options.restart : it->second;

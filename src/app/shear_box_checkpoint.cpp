@@ -178,14 +178,4 @@ ed::ShearBoxState shear_box_state_from_checkpoint(const io::CheckpointData& d, c
   return s;
 }
 
-void refuse_other_shear_box(const config::Scene& scene, const io::CheckpointData& data, const std::string& path) {
-  refuse_other_kind(scene, data, path);
-  const auto it = data.attributes.find("fingerprint");
-  const std::string stored = it == data.attributes.end() ? "" : it->second;
-  if (const auto difference = config::first_difference(stored, trajectory_fingerprint(scene), scene.kind))
-    throw config::InputError(path + ": written for another scene than " + scene.source + " (" + difference->path +
-                             ": the checkpoint has " + difference->a + ", the scene " + difference->b +
-                             "); only run.steps, run.wall_limit, run.thermo_every and output.* may change");
-}
-
 }  // namespace bagnold::app

@@ -24,8 +24,4 @@ io::CheckpointData shear_box_checkpoint(const config::Scene& scene, const ed::Sh
 // Throws io::BadCheckpoint (exit 2) when an entry is missing or does not fit the others.
 ed::ShearBoxState shear_box_state_from_checkpoint(const io::CheckpointData& data, const std::string& path);
 
-// Throws config::InputError (exit 2) unless the checkpoint was written for this scene's trajectory
-// (only run.steps, run.wall_limit, run.thermo_every and output.* may change).
-void refuse_other_shear_box(const config::Scene& scene, const io::CheckpointData& data, const std::string& path);
-
 }  // namespace bagnold::app

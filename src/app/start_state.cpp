@@ -29,14 +29,7 @@ StartState start_state(const config::Scene& scene, const std::string& restart, c
     io::CheckpointData read;
     if (restart_data == nullptr) read = io::read_checkpoint(restart);  // BadCheckpoint: exit 2, as bad input
     const io::CheckpointData& data = restart_data != nullptr ? *restart_data : read;
-    // Compared over the keys this scene's kind reads: older chute checkpoints also hold a default
-    // [shear_box] table, which no chute trajectory depends on.
-    const auto it = data.attributes.find("fingerprint");
-    const std::string stored = it == data.attributes.end() ? "" : it->second;
-    if (const auto difference = config::first_difference(stored, trajectory_fingerprint(scene), scene.kind))
-      throw config::InputError(restart + ": written for another scene than " + scene.source + " (" + difference->path +
-                               ": the checkpoint has " + difference->a + ", the scene " + difference->b +
-                               "); only run.steps, run.wall_limit, run.thermo_every and output.* may change");
+    refuse_other_scene(scene, data, restart);
     start.state = state_from_checkpoint(data, restart);
     start.layout = layout_from_checkpoint(data, start.state.particles.n_owned, restart);
     start.record.attributes = data.attributes;

@@ -40,6 +40,17 @@ void refuse_other_kind(const config::Scene& scene, const io::CheckpointData& dat
                              " scene (scene.kind): continue it with the scene it was written for");
 }
 
+void refuse_other_scene(const config::Scene& scene, const io::CheckpointData& data, const std::string& path) {
+  // Older chute checkpoints also hold a default [shear_box] table, which no chute trajectory
+  // depends on: the comparison runs over the keys this scene's kind reads.
+  const auto it = data.attributes.find("fingerprint");
+  const std::string stored = it == data.attributes.end() ? "" : it->second;
+  if (const auto difference = config::first_difference(stored, trajectory_fingerprint(scene), scene.kind))
+    throw config::InputError(path + ": written for another scene than " + scene.source + " (" + difference->path +
+                             ": the checkpoint has " + difference->a + ", the scene " + difference->b +
+                             "); only run.steps, run.wall_limit, run.thermo_every and output.* may change");
+}
+
 std::string trajectory_fingerprint(const config::Scene& scene) {
   config::Scene s = scene;
   s.run.steps = 0;

@@ -57,4 +57,9 @@ std::string scene_kind_name(config::SceneKind kind);
 // Throws config::InputError (exit 2, one line) when the checkpoint is for another kind of scene.
 void refuse_other_kind(const config::Scene& scene, const io::CheckpointData& data, const std::string& path);
 
+// Throws config::InputError (exit 2, one line naming the first key that differs) unless the
+// checkpoint was written for this scene's trajectory, compared over the keys its kind reads (only
+// run.steps, run.wall_limit, run.thermo_every and output.* may change).
+void refuse_other_scene(const config::Scene& scene, const io::CheckpointData& data, const std::string& path);
+
 }  // namespace bagnold::app

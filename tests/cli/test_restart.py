@@ -19,6 +19,9 @@ import unittest
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checkpoint_header import reseal  # noqa: E402
+
 BINARY, INPUT = sys.argv[1], sys.argv[2]
 SCENE = os.path.join(INPUT, "default.toml")
 # The small pile is about 6 d deep: its bulk must lie inside it, or the statistics the tests compare
@@ -187,13 +190,6 @@ class Refusals(unittest.TestCase):
         self.refused(os.path.join(self.tmp, "nope.h5"), fragment="nope.h5")
 
 
-def fnv1a64(data):
-    h = 14695981039346656037
-    for byte in data:
-        h = ((h ^ byte) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
-    return h
-
-
 def as_written_before_issue_21(path):
     """Gives a chute checkpoint the fingerprint of an older bagnold, which showed every key in every
     scene: a default [shear_box] table beside the chute's, and stamps its header again."""
@@ -206,11 +202,7 @@ def as_written_before_issue_21(path):
         assert old != text
         del attrs["fingerprint"]
         attrs["fingerprint"] = np.bytes_(old.encode())
-    with open(path, "r+b") as f:  # the 512-byte header of src/io/checkpoint_file.cpp
-        body = f.read()[512:]
-        header = f"bagnold checkpoint\nformat 2\nbytes {512 + len(body)}\nfnv1a64 {fnv1a64(body):016x}\n"
-        f.seek(0)
-        f.write(header.encode().ljust(512, b"\0"))
+    reseal(path)
 
 
 class OldCheckpoint(unittest.TestCase):

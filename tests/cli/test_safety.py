@@ -11,7 +11,6 @@ import json
 import os
 import shutil
 import signal
-import struct
 import subprocess
 import sys
 import tempfile
@@ -20,6 +19,9 @@ import unittest
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checkpoint_header import reseal  # noqa: E402
 
 BINARY, INPUT = sys.argv[1], sys.argv[2]
 SCENE = os.path.join(INPUT, "default.toml")
@@ -48,23 +50,6 @@ def one_line(test, r, code, *fragments):
     for fragment in fragments:
         test.assertIn(fragment, lines[0])
     return lines[0]
-
-
-def fnv1a64(data):
-    h = 14695981039346656037
-    for b in data:
-        h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
-    return h
-
-
-def reseal(path):
-    """Rewrites the 512-byte header of a checkpoint changed with h5py (src/io/checkpoint_file.cpp)."""
-    with open(path, "r+b") as f:
-        data = f.read()
-        body = data[512:]
-        text = "bagnold checkpoint\nformat 2\nbytes %d\nfnv1a64 %016x\n" % (len(data), fnv1a64(body))
-        f.seek(0)
-        f.write(text.encode().ljust(512, b"\0"))
 
 
 def summary_without_timing(directory):

@@ -22,6 +22,9 @@ import unittest
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checkpoint_header import reseal  # noqa: E402
+
 BINARY, INPUT = sys.argv[1], sys.argv[2]
 SCENE = os.path.join(INPUT, "shear_box.toml")
 # 300 spheres, 1.35 x 10^6 collisions: seconds (about 1.5 s of CPU), long enough to be stopped at a
@@ -59,22 +62,6 @@ def arrays(directory):
         out = {f"{group}/{k}": f[group][k][()] for group in ("reals", "integers") for k in f[group]}
         out["finished"] = f["attributes"].attrs["finished"]
     return out
-
-
-def fnv1a64(data):
-    h = 14695981039346656037
-    for b in data:
-        h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
-    return h
-
-
-def reseal(path):
-    """Rewrites the 512-byte header of a checkpoint changed with h5py (src/io/checkpoint_file.cpp)."""
-    with open(path, "r+b") as f:
-        data = f.read()
-        text = "bagnold checkpoint\nformat 2\nbytes %d\nfnv1a64 %016x\n" % (len(data), fnv1a64(data[512:]))
-        f.seek(0)
-        f.write(text.encode().ljust(512, b"\0"))
 
 
 def stop_command(stdout):
