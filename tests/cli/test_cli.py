@@ -199,8 +199,8 @@ class ShearBox(unittest.TestCase):
             self.assertTrue(os.path.exists(os.path.join(tmp, "profiles.h5")))
             # A shear box's scene holds the keys it reads alone (docs/scenes.md).
             self.assertEqual(set(s["scene"]), {"scene", "run", "output", "shear_box", "resolved"})
-            self.assertEqual(set(s["scene"]["run"]), {"seed"})
-            self.assertEqual(set(s["scene"]["output"]), {"dir"})
+            self.assertEqual(set(s["scene"]["run"]), {"seed", "wall_limit"})
+            self.assertEqual(set(s["scene"]["output"]), {"dir", "checkpoint_every"})
             self.assertEqual(s["scene"]["resolved"]["collisions"], 200 * 300)
 
     def test_inelastic_collapse_exits_3_with_verdict(self):

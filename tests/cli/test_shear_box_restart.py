@@ -86,13 +86,14 @@ class ShearBoxRestart(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp)
 
-    def assert_same_as_whole(self, cut):
-        self.assertEqual(summary_without_timing(self.whole), summary_without_timing(cut))
-        a, b = profiles(self.whole), profiles(cut)
+    def assert_same_as_whole(self, cut, whole=None):
+        whole = whole or self.whole
+        self.assertEqual(summary_without_timing(whole), summary_without_timing(cut))
+        a, b = profiles(whole), profiles(cut)
         self.assertEqual(sorted(a), sorted(b))
         for key in a:
             self.assertTrue(np.array_equal(a[key], b[key]), key)
-        a, b = arrays(self.whole), arrays(cut)
+        a, b = arrays(whole), arrays(cut)
         self.assertEqual(sorted(a), sorted(b))
         self.assertEqual(b["finished"], b"1")
         for key in a:
@@ -120,8 +121,11 @@ class ShearBoxRestart(unittest.TestCase):
                 self.assert_same_as_whole(cut)
 
     def test_a_chain_of_wall_limits_continues_to_the_identical_result(self):
-        cut = os.path.join(self.tmp, "wall")
-        r = bagnold(*SMALL, "--set", "run.wall_limit=\"00:00:01\"", "--out", cut)
+        # 4.5 x 10^6 collisions: more than one 1 s wall limit on an idle core too (SMALL fits in one).
+        long = [*SMALL[:-1], "shear_box.collisions_per_particle=30000"]
+        whole, cut = os.path.join(self.tmp, "long_whole"), os.path.join(self.tmp, "wall")
+        self.assertEqual(bagnold(*long, "--out", whole).returncode, 0)
+        r = bagnold(*long, "--set", "run.wall_limit=\"00:00:01\"", "--out", cut)
         segments = 1
         while "done:" not in r.stdout:
             self.assertEqual(r.returncode, 0, r.stderr)
@@ -132,7 +136,7 @@ class ShearBoxRestart(unittest.TestCase):
             self.assertLess(segments, 100)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertGreater(segments, 1, "the run should not fit in one wall limit")
-        self.assert_same_as_whole(cut)
+        self.assert_same_as_whole(cut, whole)
 
     def test_sigkill_after_a_periodic_checkpoint_then_restart(self):
         cut = os.path.join(self.tmp, "kill")

@@ -299,10 +299,11 @@ def main():
               "chain: each job but the last submitted a successor, the last is done")
 
         # 2b. a shear-box chain on 1 task, about four wall limits at the sweep's collision rate (its
-        # runs are short, so the rate is a low estimate); it must end as the same box run in one go
-        # does (summary.json but for its timing fields).
+        # runs are short, so the rate is a low estimate), and never under 6 x 10^6 collisions: on an
+        # idle core (1.6 x 10^6 per second) that is still two wall limits. It must end as the same
+        # box run in one go does (summary.json but for its timing fields).
         box_rate = summaries["shear/box"].get("collisions_per_s", 0)
-        box_per_particle = int(min(2e4, max(2e3, 4 * CHAIN_WALL_S * box_rate / 100)))
+        box_per_particle = int(min(2e5, max(6e4, 4 * CHAIN_WALL_S * box_rate / 100)))
         box_sets = ["--set", "shear_box.count=100", "--set", "shear_box.equilibrate_collisions_per_particle=200",
                     "--set", f"shear_box.collisions_per_particle={box_per_particle}"]
         box_run = os.path.join(tmp, "box_chain", "run")

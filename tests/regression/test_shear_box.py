@@ -78,8 +78,8 @@ class Refusals(unittest.TestCase):
             self.assertIn(word, lines[0])
 
     def test_chute_keys_are_refused_not_ignored(self):
-        # run.initial among them: the event-driven engine has no checkpoint to start from.
-        for key in ('run.initial="/no/such/state.h5"', "run.wall_limit=\"01:00:00\"", "contact.k_n=2e6",
+        # run.initial among them: a shear box continues only its own run, with --restart.
+        for key in ('run.initial="/no/such/state.h5"', "run.steps=1000", "contact.k_n=2e6",
                     "diagnostics.bulk=[5.0, 30.0]"):
             for command in ("check", "run"):
                 with tempfile.TemporaryDirectory() as tmp:

@@ -3,6 +3,7 @@
 // its answers agree with the kernel's, and a program built for a feature this CPU lacks names it in
 // one line and exits 1 before any of its own code runs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -96,8 +97,10 @@ struct Outcome {
 };
 
 Outcome run(const std::string& program) {
+  // Named per process: ctest runs each test case as its own process, two at a time.
   const auto dir = std::filesystem::temp_directory_path();
-  const std::string out = (dir / "cpu_probe.out").string(), err = (dir / "cpu_probe.err").string();
+  const std::string stem = "cpu_probe_" + std::to_string(::getpid());
+  const std::string out = (dir / (stem + ".out")).string(), err = (dir / (stem + ".err")).string();
   const int status = std::system((program + " >" + out + " 2>" + err).c_str());
   const auto read = [](const std::string& path) {
     std::ifstream f(path);

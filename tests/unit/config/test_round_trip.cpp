@@ -134,8 +134,8 @@ TEST(ConfigRoundTrip, AShearBoxPrintsOnlyTheKeysItReadsAndTheBoxItResolves) {
   const std::string text = to_toml(parse_scene("[scene]\nkind = \"shear_box\"\n", "scene.toml"));
   expect_tables(text, {
       {"scene", {"kind"}},
-      {"run", {"seed"}},
-      {"output", {"dir"}},
+      {"run", {"seed", "wall_limit"}},
+      {"output", {"dir", "checkpoint_every"}},
       {"shear_box",
        {"phi", "count", "e_n", "e_t", "shear_rate", "collisions_per_particle", "equilibrate_collisions_per_particle",
         "tc_duration", "start"}},
