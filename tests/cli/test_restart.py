@@ -20,7 +20,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checkpoint_header import reseal  # noqa: E402
+from cli_support import reseal  # noqa: E402
 
 BINARY, INPUT = sys.argv[1], sys.argv[2]
 SCENE = os.path.join(INPUT, "default.toml")

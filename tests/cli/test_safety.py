@@ -21,7 +21,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checkpoint_header import reseal  # noqa: E402
+from cli_support import continue_command, reseal  # noqa: E402
 
 BINARY, INPUT = sys.argv[1], sys.argv[2]
 SCENE = os.path.join(INPUT, "default.toml")
@@ -57,13 +57,6 @@ def summary_without_timing(directory):
         s = json.load(f)
     return {k: v for k, v in s.items() if k not in TIMING}
 
-
-def stop_command(stdout):
-    lines = stdout.strip().splitlines()
-    for k, line in enumerate(lines):
-        if line.startswith("stopped at step"):
-            return lines[k + 1].strip()
-    raise AssertionError("no continue command in:\n" + stdout)
 
 
 class OutputFolder(unittest.TestCase):
@@ -271,7 +264,7 @@ class ContinueBitForBit(unittest.TestCase):
             proc.send_signal(signal.SIGUSR1 if ranks > 1 else signal.SIGTERM)
             stdout, stderr = proc.communicate(timeout=300)
             self.assertEqual(proc.returncode, 0, stderr)
-            command = stop_command(stdout)
+            command = continue_command(stdout)
             self.assertTrue(command.startswith("mpiexec -n %d " % ranks) if ranks > 1 else command.startswith(BINARY),
                             command)
             r = subprocess.run(command, shell=True, capture_output=True, text=True, timeout=300)

@@ -23,7 +23,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checkpoint_header import reseal  # noqa: E402
+from cli_support import continue_command, reseal  # noqa: E402
 
 BINARY, INPUT = sys.argv[1], sys.argv[2]
 SCENE = os.path.join(INPUT, "shear_box.toml")
@@ -63,13 +63,6 @@ def arrays(directory):
         out["finished"] = f["attributes"].attrs["finished"]
     return out
 
-
-def stop_command(stdout):
-    lines = stdout.strip().splitlines()
-    for k, line in enumerate(lines):
-        if line.startswith("stopped at collision"):
-            return lines[k + 1].strip()
-    raise AssertionError("no continue command in:\n" + stdout)
 
 
 class ShearBoxRestart(unittest.TestCase):
@@ -113,7 +106,7 @@ class ShearBoxRestart(unittest.TestCase):
                 self.assertIn("SIGTERM", stdout)
                 self.assertFalse(os.path.exists(os.path.join(cut, "summary.json")), "a stopped box has no results yet")
                 self.assertEqual(arrays(cut)["finished"], b"0")
-                command = stop_command(stdout)
+                command = continue_command(stdout)
                 self.assertTrue(command.startswith(BINARY), command)
                 r = subprocess.run(command, shell=True, capture_output=True, text=True, timeout=300)
                 self.assertEqual(r.returncode, 0, r.stderr)
@@ -131,7 +124,7 @@ class ShearBoxRestart(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("run.wall_limit", r.stdout)
             # The limit travels in the checkpoint's overrides: each segment stops again.
-            r = subprocess.run(stop_command(r.stdout), shell=True, capture_output=True, text=True, timeout=300)
+            r = subprocess.run(continue_command(r.stdout), shell=True, capture_output=True, text=True, timeout=300)
             segments += 1
             self.assertLess(segments, 100)
         self.assertEqual(r.returncode, 0, r.stderr)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-"""The 512-byte header of a bagnold checkpoint (src/io/checkpoint_file.cpp), for tests that change
-a checkpoint with h5py and must stamp it again so that the reader gets past size and checksum."""
+"""What the command-line tests share: the 512-byte header of a bagnold checkpoint
+(src/io/checkpoint_file.cpp), stamped again after a test changed the file with h5py so that the
+reader gets past size and checksum; and the continue command a stopped run prints."""
 import re
 
 
@@ -21,3 +22,12 @@ def reseal(path):
         text = "bagnold checkpoint\nformat %d\nbytes %d\nfnv1a64 %016x\n" % (version, len(data), fnv1a64(body))
         f.seek(0)
         f.write(text.encode().ljust(512, b"\0"))
+
+
+def continue_command(stdout):
+    """The line after "stopped at ..." (step for the chute, collision for the shear box)."""
+    lines = stdout.strip().splitlines()
+    for k, line in enumerate(lines):
+        if line.startswith("stopped at "):
+            return lines[k + 1].strip()
+    raise AssertionError("no continue command in:\n" + stdout)
