@@ -58,7 +58,10 @@ develop stages in the slots left; a series advances one stage at a time, indepen
 ED stages run beside it up to J. SIGTERM or SIGINT to
 the queue (what `stop` sends) is passed on as SIGTERM to every bagnold it runs, which writes its
 checkpoint and exits 0; the queue waits for them and exits. Running `run` again continues: done
-stages are not touched, resumable ones go on by --restart. A stage that exited non-zero is not
+stages are not touched, resumable ones go on by --restart. A done chute stage whose summary
+says it started from another state than the list now gives it (the list changed, e.g. a longer
+relax cap put segments before it) is "stale": never taken as done nor run over; the series
+stops there and `run` exits 1 until the folder is moved aside. A stage that exited non-zero is not
 started again by the same queue (status: failed, with the last line of its run.log); the next
 `run` tries it once more, unless summary.json records a numerical failure.
 
@@ -195,6 +198,7 @@ class Stage:
         self.scene, self.sets, self.out = scene, sets, out
         self.state, self.steps, self.target, self.dt = "new", 0, 0, None
         self.summary, self.note, self.relax, self.source = None, "", None, None
+        self.initial = None  # the checkpoint a chute stage starts from (run.initial)
 
     @property
     def key(self):
@@ -302,7 +306,7 @@ class Campaign:
             sets.append(f'run.initial="{initial}"')
         sets += list(length_spec.get("set", []))
         stage = Stage(series, name, kind, k, rank, scene, sets, out)
-        stage.dt = dt
+        stage.dt, stage.initial = dt, initial
         self.evaluate(stage)
         return stage
 
@@ -330,6 +334,11 @@ class Campaign:
                 state, stage.note = "failed", f"exit {rc}: {last_line(stage.out)}"
         elif state == "failed":
             stage.note = str((stage.summary or {}).get("failure", ""))[:200]
+        start = (stage.summary or {}).get("start")
+        if state == "done" and stage.initial and start and start != f"initial {stage.initial}":
+            # Made from another state than the list now gives it (e.g. a longer relax cap added
+            # segments before it): taking it as done would chain the series through a stale run.
+            state, stage.note = "stale", f"made from '{start}', the list starts it from {stage.initial}: move the folder aside to redo it"
         stage.state = state
 
     def walk(self, series):
@@ -505,7 +514,7 @@ class Campaign:
         for order, series in enumerate(self.series):
             stages = self.walk(series)
             walked[series.name] = stages
-            failed |= any(s.state == "failed" for s in stages)
+            failed |= any(s.state in ("failed", "stale") for s in stages)
             ready += [(s.kind == "develop", order, s) for s in stages if s.state in RUN_STATES]
         self.save_cache()
         return [s for _, _, s in sorted(ready, key=lambda t: t[:2])], walked, failed

@@ -3,7 +3,7 @@
 """cluster/campaign.py on a tiny campaign (200 spheres on a 5 d x 5 d base, a few hundred to a
 few ten thousand steps per stage, a 100-sphere shear box): one series run to completion (develop,
 relax capped and "not relaxed", produce, ED at the measured phi) and run again without work;
-then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
+a longer relax cap then makes the produce stale; then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
 and interrupted, taken over by a background queue, stopped mid-produce with `campaign.py stop`
 and resumed: finished stages untouched, the interrupted ones continued from their checkpoints,
 a results row with provenance. About 30-60 s on one core.
@@ -152,6 +152,17 @@ class Campaign(unittest.TestCase):
         self.assertRegex(r.stdout, r"k2e5_relax02\s+not relaxed")
         self.assertRegex(r.stdout, r"k2e5_ed\s+done")
         self.assertEqual(self.campaign("run", lst, "--slurm").returncode, 2)
+
+        # A longer cap puts a third segment before the produce: the produce made from the second
+        # is stale, not taken as done and not overwritten.
+        lst = campaign_list(lst, relax={"segment": 0.05, "cap": 0.15, "sample": 0.005, "checkpoint": 0.05})
+        produce = files_of(os.path.join(series, "k2e5_produce"))
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("start linear_frictionless_e0.8_theta23 k2e5_relax03", r.stdout)
+        self.assertEqual(files_of(os.path.join(series, "k2e5_produce")), produce)
+        r = self.campaign("status", lst)
+        self.assertRegex(r.stdout, r"k2e5_produce\s+stale\s.*k2e5_relax02/checkpoint.h5.*move the folder aside")
 
     def test_a_stage_that_cannot_start_is_failed_and_the_queue_says_so(self):
         lst = campaign_list(os.path.join(self.tmp.name, "list.json"), stiffness=["9e9"])
