@@ -5,7 +5,8 @@
   /usr/bin/python3 postproc/reproduce.py [--results tests/regression/table2] [--figures docs/figures/table2]
 
 1. The Table II campaign's rows (RESULTS/linear_frictionless.csv, RESULTS/ed_matched.csv, written
-   by cluster/campaign.py) become one table in the collector's format, RESULTS/table.csv: the
+   by cluster/campaign.py) and the shear boxes of the phi scan (RESULTS/ed_mu_scan.csv, written by
+   RESULTS/ed_mu_scan_table.py) become one table in the collector's format, RESULTS/table.csv: the
    scene columns that postproc/figures.py selects on are filled in from each row's identity
    (k_n, e_n, angle; the shear box's e_n and phi).
 2. The paper's figures from that table (postproc/figures.py): DE filled, ED open, into FIGURES.
@@ -101,8 +102,36 @@ def series_label(r):
     return f"e_n {float(r['e_n']):g}, {float(r['theta_deg']):g}°"
 
 
-def claims(de, ed):
-    """(claim, the paper, bagnold, verdict) rows from the campaign's rows."""
+def interpolate(points, x):
+    """Linear interpolation in sorted (x, y, y_err) points; (nan, nan) outside their range."""
+    for (x0, y0, e0), (x1, y1, e1) in zip(points, points[1:]):
+        if x0 <= x <= x1:
+            w = (x - x0) / (x1 - x0)
+            return y0 + w * (y1 - y0), math.hypot((1 - w) * e0, w * e1)
+    return math.nan, math.nan
+
+
+def crossing(points, y):
+    """Where the sorted (x, y, y_err) points cross y (the first crossing), by linear interpolation."""
+    for (x0, y0, _), (x1, y1, _) in zip(points, points[1:]):
+        if (y0 - y) * (y1 - y) <= 0 and y0 != y1:
+            return x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+    return math.nan
+
+
+def mu_curves(scan):
+    """e_n -> sorted (phi, mu, mu_err) of the shear boxes that are neither ordered nor collapsed."""
+    curves = {}
+    for r in scan:
+        if r.get("order") == "random" and math.isfinite(number(r, "mu.mean")):
+            curves.setdefault(round(float(r["e_n"]), 6), []).append(
+                (float(r["phi"]), number(r, "mu.mean"), number(r, "mu.err")))
+    return {e: sorted(points) for e, points in curves.items()}
+
+
+def claims(de, ed, scan=()):
+    """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
+    the phi scan (mu = -B_xy/B_yy against phi)."""
     out = []
     by_series = {}
     for r in de:
@@ -195,6 +224,26 @@ def claims(de, ed):
         out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
                     "quantitative agreement", "DE/ED: " + ", ".join(parts),
                     "agrees" if all(abs(float(p.split()[-1]) - 1) < 0.1 for p in parts) else "disagrees"))
+    # Fig. 21: a steady chute has sigma_xy/sigma_yy = -tan(theta) (Eq. 1-2); the hard-particle
+    # model at the chute's phi supports the angle where the shear box's mu = -B_xy/B_yy is tan(theta).
+    curves = mu_curves(scan)
+    for r in de:
+        points = curves.get(round(float(r["e_n"]), 6))
+        if not points:
+            continue
+        phi, phi_err = get(r, "phi")
+        mu, mu_err = interpolate(points, phi)
+        if not math.isfinite(mu):
+            continue
+        slope = (points[-1][1] - points[0][1]) / (points[-1][0] - points[0][0])
+        tan = math.tan(math.radians(float(r["theta_deg"])))
+        err = math.hypot(mu_err, slope * phi_err)
+        hard_phi = crossing(points, tan)
+        out.append((f"tan θ against the shear box's −B_xy/B_yy at the chute's φ ({series_label(r)}, "
+                    f"k = {float(r['k_n']):g}; Fig. 21)", "agree (DE 2e8, ED, theory)",
+                    f"tan θ = {tan:.4f}; ED at φ = {phi:.4f}: {fmt(mu, err, 4)}; ED gives tan θ at φ = "
+                    + (f"{hard_phi:.4f}" if math.isfinite(hard_phi) else "– (outside the scan)")
+                    + f" ({r['flow_state']})", "agrees" if abs(tan - mu) < 2 * err else "disagrees"))
     # Energy balance (bagnold's own check).
     bal = [(number(r, "energy_balance.bed.ratio_with_storage.mean"), number(r, "energy_balance.bed.ratio_with_storage.err"))
            for r in de]
@@ -243,16 +292,17 @@ def main(argv=None):
     a = p.parse_args(argv)
     de = read_rows(os.path.join(a.results, "linear_frictionless.csv"))
     ed = read_rows(os.path.join(a.results, "ed_matched.csv"))
+    scan = read_rows(os.path.join(a.results, "ed_mu_scan.csv"))
     if not de:
         print(f"reproduce: no campaign rows in {a.results}", file=sys.stderr)
         return 1
     table = os.path.join(a.results, "table.csv")
-    write_csv(table, [as_collected(r, "dem") for r in de] + [as_collected(r, "event_driven") for r in ed])
+    write_csv(table, [as_collected(r, "dem") for r in de] + [as_collected(r, "event_driven") for r in ed + scan])
     limits = limit_table(de, ed)
     write_csv(os.path.join(a.results, "limit.csv"), limits)
     print(f"reproduce: {len(de)} DE and {len(ed)} ED rows -> {table}; {len(limits)} limits -> limit.csv")
     if os.path.isfile(a.doc):
-        splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed)))
+        splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed, scan)))
         print(f"reproduce: claims table -> {a.doc}")
     return figures.main([table, "--out", a.figures])
 

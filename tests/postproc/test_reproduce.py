@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 """postproc/reproduce.py on hand-made campaign rows: the limit k -> infinity of x = x_inf + a k^-1/2
 comes back from four exact points, the claims table is written between the document's markers and
-nowhere else, and the force ratio is judged both as defined and over all particles."""
+nowhere else, the force ratio is judged both as defined and over all particles, and the chute's
+tan(theta) is judged against a shear-box mu(phi) line of known slope."""
 import math
 import os
 import sys
@@ -63,6 +64,23 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(r["scene.contact.k_n"], repr(2e5))
         self.assertEqual(r["scene.chute.angle_deg"], "23")
         self.assertTrue(math.isfinite(float(r["bulk.phi.mean"])))
+
+    def test_tan_theta_against_a_known_shear_box_line(self):
+        # mu(phi) = 0.45 - (phi - 0.53): tan(23 deg) = 0.42447 at phi = 0.55553.
+        scan = [{"e_n": "0.8", "phi": repr(p), "order": "random", "mu.mean": repr(0.45 - (p - 0.53)),
+                 "mu.err": "0.001"} for p in (0.53, 0.54, 0.55, 0.56, 0.57)]
+        on = row(2e8, phi=(0.5555316, 1e-4))
+        off = row(2e5, phi=(0.5650, 1e-4))
+        table = reproduce.claims_markdown(reproduce.claims([off, on], [], scan))
+        lines = [line for line in table.splitlines() if line.startswith("| tan θ")]
+        self.assertEqual(len(lines), 2)
+        self.assertIn("ED gives tan θ at φ = 0.5555", lines[0])
+        self.assertTrue(lines[0].endswith("| disagrees |"), lines[0])  # 0.0095 off, err 0.001
+        self.assertTrue(lines[1].endswith("| agrees |"), lines[1])
+        # Outside the scan's phi range there is no claim, and ordered boxes are not on the line.
+        self.assertTrue(math.isnan(reproduce.interpolate(reproduce.mu_curves(scan)[0.8], 0.60)[0]))
+        scan[2]["order"] = "ordered"
+        self.assertEqual(len(reproduce.mu_curves(scan)[0.8]), 4)
 
 
 if __name__ == "__main__":
