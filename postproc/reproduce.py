@@ -157,6 +157,25 @@ def claims(de, ed, scan=()):
             value = get(last, "coordination")[0]
             out.append((f"coordination < 1 at 2e8 except 21° ({series_label(last)})", "< 1 (θ ≥ 22°)", fmt(value),
                         "agrees" if (value < 1) == (float(last["theta_deg"]) >= 22) else "disagrees"))
+    # Z_n against k (Figs. 25-27): Z_0 rises and every Z_n>=1 falls with k for theta >= 22.
+    for rows in by_series.values():
+        if len(rows) < 2:
+            continue
+        trends = []
+        for n, rising in (("0", True), ("1", False), ("2", False), ("3", False)):
+            z = [get(r, f"Z.{n}") for r in rows]
+            if not all(math.isfinite(v) for v, _ in z):
+                break
+            steps = [(b[0] - a[0]) * (1 if rising else -1) for a, b in zip(z, z[1:])]
+            monotonic = all(st >= -2 * math.hypot(a[1], b[1]) for st, a, b in zip(steps, z, z[1:]))
+            trends.append((n, monotonic, z[0][0], z[-1][0]))
+        if len(trends) < 4:
+            continue
+        expect = float(rows[0]["theta_deg"]) >= 22
+        out.append((f"Z_0 rises, Z_n≥1 fall with k ({series_label(rows[0])}; Figs. 25–27)",
+                    "monotonic for θ ≥ 22°; Z_1, Z_2 flat at 21°",
+                    "; ".join(f"Z_{n}{'+' if n == '3' else ''} {a:.3f} → {b:.3f}" for n, _, a, b in trends),
+                    ("agrees" if all(m for _, m, _, _ in trends) else "disagrees") if expect else "–"))
     # Force ratio and cosine, as defined and as the paper's magnitudes read.
     for r in de:
         fr, fr_err = get(r, "force_ratio")

@@ -65,6 +65,18 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(r["scene.chute.angle_deg"], "23")
         self.assertTrue(math.isfinite(float(r["bulk.phi.mean"])))
 
+    def test_contact_fractions_judged_monotonic_within_their_errors(self):
+        z = lambda k, z0, z1, err: {"Z.0": (z0, err), "Z.1": (z1, err), "Z.2": (0.1, 0.0), "Z.3": (0.05, 0.0)}  # noqa: E731
+        rows = [row(2e5, **z(2e5, 0.4, 0.3, 0.001)), row(2e6, **z(2e6, 0.6, 0.2, 0.001)),
+                row(2e7, **z(2e7, 0.8, 0.1, 0.001))]
+        line = lambda rs: [c for c in reproduce.claims(rs, []) if c[0].startswith("Z_0 rises")][0]  # noqa: E731
+        self.assertEqual(line(rows)[3], "agrees")
+        self.assertIn("Z_0 0.400 → 0.800", line(rows)[2])
+        rows[2] = row(2e7, **z(2e7, 0.55, 0.1, 0.001))  # Z_0 falls by 0.05, 35 sigma
+        self.assertEqual(line(rows)[3], "disagrees")
+        rows[2] = row(2e7, **z(2e7, 0.599, 0.1, 0.001))  # falls by 0.001: within 2 sigma
+        self.assertEqual(line(rows)[3], "agrees")
+
     def test_tan_theta_against_a_known_shear_box_line(self):
         # mu(phi) = 0.45 - (phi - 0.53): tan(23 deg) = 0.42447 at phi = 0.55553.
         scan = [{"e_n": "0.8", "phi": repr(p), "order": "random", "mu.mean": repr(0.45 - (p - 0.53)),
