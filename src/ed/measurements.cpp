@@ -123,6 +123,9 @@ std::vector<std::pair<std::string, double>> block_values(const Block& b, const B
     v.emplace_back("B_yy", sigma[4] * bagnold);
     v.emplace_back("B_zz", sigma[8] * bagnold);
     v.emplace_back("B_xy", sigma[1] * bagnold);
+    // −σ_xy/σ_yy: the tan θ of the steady chute this state supports (Eq. 1–2, Fig. 21); per
+    // block, so that its error is not inflated by B_xy and B_yy moving together.
+    v.emplace_back("mu", -sigma[1] / sigma[4]);
     v.emplace_back("nu_star", nu / gamma);
     v.emplace_back("omega_ratio", omega.z / gamma);  // Fig. 16, expected −1/2
   }

@@ -57,6 +57,7 @@ TEST(ShearBox, ElasticEquilibriumMatchesCarnahanStarlingAndEnskog) {
     EXPECT_NEAR(b["anisotropy_xx"].mean, 1.0, 0.03);
     EXPECT_NEAR(b["anisotropy_rot"].mean, 1.0, 0.03);  // equipartition with rotation
     EXPECT_EQ(b.count("nu_star"), 0u);                  // γ̇-scaled: not defined at rest
+    EXPECT_EQ(b.count("mu"), 0u);
     EXPECT_EQ(r.order, "random");
   }
 }
@@ -83,6 +84,12 @@ TEST(ShearBox, ShearedRoughSpheresMatchIndependentCodeAndEq6) {
   EXPECT_NEAR(b["omega_ratio"].mean, -0.5, 0.03);
   EXPECT_NEAR(b["B_xx"].mean / b["B_yy"].mean, 1.0, 0.05);
   EXPECT_LT(b["B_zz"].mean, b["B_yy"].mean);
+  // μ = −σ_xy/σ_yy per block: the mean of the blocks' ratios is the ratio of the means to well
+  // within its error, and its error is smaller than the one propagated as if B_xy and B_yy were
+  // independent (they move together).
+  const double mu = -b["B_xy"].mean / b["B_yy"].mean;
+  EXPECT_NEAR(b["mu"].mean, mu, 0.2 * b["mu"].err + 1e-4);
+  EXPECT_LT(b["mu"].err, mu * std::hypot(b["B_xy"].err / b["B_xy"].mean, b["B_yy"].err / b["B_yy"].mean));
   EXPECT_LT(b["q6"].mean, 0.05);
   EXPECT_EQ(r.order, "random");
   EXPECT_EQ(r.collisions, 1000000u);
