@@ -129,9 +129,10 @@ def mu_curves(scan):
     return {e: sorted(points) for e, points in curves.items()}
 
 
-def claims(de, ed, scan=()):
+def claims(de, ed, scan=(), flatness=()):
     """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
-    the phi scan (mu = -B_xy/B_yy against phi)."""
+    the phi scan (mu = -B_xy/B_yy against phi); flatness: the profiles' changes across the bulk
+    (RESULTS/profile_flatness.csv)."""
     out = []
     by_series = {}
     for r in de:
@@ -263,6 +264,18 @@ def claims(de, ed, scan=()):
                     f"tan θ = {tan:.4f}; ED at φ = {phi:.4f}: {fmt(mu, err, 4)}; ED gives tan θ at φ = "
                     + (f"{hard_phi:.4f}" if math.isfinite(hard_phi) else "– (outside the scan)")
                     + f" ({r['flow_state']})", "agrees" if abs(tan - mu) < 2 * err else "disagrees"))
+    # T* and D* flat in height (Sec. IV, Fig. 12), read as: the straight line through the bulk's
+    # bins changes by less than 10 % of the mean across the bulk.
+    for f in flatness:
+        r = next((r for r in de if r["series"] == f["series"] and r["stage"] == f["stage"]), None)
+        if not r:
+            continue
+        change = {k: (number(f, f"{k}.change"), number(f, f"{k}.change_err")) for k in ("T_star", "D_star", "phi")}
+        out.append((f"T* and D* flat in height ({series_label(r)}, k = {float(r['k_n']):g})",
+                    "flat (Fig. 12)", "change across the bulk: " + ", ".join(
+                        f"{k} {100 * c:+.0f} ± {100 * e:.0f} %" for k, (c, e) in change.items() if k != "phi")
+                    + f"; φ {change['phi'][0]:+.4f} ({r['flow_state']})",
+                    "agrees" if all(abs(change[k][0]) < 0.1 for k in ("T_star", "D_star")) else "disagrees"))
     # Energy balance (bagnold's own check).
     bal = [(number(r, "energy_balance.bed.ratio_with_storage.mean"), number(r, "energy_balance.bed.ratio_with_storage.err"))
            for r in de]
@@ -312,6 +325,7 @@ def main(argv=None):
     de = read_rows(os.path.join(a.results, "linear_frictionless.csv"))
     ed = read_rows(os.path.join(a.results, "ed_matched.csv"))
     scan = read_rows(os.path.join(a.results, "ed_mu_scan.csv"))
+    flatness = read_rows(os.path.join(a.results, "profile_flatness.csv"))
     if not de:
         print(f"reproduce: no campaign rows in {a.results}", file=sys.stderr)
         return 1
@@ -321,7 +335,7 @@ def main(argv=None):
     write_csv(os.path.join(a.results, "limit.csv"), limits)
     print(f"reproduce: {len(de)} DE and {len(ed)} ED rows -> {table}; {len(limits)} limits -> limit.csv")
     if os.path.isfile(a.doc):
-        splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed, scan)))
+        splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed, scan, flatness)))
         print(f"reproduce: claims table -> {a.doc}")
     return figures.main([table, "--out", a.figures])
 

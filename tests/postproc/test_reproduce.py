@@ -77,6 +77,16 @@ class Reproduce(unittest.TestCase):
         rows[2] = row(2e7, **z(2e7, 0.599, 0.1, 0.001))  # falls by 0.001: within 2 sigma
         self.assertEqual(line(rows)[3], "agrees")
 
+    def test_flat_profiles_within_ten_percent(self):
+        rows = self.rows()[:2]
+        flat = [{"series": rows[0]["series"], "stage": rows[0]["stage"], "T_star.change": "0.05", "T_star.change_err": "0.02",
+                 "D_star.change": "-0.08", "D_star.change_err": "0.03", "phi.change": "0.001", "phi.change_err": "0.001"},
+                {"series": rows[1]["series"], "stage": rows[1]["stage"], "T_star.change": "0.05", "T_star.change_err": "0.02",
+                 "D_star.change": "-0.43", "D_star.change_err": "0.07", "phi.change": "-0.003", "phi.change_err": "0.003"}]
+        lines = [c for c in reproduce.claims(rows, [], (), flat) if c[0].startswith("T* and D* flat")]
+        self.assertEqual([c[3] for c in lines], ["agrees", "disagrees"])
+        self.assertIn("D_star -43 ± 7 %", lines[1][2])
+
     def test_tan_theta_against_a_known_shear_box_line(self):
         # mu(phi) = 0.45 - (phi - 0.53): tan(23 deg) = 0.42447 at phi = 0.55553.
         scan = [{"e_n": "0.8", "phi": repr(p), "order": "random", "mu.mean": repr(0.45 - (p - 0.53)),

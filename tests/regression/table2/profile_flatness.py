@@ -1,0 +1,52 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Are T* = T/(m gammadot^2 d^2) and D* = D d^4/(m (T/m)^(3/2)) flat in height (Sec. IV, Fig. 12),
+and is phi?
+For each produce's profiles.h5 below ROOT/table2: the bins of the bulk, a straight line fitted to
+each profile against height, and its change across the bulk relative to the profile's mean, with
+the least-squares standard error from the scatter of the bins about the line (neighbouring bins
+are correlated a little: the error is a lower bound). One CSV row per produce on stdout.
+  profile_flatness.py [ROOT] [--bulk LO HI] > profile_flatness.csv      (ROOT: /work/campaign)"""
+import argparse
+import csv
+import glob
+import os
+import sys
+
+import h5py
+import numpy as np
+
+
+def line_change(y, x):
+    """(change of the fitted line across y's range / mean of x, its standard error)."""
+    a = np.vstack([np.ones_like(y), y - y.mean()]).T
+    coef, *_ = np.linalg.lstsq(a, x, rcond=None)
+    resid = x - a @ coef
+    dof = len(y) - 2
+    slope_err = np.sqrt(resid @ resid / dof / ((y - y.mean()) @ (y - y.mean())))
+    span = y.max() - y.min()
+    return coef[1] * span / coef[0], slope_err * span / abs(coef[0])
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("root", nargs="?", default="/work/campaign")
+    p.add_argument("--bulk", nargs=2, type=float, default=[5.0, 31.0])
+    a = p.parse_args()
+    w = csv.writer(sys.stdout)
+    w.writerow(["series", "stage", "bins", "T_star.mean", "T_star.change", "T_star.change_err",
+                "D_star.mean", "D_star.change", "D_star.change_err", "phi.mean", "phi.change", "phi.change_err"])
+    for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_produce", "profiles.h5"))):
+        with h5py.File(path, "r") as f:
+            y, t, d, g, phi = (f[n][:] for n in ("y", "T", "D", "gammadot", "phi"))
+        inside = (y >= a.bulk[0]) & (y <= a.bulk[1])
+        y, t, d, g, phi = y[inside], t[inside], d[inside], g[inside], phi[inside]
+        t_star, d_star = t / g**2, d / t**1.5  # m = d = 1
+        stage = os.path.basename(os.path.dirname(path))
+        series = os.path.basename(os.path.dirname(os.path.dirname(path)))
+        w.writerow([series, stage, len(y), t_star.mean(), *line_change(y, t_star), d_star.mean(), *line_change(y, d_star),
+                    phi.mean(), *line_change(y, phi)])
+
+
+if __name__ == "__main__":
+    main()
