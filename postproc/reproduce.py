@@ -28,6 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import figures  # noqa: E402
+import theory  # noqa: E402
 from limit import limit_fit  # noqa: E402
 
 # Observables of the limit table: bulk key; the ED summary's key where it has the same one.
@@ -264,6 +265,18 @@ def claims(de, ed, scan=(), flatness=()):
                     f"tan θ = {tan:.4f}; ED at φ = {phi:.4f}: {fmt(mu, err, 4)}; ED gives tan θ at φ = "
                     + (f"{hard_phi:.4f}" if math.isfinite(hard_phi) else "– (outside the scan)")
                     + f" ({r['flow_state']})", "agrees" if abs(tan - mu) < 2 * err else "disagrees"))
+    # The shear box against the paper's own ED fit of the collision frequency (Eq. 6, Table III).
+    for e_n in sorted({round(float(r["e_n"]), 6) for r in scan}):
+        boxes = sorted((r for r in scan if round(float(r["e_n"]), 6) == e_n and r.get("order") == "random"),
+                       key=lambda r: float(r["phi"]))
+        ratios = [(float(r["phi"]), number(r, "bulk.nu_star.mean") / float(theory.collision_frequency(float(r["phi"]), e_n)),
+                   number(r, "bulk.nu_star.err") / float(theory.collision_frequency(float(r["phi"]), e_n))) for r in boxes]
+        ratios = [x for x in ratios if math.isfinite(x[1])]
+        if ratios:
+            out.append((f"shear box ν/γ̇ against Eq. 6 (e_n {e_n:g}, φ = {ratios[0][0]:g}…{ratios[-1][0]:g})",
+                        "Eq. 6 with Table III (the paper's ED)",
+                        "ED/Eq. 6: " + ", ".join(f"{r:.2f}" for _, r, _ in ratios),
+                        "agrees" if all(abs(r - 1) < max(0.05, 2 * e) for _, r, e in ratios) else "disagrees"))
     # T* and D* flat in height (Sec. IV, Fig. 12), read as: the straight line through the bulk's
     # bins changes by less than 10 % of the mean across the bulk.
     for f in flatness:

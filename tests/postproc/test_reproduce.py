@@ -87,6 +87,17 @@ class Reproduce(unittest.TestCase):
         self.assertEqual([c[3] for c in lines], ["agrees", "disagrees"])
         self.assertIn("D_star -43 ± 7 %", lines[1][2])
 
+    def test_shear_box_collision_frequency_against_eq6(self):
+        sys.path.insert(0, os.path.join(HERE, "..", "..", "postproc"))
+        import theory  # noqa: E402
+        scan = [{"e_n": "0.8", "phi": repr(p), "order": "random", "bulk.nu_star.err": "0.5",
+                 "bulk.nu_star.mean": repr(float(theory.collision_frequency(p, 0.8)) * f)} for p, f in ((0.50, 1.0), (0.55, 1.02))]
+        line = lambda: [c for c in reproduce.claims(self.rows(), [], scan) if c[0].startswith("shear box ν")][0]  # noqa: E731
+        self.assertEqual(line()[2], "ED/Eq. 6: 1.00, 1.02")
+        self.assertEqual(line()[3], "agrees")
+        scan[1]["bulk.nu_star.mean"] = repr(float(theory.collision_frequency(0.55, 0.8)) * 0.8)
+        self.assertEqual(line()[3], "disagrees")
+
     def test_tan_theta_against_a_known_shear_box_line(self):
         # mu(phi) = 0.45 - (phi - 0.53): tan(23 deg) = 0.42447 at phi = 0.55553.
         scan = [{"e_n": "0.8", "phi": repr(p), "order": "random", "mu.mean": repr(0.45 - (p - 0.53)),
