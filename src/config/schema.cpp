@@ -382,14 +382,16 @@ const std::vector<ResolvedValue>& resolved_values() {
   return values;
 }
 
-std::string unknown_key_message(std::string_view path, bool is_table) {
+namespace {
+
+std::optional<std::string> guess_key(std::string_view path, bool is_table, const std::vector<std::string_view>& keys) {
   const auto dot = path.find('.');
   const auto section = path.substr(0, dot);
   const auto leaf = dot == std::string_view::npos ? path : path.substr(dot + 1);
   std::vector<std::string_view> same_section, elsewhere;
-  for (const auto& key : scene_keys()) {
-    const auto key_section = key.path.substr(0, key.path.find('.'));
-    (key_section == section ? same_section : elsewhere).push_back(key.path);
+  for (const auto key : keys) {
+    const auto key_section = key.substr(0, key.find('.'));
+    (key_section == section ? same_section : elsewhere).push_back(key);
   }
   const auto leaf_of = [](std::string_view p) { return p.substr(p.find('.') + 1); };
   const auto closest_by_leaf = [&](const std::vector<std::string_view>& paths) -> std::optional<std::string> {
@@ -401,9 +403,6 @@ std::string unknown_key_message(std::string_view path, bool is_table) {
   };
 
   const auto& sections = section_names();
-  if (dot != std::string_view::npos && std::find(sections.begin(), sections.end(), leaf) != sections.end()) {
-    return "unknown key ([" + std::string(leaf) + "] is a table of its own)";
-  }
   std::optional<std::string> guess;
   const bool known_section =
       std::find(sections.begin(), sections.end(), section) != sections.end();
@@ -413,12 +412,34 @@ std::string unknown_key_message(std::string_view path, bool is_table) {
     guess = closest_by_leaf(same_section);
     if (!guess) guess = closest_by_leaf(elsewhere);
   } else {
-    std::vector<std::string_view> all;
-    for (const auto& key : scene_keys()) all.push_back(key.path);
-    guess = closest(path, all);
+    guess = closest(path, keys);
+  }
+  return guess;
+}
+
+}  // namespace
+
+std::string unknown_key_message(std::string_view path, bool is_table, std::optional<SceneKind> kind) {
+  const auto dot = path.find('.');
+  const auto leaf = dot == std::string_view::npos ? path : path.substr(dot + 1);
+  const auto& sections = section_names();
+  if (dot != std::string_view::npos && std::find(sections.begin(), sections.end(), leaf) != sections.end()) {
+    return "unknown key ([" + std::string(leaf) + "] is a table of its own)";
+  }
+  std::vector<std::string_view> all, of_kind;
+  for (const auto& key : scene_keys()) {
+    all.push_back(key.path);
+    if (kind && read_by(key.path, *kind)) of_kind.push_back(key.path);
   }
   std::string message = is_table ? "unknown table" : "unknown key";
-  if (guess) message += " (did you mean " + *guess + "?)";
+  if (const auto guess = guess_key(path, is_table, kind ? of_kind : all)) return message + " (did you mean " + *guess + "?)";
+  if (!kind) return message;
+  // Only a key the scene's kind does not read is close: naming it bare would lead to the next refusal.
+  const SceneKind other = *kind == SceneKind::chute ? SceneKind::shear_box : SceneKind::chute;
+  if (const auto guess = guess_key(path, is_table, all); guess && !is_table && read_by(*guess, other)) {
+    return message + " (" + *guess + " is close, but a " + std::string(kind_name(other)) + " key: a " +
+           std::string(kind_name(*kind)) + " scene does not read it)";
+  }
   return message;
 }
 
@@ -486,7 +507,7 @@ void read_scene_table(const toml::table& root, Scene& scene, Origins& origins) {
       continue;
     }
     const Key* key = find_key(item.path);
-    if (key == nullptr) fail(origins, item.path, unknown_key_message(item.path, item.node->is_table()));
+    if (key == nullptr) fail(origins, item.path, unknown_key_message(item.path, item.node->is_table(), scene.kind));
     if (!read_by(key->path, scene.kind)) not_read(item.path);
     key->read(*item.node, scene, origins);
   }

@@ -77,7 +77,10 @@ struct ResolvedValue {
 const std::vector<ResolvedValue>& resolved_values();
 
 // "unknown key (did you mean contact.k_n?)"; "unknown table (did you mean [contact]?)" for a table.
-std::string unknown_key_message(std::string_view path, bool is_table);
+// With the scene's kind, the guess is one of the keys that kind reads, or, if only a key of the
+// other kind is close, that key named as such.
+std::string unknown_key_message(std::string_view path, bool is_table,
+                                std::optional<SceneKind> kind = std::nullopt);
 
 // Reads every key of root into scene (which holds the defaults), recording origins; throws
 // InputError for unknown keys, keys the scene's kind does not read, wrong types and values out of
