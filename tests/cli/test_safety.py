@@ -134,6 +134,23 @@ class OutputFolder(unittest.TestCase):
         self.assertFalse(os.path.exists(os.path.join(self.tmp, "new")))
 
 
+def wait_for_handlers(proc, sig=signal.SIGTERM, timeout=30):
+    """Until the process catches sig (its SigCgt mask in /proc): before main() installs the
+    handlers a signal kills any program, so delays are counted from there, not from the fork,
+    which a loaded machine can put tens of milliseconds apart."""
+    end = time.time() + timeout
+    while time.time() < end:
+        try:
+            with open(f"/proc/{proc.pid}/status") as f:
+                caught = next(int(line.split()[1], 16) for line in f if line.startswith("SigCgt:"))
+            if caught >> (sig - 1) & 1:
+                return
+        except (OSError, StopIteration):
+            pass
+        time.sleep(0.002)
+    raise AssertionError(f"pid {proc.pid} never caught {signal.Signals(sig).name}")
+
+
 class Signals(unittest.TestCase):
     """A signal at any moment: exit 0, a message, and a checkpoint wherever a state exists."""
 
@@ -144,6 +161,7 @@ class Signals(unittest.TestCase):
             size = ["--set", "particles.count=2000", "--set", "box.base_x=10"] if big else []
             proc = subprocess.Popen([BINARY, "run", SCENE, *SMALL, *size, "--set", "run.steps=2000000", "--out", out],
                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            wait_for_handlers(proc)
             head = ""
             while after_line is not None and after_line not in head:
                 line = proc.stdout.readline()
@@ -179,10 +197,11 @@ class Signals(unittest.TestCase):
             out = os.path.join(tmp, "out")
             self.assertEqual(bagnold("--set", "run.steps=200", "--out", out).returncode, 0)
             r = None
-            for delay in (0.05, 0.2):  # while the checkpoint is read and the engine built
+            for delay in (0.05, 0.2):  # after the handlers: while the checkpoint is read and the engine built
                 proc = subprocess.Popen([BINARY, "run", SCENE, *SMALL, "--set", "run.steps=2000000", "--out", out,
                                          "--restart", os.path.join(out, "checkpoint.h5")],
                                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                wait_for_handlers(proc)
                 time.sleep(delay)
                 proc.send_signal(signal.SIGTERM)
                 stdout, stderr = proc.communicate(timeout=120)
