@@ -130,10 +130,10 @@ def mu_curves(scan):
     return {e: sorted(points) for e, points in curves.items()}
 
 
-def claims(de, ed, scan=(), flatness=()):
+def claims(de, ed, scan=(), flatness=(), accelerating=()):
     """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
     the phi scan (mu = -B_xy/B_yy against phi); flatness: the profiles' changes across the bulk
-    (RESULTS/profile_flatness.csv)."""
+    (RESULTS/profile_flatness.csv); accelerating: the segments of the e_n = 0.9 chute (RESULTS/en09.csv)."""
     out = []
     by_series = {}
     for r in de:
@@ -289,6 +289,18 @@ def claims(de, ed, scan=(), flatness=()):
                         f"{k} {100 * c:+.0f} ± {100 * e:.0f} %" for k, (c, e) in change.items() if k != "phi")
                     + f"; φ {change['phi'][0]:+.4f} ({r['flow_state']})",
                     "agrees" if all(abs(change[k][0]) < 0.1 for k in ("T_star", "D_star")) else "disagrees"))
+    # e_n = 0.9 without friction accelerates without bound (Sec. II): every segment after the
+    # start-up accelerating.
+    for series in sorted({r["series"] for r in accelerating}):
+        segs = sorted((r for r in accelerating if r["series"] == series), key=lambda r: float(r["t_start"]))
+        later = segs[1:]
+        if not later:
+            continue
+        out.append((f"e_n = 0.9 without friction accelerates ({series}, {segs[-1]['t_end']} √(d/g) from the pour)",
+                    "accelerates without bound", "kinetic energy per segment: " + ", ".join(
+                        f"{100 * number(r, 'drift.kinetic_energy.slope'):+.0f} ± {100 * number(r, 'drift.kinetic_energy.err'):.0f} %"
+                        for r in segs) + " (" + ", ".join(r["flow_state"] for r in segs) + ")",
+                    "agrees" if all(r["flow_state"] == "accelerating" for r in later) else "disagrees"))
     # Energy balance (bagnold's own check).
     bal = [(number(r, "energy_balance.bed.ratio_with_storage.mean"), number(r, "energy_balance.bed.ratio_with_storage.err"))
            for r in de]
@@ -339,6 +351,7 @@ def main(argv=None):
     ed = read_rows(os.path.join(a.results, "ed_matched.csv"))
     scan = read_rows(os.path.join(a.results, "ed_mu_scan.csv"))
     flatness = read_rows(os.path.join(a.results, "profile_flatness.csv"))
+    accelerating = read_rows(os.path.join(a.results, "en09.csv"))
     if not de:
         print(f"reproduce: no campaign rows in {a.results}", file=sys.stderr)
         return 1
@@ -348,7 +361,7 @@ def main(argv=None):
     write_csv(os.path.join(a.results, "limit.csv"), limits)
     print(f"reproduce: {len(de)} DE and {len(ed)} ED rows -> {table}; {len(limits)} limits -> limit.csv")
     if os.path.isfile(a.doc):
-        splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed, scan, flatness)))
+        splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed, scan, flatness, accelerating)))
         print(f"reproduce: claims table -> {a.doc}")
     return figures.main([table, "--out", a.figures])
 

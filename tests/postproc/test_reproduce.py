@@ -98,6 +98,16 @@ class Reproduce(unittest.TestCase):
         scan[1]["bulk.nu_star.mean"] = repr(float(theory.collision_frequency(0.55, 0.8)) * 0.8)
         self.assertEqual(line()[3], "disagrees")
 
+    def test_accelerating_means_every_segment_after_the_start_up(self):
+        seg = lambda t, state, slope: {"series": "e0.9", "t_start": str(t), "t_end": str(t + 250), "flow_state": state,  # noqa: E731
+                                       "drift.kinetic_energy.slope": str(slope), "drift.kinetic_energy.err": "0.01"}
+        segs = [seg(0, "accelerating", 2.0), seg(250, "accelerating", 0.3), seg(500, "accelerating", 0.2)]
+        line = lambda: [c for c in reproduce.claims(self.rows(), [], (), (), segs) if c[0].startswith("e_n = 0.9")][0]  # noqa: E731
+        self.assertEqual(line()[3], "agrees")
+        self.assertIn("+200 ± 1 %, +30 ± 1 %, +20 ± 1 %", line()[2])
+        segs[2] = seg(500, "steady", 0.01)
+        self.assertEqual(line()[3], "disagrees")
+
     def test_tan_theta_against_a_known_shear_box_line(self):
         # mu(phi) = 0.45 - (phi - 0.53): tan(23 deg) = 0.42447 at phi = 0.55553.
         scan = [{"e_n": "0.8", "phi": repr(p), "order": "random", "mu.mean": repr(0.45 - (p - 0.53)),
