@@ -260,10 +260,15 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
         tan = math.tan(math.radians(float(r["theta_deg"])))
         err = math.hypot(mu_err, slope * phi_err)
         hard_phi = crossing(points, tan)
+        # B_yy diverges towards phi_ad: interpolated in its logarithm.
+        byy = sorted((float(b["phi"]), math.log(number(b, "bulk.B_yy.mean")), 0.0) for b in scan
+                     if round(float(b["e_n"]), 6) == round(float(r["e_n"]), 6) and b.get("order") == "random"
+                     and number(b, "bulk.B_yy.mean") > 0)
+        ed_byy = math.exp(interpolate(byy, phi)[0])
         out.append((f"tan θ against the shear box's −B_xy/B_yy at the chute's φ ({series_label(r)}, "
                     f"k = {float(r['k_n']):g}; Fig. 21)", "agree (DE 2e8, ED, theory)",
-                    f"tan θ = {tan:.4f}; ED at φ = {phi:.4f}: {fmt(mu, err, 4)}; ED gives tan θ at φ = "
-                    + (f"{hard_phi:.4f}" if math.isfinite(hard_phi) else "– (outside the scan)")
+                    f"tan θ = {tan:.4f}; ED at φ = {phi:.4f}: {fmt(mu, err, 4)} (B_yy DE/ED {get(r, 'B_yy')[0] / ed_byy:.2f});"
+                    " ED gives tan θ at φ = " + (f"{hard_phi:.4f}" if math.isfinite(hard_phi) else "– (outside the scan)")
                     + f" ({r['flow_state']})", "agrees" if abs(tan - mu) < 2 * err else "disagrees"))
     # The shear box against the paper's own ED fit of the collision frequency (Eq. 6, Table III).
     for e_n in sorted({round(float(r["e_n"]), 6) for r in scan}):

@@ -110,14 +110,17 @@ class Reproduce(unittest.TestCase):
 
     def test_tan_theta_against_a_known_shear_box_line(self):
         # mu(phi) = 0.45 - (phi - 0.53): tan(23 deg) = 0.42447 at phi = 0.55553.
+        # B_yy = 30 exp(100 (phi - 0.53)), exponential between the boxes too.
         scan = [{"e_n": "0.8", "phi": repr(p), "order": "random", "mu.mean": repr(0.45 - (p - 0.53)),
-                 "mu.err": "0.001"} for p in (0.53, 0.54, 0.55, 0.56, 0.57)]
-        on = row(2e8, phi=(0.5555316, 1e-4))
+                 "mu.err": "0.001", "bulk.B_yy.mean": repr(30 * math.exp(100 * (p - 0.53)))}
+                for p in (0.53, 0.54, 0.55, 0.56, 0.57)]
+        on = row(2e8, phi=(0.5555316, 1e-4), B_yy=(1.5 * 30 * math.exp(100 * 0.0255316), 1.0))
         off = row(2e5, phi=(0.5650, 1e-4))
         table = reproduce.claims_markdown(reproduce.claims([off, on], [], scan))
         lines = [line for line in table.splitlines() if line.startswith("| tan θ")]
         self.assertEqual(len(lines), 2)
         self.assertIn("ED gives tan θ at φ = 0.5555", lines[0])
+        self.assertIn("(B_yy DE/ED 1.50)", lines[1])
         self.assertTrue(lines[0].endswith("| disagrees |"), lines[0])  # 0.0095 off, err 0.001
         self.assertTrue(lines[1].endswith("| agrees |"), lines[1])
         # Outside the scan's phi range there is no claim, and ordered boxes are not on the line.
