@@ -15,6 +15,7 @@
 #include "bagnold/contact/registry.hpp"
 #include "bagnold/dem/engine.hpp"
 #include "bagnold/dem/guards.hpp"
+#include "bagnold/dem/pair_loop.hpp"
 #include "bagnold/diagnostics/bins.hpp"
 #include "bagnold/diagnostics/bulk.hpp"
 #include "bagnold/diagnostics/chute_statistics.hpp"
@@ -68,6 +69,8 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   const StopRequest stop_request(scene.run.wall_limit);  // the wall limit counts from here
   spdlog::info("chute: {} flowing particles, base {} d x {} d, theta = {} deg, {}", scene.particles.count,
                scene.box.base_x, scene.box.base_z, scene.chute.angle_deg, contact::law_name(scene));
+  const dem::KernelChoice& kernel = dem::kernel();  // a BAGNOLD_KERNEL it cannot run stops it here
+  spdlog::info("pair loop: the {} kernel ({})", kernel.kernel->name, kernel.reason);
   parallel::Communicator comm = parallel::Communicator::world();
   const auto grid = scene.parallel.grid;
   if (scene.parallel.partitioner == config::Partitioner::grid && grid[0] * grid[1] > 0 &&
@@ -133,6 +136,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   nlohmann::json summary;
   summary["scene"] = scene_json(scene);
   summary["engine"] = "dem";
+  summary["kernel"] = kernel.kernel->name;
   summary["ranks"] = options.ranks;
   summary["particles"] = moving;
   summary["base_particles"] = all_particles - moving;

@@ -10,9 +10,18 @@
 #include <spdlog/version.h>
 #include <toml++/toml.h>
 
+#include "bagnold/dem/pair_loop.hpp"
 #include "bagnold/version.hpp"
 
 namespace bagnold::app {
+
+namespace {
+std::string kernel_names() {
+  std::string names;
+  for (const dem::Kernel& k : dem::kernels()) names += (names.empty() ? "" : ", ") + std::string(k.name);
+  return names;
+}
+}  // namespace
 
 std::string version_text() {
   char mpi[MPI_MAX_LIBRARY_VERSION_STRING];
@@ -31,7 +40,8 @@ std::string version_text() {
       "  toml++   {}.{}.{}\n"
       "  CLI11    {}\n"
       "  spdlog   {}.{}.{}\n"
-      "  compiler {} {}\n",
+      "  compiler {} {}\n"
+      "  kernels  {} (the pair loop's; BAGNOLD_KERNEL=NAME chooses one, else the fastest the CPU runs)\n",
       kVersion, mpi_line, h5_major, h5_minor, h5_release, METIS_VER_MAJOR, METIS_VER_MINOR,
       METIS_VER_SUBMINOR, EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION,
       TOML_LIB_MAJOR, TOML_LIB_MINOR, TOML_LIB_PATCH, CLI11_VERSION, SPDLOG_VER_MAJOR,
@@ -41,7 +51,7 @@ std::string version_text() {
 #else
       "g++",
 #endif
-      __VERSION__);
+      __VERSION__, kernel_names());
 }
 
 }  // namespace bagnold::app

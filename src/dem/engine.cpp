@@ -7,6 +7,7 @@
 
 #include "bagnold/contact/registry.hpp"
 #include "bagnold/dem/guards.hpp"
+#include "bagnold/dem/pair_loop.hpp"
 
 namespace bagnold::dem {
 
@@ -121,10 +122,8 @@ Engine::Engine(const config::Scene& scene, State& state, parallel::Communicator 
       map_ready_(comm_.size() == 1),
       relay_(std::make_unique<CopyRelay>()) {
   contact::with_law(scene, [this](auto law) {
-    pair_loop_ = [this, law](ContactSink* sink) {
-      if (sink) pair_forces(law, s_.particles, list_, dt_, counters_, sink);
-      else pair_forces(law, s_.particles, list_, dt_, counters_, nullptr);
-    };
+    const PairLoop<decltype(law)> loop = pair_loop<decltype(law)>();
+    pair_loop_ = [this, law, loop](ContactSink* sink) { loop(law, s_.particles, list_, dt_, counters_, sink); };
   });
 }
 

@@ -89,6 +89,10 @@ void build_verlet_list(const Particles& p, double cutoff, bool keep_tangential, 
     list.image_shift[m] = images.shift[image_slot[m] - images.first];
   }
   list.touching.assign(list.pairs(), 0);
+  // Sized here, not in the force loop: that is compiled for several instruction sets
+  // (dem/pair_loop.hpp), and a vector's out-of-line growth code instantiated there could be linked
+  // from its AVX-512 copy.
+  list.overlapping.resize(list.pairs());
   if (keep_tangential) list.u_t.assign(list.pairs(), Vec3{});
   else list.u_t.clear();
 }

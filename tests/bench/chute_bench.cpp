@@ -33,6 +33,7 @@
 
 #include "bagnold/config/load.hpp"
 #include "bagnold/dem/engine.hpp"
+#include "bagnold/dem/pair_loop.hpp"
 #include "bagnold/setup/chute.hpp"
 
 namespace {
@@ -244,8 +245,9 @@ int time_steps(const Options& o, const std::string& dir, std::int64_t steps, lon
   const double cpu = user_cpu_seconds() - cpu0;
   const long rss = peak_rss_bytes();
   const auto& t = engine.timers();
-  std::printf("code bagnold\nparticles %zu\nsteps %lld\ndt %.17g\nlaw %s\nseconds %.6f\n", n,
-              static_cast<long long>(steps), engine.dt(), scene.contact.mu ? "coulomb" : "no_coulomb", wall);
+  std::printf("code bagnold\nparticles %zu\nsteps %lld\ndt %.17g\nlaw %s\nkernel %s\nseconds %.6f\n", n,
+              static_cast<long long>(steps), engine.dt(), scene.contact.mu ? "coulomb" : "no_coulomb",
+              dem::kernel().kernel->name, wall);
   std::printf("particle_steps_per_s %.6e\n", static_cast<double>(n) * steps / wall);
   std::printf("cpu_seconds %.6f\nparticle_steps_per_cpu_s %.6e\n", cpu, static_cast<double>(n) * steps / cpu);
   std::printf("rebuilds %llu\npairs %zu\n", static_cast<unsigned long long>(engine.rebuilds()), engine.list().pairs());

@@ -36,7 +36,8 @@ phases = {"pair": r"_Function_handler<void \(bagnold::dem::ContactSink\*\), bagn
           "neighbor": r"bagnold::dem::Engine::rebuild\(\)",
           "integrate": r"bagnold::dem::Engine::(predict|correct)\(\)",
           "ghosts": r"bagnold::parallel::Communicator::(update_ghosts|reverse_accumulate)\(",
-          "sampling": r"void bagnold::dem::pair_forces<.*ContactSink\*>|ChuteStatistics::(begin|end)_sample"}
+          # The pair loop's sampling steps are inside "pair" (one function per law, src/dem/pair_loop.cpp).
+          "sampling": r"ChuteStatistics::(begin|end)_sample"}
 
 
 def inclusive(text, pattern):

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <tuple>
 
 #include "bagnold/config/scene.hpp"
 #include "bagnold/contact/laws.hpp"
@@ -17,6 +18,9 @@ using LinearFrictional = Law<Linear, Tangential::coulomb>;
 using HertzFrictionless = Law<Hertz, Tangential::none>;
 using HertzRough = Law<Hertz, Tangential::spring>;
 using HertzFrictional = Law<Hertz, Tangential::coulomb>;
+// The same, for code compiled for all of them at once (the pair loop's kernels, dem/pair_loop.hpp).
+using Laws = std::tuple<LinearFrictionless, LinearRough, LinearFrictional, HertzFrictionless, HertzRough,
+                        HertzFrictional>;
 
 // The tangential part a scene asks for: none when k_t = gamma_t = 0, capped when mu is given.
 inline Tangential tangential_kind(const config::Scene& scene) {

@@ -2,7 +2,8 @@
 // The DEM time step, velocity Verlet for translation and rotation:
 //   predict x(t+dt), v(t+dt) -> [rebuild: migrate, ghosts, Verlet list] or update ghosts
 //   -> contact forces -> reverse-accumulate ghost forces -> gravity (+ floor) -> correct v, w.
-// The contact law is chosen once, from the scene, and compiled into the pair loop.
+// The contact law is chosen once, from the scene, and compiled into the pair loop; the pair loop's
+// kernel (the instruction set it was built for) once per process (pair_loop.hpp).
 //
 // Under MPI (a Communicator of several ranks) each rank steps its own particles; the ranks agree
 // on every rebuild (one of them needing it is enough), and at a rebuild particles migrate to the
@@ -23,8 +24,8 @@
 #include <optional>
 
 #include "bagnold/config/scene.hpp"
+#include "bagnold/dem/contact_counters.hpp"
 #include "bagnold/dem/contact_sink.hpp"
-#include "bagnold/dem/pair_forces.hpp"
 #include "bagnold/dem/state.hpp"
 #include "bagnold/neighbor/cell_grid.hpp"
 #include "bagnold/parallel/communicator.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bagnold/config/scene.hpp"
-#include "bagnold/dem/pair_forces.hpp"
+#include "bagnold/dem/contact_counters.hpp"
 #include "bagnold/dem/state.hpp"
 
 namespace bagnold::dem {

@@ -9,7 +9,16 @@
 // without such a branch. The contacts are then taken a chunk at a time: gathered into
 // structure-of-arrays form, evaluated in SIMD lanes (the geometry and the law have no branch),
 // and their forces and history scattered back, in list order.
+//
+// Compiled only through src/dem/pair_loop.cpp, once for each instruction set the loop is
+// dispatched on (pair_loop.hpp), into that set's namespace BAGNOLD_KERNEL_NS: copies of one
+// template built for different sets must not share a symbol, which the linker would merge into
+// one of them (AVX-512 code on a CPU without it).
 #pragma once
+
+#ifndef BAGNOLD_KERNEL_NS
+#error "pair_forces.hpp is compiled through src/dem/pair_loop.cpp, which names the kernel's namespace"
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -19,16 +28,11 @@
 #include "bagnold/contact/laws.hpp"
 #include "bagnold/core/particles.hpp"
 #include "bagnold/dem/contact_chunk.hpp"
+#include "bagnold/dem/contact_counters.hpp"
 #include "bagnold/dem/contact_sink.hpp"
 #include "bagnold/neighbor/verlet_list.hpp"
 
-namespace bagnold::dem {
-
-struct ContactCounters {
-  std::uint64_t new_contacts = 0;  // pairs overlapping now and not at the previous step
-  double max_overlap = 0.0;
-  std::size_t max_overlap_first = 0, max_overlap_second = 0;
-};
+namespace bagnold::dem::BAGNOLD_KERNEL_NS {
 
 // First pass: the entries [begin, end) that overlap now, ascending, into hit; returns how many.
 // kImages: the part of the list past list.direct, whose seconds are displaced by their shifts.
@@ -196,13 +200,12 @@ void chunked_contacts(const Law& law, Particles& p, neighbor::VerletList& list, 
 }
 
 // Sink is ContactSink* (sampling steps) or std::nullptr_t (every other step: no observer code).
-// The direct entries first, then the images.
+// The direct entries first, then the images. list.overlapping holds list.pairs() entries.
 template <class Law, class Sink>
 void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, double dt,
                  ContactCounters& counters, Sink sink) {
   constexpr bool history = Law::has_tangential;
   const auto direct = static_cast<std::uint32_t>(list.direct), end = static_cast<std::uint32_t>(list.pairs());
-  list.overlapping.resize(list.pairs());
   std::uint32_t* const hit = list.overlapping.data();
   const std::size_t n_direct = find_overlapping<history, false>(law, p, list, 0, direct, hit, sink);
   const std::size_t n_images = find_overlapping<history, true>(law, p, list, direct, end, hit + n_direct, sink);
@@ -210,4 +213,4 @@ void pair_forces(const Law& law, Particles& p, neighbor::VerletList& list, doubl
   chunked_contacts<Law, true>(law, p, list, dt, hit + n_direct, n_images, counters, sink);
 }
 
-}  // namespace bagnold::dem
+}  // namespace bagnold::dem::BAGNOLD_KERNEL_NS

@@ -38,7 +38,7 @@ struct VerletList {
   std::vector<Vec3> image_shift;            // entry direct + m: r_second = position[second] + image_shift[m]
   std::vector<Vec3> u_t;                    // empty when the law keeps no tangential history
   std::vector<std::uint8_t> touching;
-  std::vector<std::uint32_t> overlapping;  // the force loop's scratch: entries overlapping now
+  std::vector<std::uint32_t> overlapping;  // the force loop's scratch, pairs() long: entries overlapping now
   std::size_t direct = 0;
 
   std::size_t pairs() const { return second.size(); }
