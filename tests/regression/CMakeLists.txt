@@ -12,3 +12,6 @@ add_test(NAME regression.shear_box
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_shear_box.py $<TARGET_FILE:bagnold>
                  ${PROJECT_SOURCE_DIR}/input)
 set_tests_properties(regression.shear_box PROPERTIES LABELS regression TIMEOUT 600)
+add_test(NAME regression.kernels
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_kernels.py $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR}/input)
+set_tests_properties(regression.kernels PROPERTIES LABELS regression TIMEOUT 600)
