@@ -6,12 +6,14 @@ list builds and step (the integers of the checkpoint, exactly) and the same posi
 and spins within 1e-9 (in d, sqrt(g d)): the kernels differ only in which a * b + c GCC fuses into
 an FMA, 1.8e-15 after 100 steps, which the chute's chaos grows to 3.6e-9 after 2000 (x86-64-v3
 against x86-64-v4, 2026-12-23). The summary and the log name the kernel that ran; without
-BAGNOLD_KERNEL the binary runs x86-64-v4 where the CPU has it; a kernel it does not hold is
+BAGNOLD_KERNEL the binary runs x86-64-v4 where the CPU has it, and its own kernel on a CPU
+without AVX-512 (valgrind's, which offers AVX2 but not AVX-512); a kernel it does not hold is
 refused in one line.
 Usage: test_kernels.py BAGNOLD_BINARY INPUT_DIR"""
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -36,13 +38,13 @@ def kernels():
     return re.search(r"^  kernels\s+(.*?) \(", out, re.M).group(1).split(", ")
 
 
-def run(out, kernel=None):
+def run(out, kernel=None, steps=200, under=()):
     env = dict(os.environ)
     env.pop("BAGNOLD_KERNEL", None)
     if kernel is not None:
         env["BAGNOLD_KERNEL"] = kernel
-    return subprocess.run([BINARY, "run", os.path.join(INPUT, "default.toml"), "--out", out,
-                           "--set", "run.steps=200", "--set", "run.thermo_every=100"],
+    return subprocess.run([*under, BINARY, "run", os.path.join(INPUT, "default.toml"), "--out", out,
+                           "--set", f"run.steps={steps}", "--set", "run.thermo_every=100"],
                           capture_output=True, text=True, timeout=600, env=env)
 
 
@@ -90,6 +92,16 @@ class Kernels(unittest.TestCase):
             for name in ("reals/position", "reals/velocity", "reals/spin"):
                 difference = np.max(np.abs(data[name] - base[name]))
                 self.assertLess(difference, 1e-9, f"{k}: {name}")
+
+    @unittest.skipUnless(shutil.which("valgrind"), "no valgrind")
+    def test_a_cpu_without_avx512_runs_the_base_kernel(self):
+        out = os.path.join(self.tmp.name, "valgrind")
+        r = run(out, steps=20, under=("valgrind", "--tool=none", "-q"))
+        if "lacks" in r.stderr:
+            self.skipTest("a binary built for AVX-512: " + r.stderr.strip())
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            self.assertEqual(json.load(f)["kernel"], self.kernels[0])
 
     def test_a_kernel_not_built_is_refused_in_one_line(self):
         r = run(os.path.join(self.tmp.name, "refused"), "x86-64-v9")
