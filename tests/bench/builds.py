@@ -9,7 +9,10 @@ collisions/s over equilibration and averaging, both per wall second) times the r
 the CPU time the kernel gave it. On a shared machine a run that waited for its core then counts as
 fast as one that did not; `share` (CPU time over wall time) says how much it waited.
 
-Usage: builds.py [--runs 5] [--steps 40000] [--core 0] NAME=BINARY [NAME=BINARY ...]"""
+A build is NAME=BINARY, or NAME=BINARY@KERNEL to run BINARY with BAGNOLD_KERNEL=KERNEL (one kernel
+of its pair loop, include/bagnold/dem/pair_loop.hpp); without @ the binary chooses.
+
+Usage: builds.py [--runs 5] [--steps 40000] [--core 0] NAME=BINARY[@KERNEL] [...]"""
 import argparse
 import json
 import os
@@ -22,11 +25,14 @@ import time
 INPUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "input")
 
 
-def timed(argv):
+def timed(argv, kernel):
     """(wall seconds, CPU seconds) of one child process; exits where it fails."""
+    env = {k: v for k, v in os.environ.items() if k != "BAGNOLD_KERNEL"}
+    if kernel:
+        env["BAGNOLD_KERNEL"] = kernel
     with tempfile.TemporaryFile() as err:
         start = time.monotonic()
-        proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=err)
+        proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=err, env=env)
         _, status, usage = os.wait4(proc.pid, 0)
         wall = time.monotonic() - start
         proc.returncode = os.waitstatus_to_exitcode(status)
@@ -36,9 +42,9 @@ def timed(argv):
     return wall, usage.ru_utime + usage.ru_stime
 
 
-def run(binary, scene, sets, core):
+def run(binary, kernel, scene, sets, core):
     with tempfile.TemporaryDirectory() as out:
-        wall, cpu = timed(["taskset", "-c", str(core), binary, "run", scene, "--out", out, *sets])
+        wall, cpu = timed(["taskset", "-c", str(core), binary, "run", scene, "--out", out, *sets], kernel)
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
     rate = summary.get("particle_steps_per_s") or summary["collisions_per_s"]
@@ -50,19 +56,19 @@ def main():
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--steps", type=int, default=40000, help="chute steps per run")
     parser.add_argument("--core", type=int, default=0)
-    parser.add_argument("builds", nargs="+", metavar="NAME=BINARY")
+    parser.add_argument("builds", nargs="+", metavar="NAME=BINARY[@KERNEL]")
     args = parser.parse_args()
-    builds = [b.split("=", 1) for b in args.builds]
+    builds = [(name, *(spec.split("@", 1) + [None])[:2]) for name, spec in (b.split("=", 1) for b in args.builds)]
     cases = {
         "chute": (os.path.join(INPUT, "default.toml"), ["--set", f"run.steps={args.steps}",
                                                         "--set", f"run.thermo_every={args.steps}"]),
         "shear_box": (os.path.join(INPUT, "shear_box.toml"), []),
     }
-    results = {(case, name): [] for case in cases for name, _ in builds}
+    results = {(case, name): [] for case in cases for name, _, _ in builds}
     for r in range(args.runs):
         for case, (scene, sets) in cases.items():
-            for name, binary in builds:
-                rate, share = run(binary, scene, sets, args.core)
+            for name, binary, kernel in builds:
+                rate, share = run(binary, kernel, scene, sets, args.core)
                 results[case, name].append((rate, share))
                 print(f"run {r + 1} {case:9s} {name:10s} {rate:.4g} per CPU s  share {share:.2f}", flush=True)
     print("\ncase       build      median per CPU s   min-max              median share")

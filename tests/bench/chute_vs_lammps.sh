@@ -35,16 +35,17 @@
 # Codes: bagnold built -O3 -march=native (build/bench); LAMMPS built from Debian's source package with
 # the same flags (cluster/build_lammps.sh, under ~/.cache/bagnold/lammps) and Debian's binary package
 # (lmp in PATH: -O2, generic x86-64); where build_lammps.sh also made its -march=x86-64-v3 build,
-# bagnold built for x86-64-v3 (build/bench-v3) and that LAMMPS. --lammps PATH (repeatable) replaces
-# the list of LAMMPS builds.
+# that LAMMPS and bagnold built as the portable preset builds it (build/bench-v3: x86-64-v3 with the
+# x86-64-v4 kernel of the pair loop), run on each of its kernels this CPU runs (BAGNOLD_KERNEL).
+# --lammps PATH (repeatable) replaces the list of LAMMPS builds.
 #
 # Reported: particle-steps per user CPU second and per wall second, counting every particle the
 # force loop handles (flowing + base; LAMMPS's atom-steps likewise), LAMMPS over its "Loop time"
 # (setup excluded; CPU time = Loop time x its "% CPU use", the user time its Timer reads), bagnold
 # over its step loop (getrusage user time; the first step includes its neighbor build); the median
 # and min-max of the runs per code. Ratios are per CPU second, which the other jobs of a shared
-# machine disturb less than wall time: each bagnold run over each LAMMPS run of the same round
-# (x86-64-v3 against x86-64-v3, the native build against the others), and of the medians.
+# machine disturb less than wall time: each bagnold run over each LAMMPS run of the same round, and
+# of the medians.
 # Memory per particle: peak RSS (GNU time %M, else bagnold's getrusage) / particles, and "net":
 # bagnold peak RSS minus its RSS at the start of main, LAMMPS peak RSS minus that of an lmp that
 # reads no data (MPI and libraries only); LAMMPS's own "Per MPI rank memory allocation" too.
@@ -84,12 +85,11 @@ if [[ $smoke == 1 ]]; then
 fi
 
 # ---- tools ---------------------------------------------------------------------------------------
-build_bench() {  # $1 build dir, $2 -march target -> path of chute_bench there
-  local dir=$root/build/$1
-  if [[ ! -f $dir/CMakeCache.txt ]]; then
-    cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_CXX_FLAGS_RELEASE="-O3 -march=$2 -DNDEBUG" >/dev/null
-  fi
+build_bench() {  # $1 build dir, $2 -march target, $3... more cmake options -> path of chute_bench there
+  local dir=$root/build/$1 march=$2
+  shift 2
+  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O3 -march=$march -DNDEBUG" \
+    "$@" >/dev/null
   if ! cmake --build "$dir" --target chute_bench -j2 >"$dir/chute_bench_build.log" 2>&1; then
     [[ -x $dir/tests/bench/chute_bench ]] || { cat "$dir/chute_bench_build.log" >&2; exit 1; }
     echo "note: building chute_bench failed (see $dir/chute_bench_build.log); using the existing binary" >&2
@@ -99,9 +99,10 @@ build_bench() {  # $1 build dir, $2 -march target -> path of chute_bench there
 [[ -n $bench ]] || bench=$(build_bench bench native)
 [[ -x $bench ]] || { echo "chute_vs_lammps.sh: no chute_bench at $bench" >&2; exit 1; }
 
-# The codes, run in this order in every round: "label|kind|path". LAMMPS: --lammps PATH (each one
-# given), else every build found: Debian's package (lmp in PATH) and cluster/build_lammps.sh's.
-codes=("bagnold -O3 -march=native|bagnold|$bench")
+# The codes, run in this order in every round: "label|kind|path|BAGNOLD_KERNEL". LAMMPS: --lammps
+# PATH (each one given), else every build found: Debian's package (lmp in PATH) and
+# cluster/build_lammps.sh's.
+codes=("bagnold -O3 -march=native|bagnold|$bench|")
 if ((${#lammps_given[@]})); then
   for l in "${lammps_given[@]}"; do codes+=("LAMMPS $l|lammps|$l"); done
 else
@@ -112,11 +113,11 @@ else
   [[ -n $l ]] && codes+=("LAMMPS Debian binary|lammps|$l")
   l=$(src_build x86-64-v3)
   if [[ -x $l && ( -n $bench_v3 || $smoke == 0 ) ]]; then
-    [[ -n $bench_v3 ]] || bench_v3=$(build_bench bench-v3 x86-64-v3)
+    [[ -n $bench_v3 ]] || bench_v3=$(build_bench bench-v3 x86-64-v3 -DBAGNOLD_KERNEL_V4=ON)
     codes+=("LAMMPS -O3 -march=x86-64-v3 (Debian source)|lammps|$l")
   fi
 fi
-[[ -z $bench_v3 ]] || codes+=("bagnold -O3 -march=x86-64-v3|bagnold|$bench_v3")
+[[ -z $bench_v3 ]] || codes+=("bagnold portable (x86-64-v3), x86-64-v3 kernel|bagnold|$bench_v3|x86-64-v3")
 n_lammps=$(printf '%s\n' "${codes[@]}" | grep -c '|lammps|' || true)
 if ((n_lammps == 0)); then
   if [[ $smoke == 1 ]]; then
@@ -145,6 +146,11 @@ if [[ $reprepare == 1 || ! -f $cache/state.bin || ! -f $cache/stamp || "$(cat "$
   echo "$stamp" >"$cache/stamp"
 fi
 param() { awk -v k="$1" '$1 == k { print $2 }' "$cache/params.txt"; }
+# The portable build's AVX-512 kernel, where it has one and this CPU runs it (src/dem/pair_loop.hpp).
+if [[ -n $bench_v3 ]] && BAGNOLD_KERNEL=x86-64-v4 "$bench_v3" time --state "$cache" "${scene_args[@]}" --steps 1 \
+  >/dev/null 2>&1; then
+  codes+=("bagnold portable (x86-64-v3), x86-64-v4 kernel|bagnold|$bench_v3|x86-64-v4")
+fi
 n_particles=$(param particles)
 xmu=$(param mu)
 nc_flag=()
@@ -155,9 +161,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 get() { awk -v k="$1" '$1 == k { print $2; exit }' "$2"; }
 
-run_bagnold() {  # $1 binary, $2 steps -> $work/run.out
-  "${pin[@]}" "${gnu_time[@]}" "$1" time --state "$cache" "${scene_args[@]}" "${nc_flag[@]}" --steps "$2" \
-    >"$work/run.out" 2>&1
+run_bagnold() {  # $1 binary, $2 steps, $3 BAGNOLD_KERNEL (empty: the binary's choice) -> $work/run.out
+  env ${3:+BAGNOLD_KERNEL=$3} "${pin[@]}" "${gnu_time[@]}" "$1" time --state "$cache" "${scene_args[@]}" \
+    "${nc_flag[@]}" --steps "$2" >"$work/run.out" 2>&1
 }
 run_lammps() {  # $1 binary, $2 steps, $3 newton -> $work/run.out with "key value" lines appended
   (cd "$cache" && "${pin[@]}" "${gnu_time[@]}" "$1" -nocite -log none -in "$here/chute.lmp" \
@@ -174,10 +180,10 @@ run_lammps() {  # $1 binary, $2 steps, $3 newton -> $work/run.out with "key valu
        END { if (pct > 0) printf "particle_steps_per_cpu_s %.6e\n", rate * 100 / pct }' \
     "$work/run.out" >>"$work/run.out"
 }
-run_code() {  # $1 "label|kind|path", $2 steps, $3 newton
-  local kind path
-  IFS='|' read -r _ kind path <<<"$1"
-  if [[ $kind == bagnold ]]; then run_bagnold "$path" "$2"; else run_lammps "$path" "$2" "$3"; fi
+run_code() {  # $1 "label|kind|path|kernel", $2 steps, $3 newton
+  local kind path kernel
+  IFS='|' read -r _ kind path kernel <<<"$1"
+  if [[ $kind == bagnold ]]; then run_bagnold "$path" "$2" "$kernel"; else run_lammps "$path" "$2" "$3"; fi
 }
 median() { sort -g | awk '{ a[NR] = $1 } END { if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 minmax() { sort -g | awk 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.4g-%.4g", lo, hi }'; }
@@ -264,8 +270,8 @@ for k in mean_vx ke_per_particle ke_rot_per_particle; do
   done
   echo "$line"
 done
-# Each bagnold build against each LAMMPS run of the same round (v3 against v3, native against the
-# others): the spread of the ratio itself, per CPU second; the medians' ratio last.
+# Each bagnold run over each LAMMPS run of the same round: the spread of the ratio itself, per CPU
+# second; the medians' ratio last.
 ratio_of() {  # $1 bagnold index, $2 LAMMPS index
   local pairs
   pairs=$(paste "$work/$1.cpu" "$work/$2.cpu" | awk '{ printf "%.3f\n", $1 / $2 }')
@@ -273,11 +279,9 @@ ratio_of() {  # $1 bagnold index, $2 LAMMPS index
     "$(minmax <<<"$pairs"), median $(median <<<"$pairs")); of the medians $(awk -v b="$(median <"$work/$1.cpu")" \
     -v l="$(median <"$work/$2.cpu")" 'BEGIN { printf "%.3f", b / l }')"
 }
-v3=""
-for i in "${!codes[@]}"; do [[ ${codes[i]} == *x86-64-v3*'|bagnold|'* ]] && v3=$i; done
-for i in "${!codes[@]}"; do
-  [[ ${codes[i]} == *'|lammps|'* ]] || continue
-  if [[ -n $v3 && ${codes[i]} == *x86-64-v3* ]]; then ratio_of "$v3" "$i"; else ratio_of 0 "$i"; fi
+for b in "${!codes[@]}"; do
+  [[ ${codes[b]} == *'|bagnold|'* ]] || continue
+  for i in "${!codes[@]}"; do [[ ${codes[i]} == *'|lammps|'* ]] && ratio_of "$b" "$i"; done
 done
 # The last line: bagnold's release build against the first LAMMPS found (the same-flags build where
 # cluster/build_lammps.sh made one), medians per CPU second.
