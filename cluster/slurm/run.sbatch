@@ -14,7 +14,8 @@
 #
 # Environment (all optional; exported to the successors):
 #   BAGNOLD_ROOT       the bagnold checkout (default: found from this script's path)
-#   BAGNOLD            the binary (default: $BAGNOLD_ROOT/build/release/bagnold)
+#   BAGNOLD            the binary (default: $BAGNOLD_ROOT/build/portable/bagnold, the portable
+#                      preset's: it runs on any AVX2 node, with the AVX-512 pair loop where there is one)
 #   BAGNOLD_LAUNCH     auto | srun | mpirun (default auto: srun when it offers the MPI plugin
 #                      BAGNOLD_SRUN_MPI, default pmix, which Debian's Open MPI works with; else mpirun)
 #   BAGNOLD_MARGIN_S   seconds kept back from the time limit (default 120, at most a quarter of it)
@@ -49,8 +50,9 @@ if [[ -z "${BAGNOLD_ROOT:-}" ]]; then
   BAGNOLD_ROOT=$(cd "$(dirname "$self")/../.." && pwd)
 fi
 export BAGNOLD_ROOT
-export BAGNOLD=${BAGNOLD:-$BAGNOLD_ROOT/build/release/bagnold}
-[[ -x "$BAGNOLD" ]] || die "no bagnold binary at $BAGNOLD (build it, or set BAGNOLD)"
+export BAGNOLD=${BAGNOLD:-$BAGNOLD_ROOT/build/portable/bagnold}
+[[ -x "$BAGNOLD" ]] ||
+  die "no bagnold binary at $BAGNOLD (build it: cmake --preset portable && cmake --build --preset portable --target bagnold; or set BAGNOLD)"
 [[ -f "$BAGNOLD_ROOT/cluster/mpi_env.sh" ]] && source "$BAGNOLD_ROOT/cluster/mpi_env.sh"
 chain=${BAGNOLD_CHAIN_INDEX:-0}
 max_chain=${BAGNOLD_MAX_CHAIN:-50}
