@@ -4,9 +4,10 @@
 // (x86_64_v4; src/dem/CMakeLists.txt).
 //
 // Nothing here may be shared with code built for other instruction sets: the loops are internal
-// to this file and their templates live in the kernel's namespace; `flatten` inlines into them
-// every inline function they call (the laws, Vec3, the chunk), so that no copy of one built here
-// is emitted for the linker to pick for everyone. tests/unit/dem/kernel_isa.py checks the binary.
+// to this file and the templates of pair_forces.hpp live in the kernel's namespace. The inline
+// functions of shared headers that they call (the laws, Vec3, the chunk) are inlined, and GCC
+// then emits no copy of one for the linker to pick for everyone; tests/unit/dem/kernel_isa.py
+// checks the binary. (`flatten`, which would force it, made the pair loop 8 % slower.)
 #include "bagnold/dem/pair_loop.hpp"
 
 #include "bagnold/dem/pair_forces.hpp"
@@ -16,7 +17,7 @@ namespace bagnold::dem::BAGNOLD_KERNEL_NS {
 namespace {
 
 template <class Law>
-[[gnu::flatten]] void loop(const Law& law, Particles& p, neighbor::VerletList& list, double dt,
+void loop(const Law& law, Particles& p, neighbor::VerletList& list, double dt,
                            ContactCounters& counters, ContactSink* sink) {
   if (sink) pair_forces(law, p, list, dt, counters, sink);
   else pair_forces(law, p, list, dt, counters, nullptr);
