@@ -21,3 +21,8 @@ set_tests_properties(bench.chute_vs_lammps.smoke PROPERTIES LABELS bench TIMEOUT
 add_test(NAME bench.builds.smoke
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/builds.py --runs 1 --steps 200 this=$<TARGET_FILE:bagnold>)
 set_tests_properties(bench.builds.smoke PROPERTIES LABELS bench TIMEOUT 120)
+
+# checkpoint_bench: time and peak memory per rank of writing and reading the chute's checkpoint
+# (checkpoint_bench.sh: 1, 2, 4 ranks at 64 000 spheres); smoke at 2 000 spheres on 2 ranks.
+add_executable(checkpoint_bench checkpoint_bench.cpp ${PROJECT_SOURCE_DIR}/src/app/state_checkpoint.cpp)
+target_link_libraries(checkpoint_bench PRIVATE bagnold_io bagnold_config bagnold_diagnostics bagnold_dem bagnold_parallel)

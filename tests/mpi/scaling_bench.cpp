@@ -10,11 +10,8 @@
 // ceiling of the R-rank speedup on this machine (shared caches, memory bandwidth, a hypervisor
 // that slows one core down). --per-rank: each rank's pair, list, integration and ghost times.
 //
-// The chute is built without a pour (a pour of 64 000 spheres takes hours): a simple cubic
-// lattice of touching spheres (jittered by 1e-4 d in x and z), on a base 2:1 in x:z sized for a
-// 40 d layer, two frozen layers, gravity at 24 degrees and a shear u_x = 0.5 (y - y_base) that
-// makes the layers collide and the lattice break up into a dense flow within the warm-up.
-// The default contact law (linear, tangential spring, Coulomb cap, k_n = 2e5) and skin.
+// The chute is built without a pour (lattice_chute.hpp), gravity at 24 degrees, the default
+// contact law (linear, tangential spring, Coulomb cap, k_n = 2e5) and skin.
 #include <mpi.h>
 
 #include <chrono>
@@ -22,46 +19,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "bagnold/config/load.hpp"
 #include "bagnold/dem/engine.hpp"
+#include "lattice_chute.hpp"
 
 namespace {
 
 using namespace bagnold;
-
-dem::State lattice_chute(const config::Scene& scene, std::size_t flowing) {
-  dem::State s;
-  s.box.lx = scene.box.base_x;
-  s.box.lz = scene.box.base_z;
-  constexpr double a = 1.0;
-  const int nx = static_cast<int>(s.box.lx / a), nz = static_cast<int>(s.box.lz / a);
-  const std::size_t per_layer = static_cast<std::size_t>(nx) * nz, base = 2 * per_layer;
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> jitter(-1e-4, 1e-4);
-  for (std::size_t k = 0; k < flowing + base; ++k) {
-    const auto layer = static_cast<int>(k / per_layer), in = static_cast<int>(k % per_layer);
-    const Vec3 r{(in % nx + 0.5) * s.box.lx / nx + jitter(rng), 0.5 + layer * a, (in / nx + 0.5) * s.box.lz / nz + jitter(rng)};
-    const bool frozen = k < base;
-    s.particles.add_owned(k, r, frozen ? Vec3{} : Vec3{0.5 * (r.y - 2 * a), 0.0, 0.0}, {}, frozen);
-  }
-  s.gravity = dem::tilted_gravity(scene.chute.angle_deg);
-  return s;
-}
-
-void keep_block(dem::State& s, int rank, int ranks) {
-  Particles& p = s.particles;
-  const std::size_t n = p.n_owned;
-  std::vector<std::uint32_t> block;
-  for (std::size_t i = n * rank / ranks; i < n * (rank + 1) / ranks; ++i) block.push_back(static_cast<std::uint32_t>(i));
-  neighbor::permute_owned(p, block);
-  p.n_owned = block.size();
-  p.ghost_source.assign(p.n_owned, -1);
-  s.contacts = {};
-}
 
 double argument(int argc, char** argv, const char* name, double fallback) {
   for (int k = 1; k + 1 < argc; ++k)
@@ -87,14 +54,12 @@ int main(int argc, char** argv) {
     const int steps = static_cast<int>(argument(argc, argv, "--steps", 500));
     const int warmup = static_cast<int>(argument(argc, argv, "--warmup", 300));
     config::Scene scene;
-    scene.particles.count = static_cast<std::int64_t>(flowing);
-    scene.box.base_z = std::max(3.0, std::round(std::sqrt(flowing / (2.0 * 40.0 * 0.5 * 6.0 / 3.14159265))));
-    scene.box.base_x = 2.0 * scene.box.base_z;
+    bench::size_base_for(scene, flowing);
     scene.contact.e_n = 0.8;
     scene.contact.mu = 0.5;
     config::resolve(scene);
-    dem::State state = lattice_chute(scene, flowing);
-    if (!independent) keep_block(state, comm.rank(), comm.size());
+    dem::State state = bench::lattice_chute(scene, flowing);
+    if (!independent) bench::keep_block(state, comm.rank(), comm.size());
     dem::Engine engine(scene, state, independent ? parallel::Communicator::serial() : comm);
     for (int n = 0; n < warmup; ++n) engine.step();
     const parallel::Traffic before = engine.communicator().traffic();
