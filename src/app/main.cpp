@@ -128,12 +128,15 @@ int main(int argc, char** argv) {
 
   try {
     // A restart takes the overrides its run was given, then those of this command line.
-    std::optional<bagnold::io::CheckpointData> checkpoint;
+    // Opened and verified by all ranks together (each its share of the file), once.
+    std::optional<bagnold::io::CheckpointReader> checkpoint;
     if (*run && !restart.empty()) {
-      checkpoint = bagnold::io::read_checkpoint(restart);  // BadCheckpoint: exit 2
+      checkpoint.emplace(restart, MPI_COMM_WORLD);  // BadCheckpoint: exit 2
+      bagnold::io::CheckpointData head;
+      head.attributes = checkpoint->attributes();
       // The kinds first: the stored overrides of another kind's run name keys this scene does not read.
-      bagnold::app::refuse_other_kind(bagnold::config::load_scene(scene_path, overrides), *checkpoint, restart);
-      overrides = bagnold::app::merge_overrides(stored_overrides(*checkpoint), overrides);
+      bagnold::app::refuse_other_kind(bagnold::config::load_scene(scene_path, overrides), head, restart);
+      overrides = bagnold::app::merge_overrides(stored_overrides(head), overrides);
     }
     const auto scene = bagnold::config::load_scene(scene_path, overrides);
     if (*advise) {
@@ -153,7 +156,7 @@ int main(int argc, char** argv) {
     options.out_dir = out;
     options.restart = restart;
     options.ranks = mpi.size();
-    options.restart_data = checkpoint ? &*checkpoint : nullptr;
+    options.restart_file = checkpoint ? &*checkpoint : nullptr;
     options.overrides = overrides;
     options.scene_path = scene_path;
     options.launch = bagnold::app::launch_command(launcher, mpi.size());

@@ -80,7 +80,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   const setup::ShouldStop should_stop = [&comm] { return comm.any(stop_signal() != 0); };
   StartState start;
   try {
-    start = start_state(scene, options.restart, options.restart_data, should_stop);
+    start = start_state(scene, options.restart, options.restart_file, comm, should_stop);
   } catch (const setup::PourStopped& e) {
     spdlog::info("stopped during the pour ({}; {}): there is no state to save yet, nothing was written; "
                  "run the same command again to start anew",
@@ -177,9 +177,8 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   auto write_checkpoint = [&](bool finished) {
     checkpoint_step = state.step;
     engine.store();
-    io::CheckpointData data = gather_checkpoint(scene, state, stats.pack(), statistics_block,
-                                                engine.has_ownership() ? &engine.ownership() : nullptr, comm);
-    if (comm.rank() != 0) return;
+    io::CheckpointData data = rank_checkpoint(scene, state, stats.pack(), statistics_block,
+                                              engine.has_ownership() ? &engine.ownership() : nullptr, comm);
     data.attributes["overrides"] = overrides_text(options.overrides);
     data.attributes["launch"] = options.launch;
     data.attributes["continue"] = continue_command(scene, options);
@@ -188,7 +187,7 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
     data.attributes["finished"] = finished ? "1" : "0";
     data.integers["block_steps"] = {static_cast<std::uint64_t>(block_steps)};
     data.integers["rebuilds"] = {rebuilds_before + engine.rebuilds()};
-    io::write_checkpoint(out + "/checkpoint.h5", data);
+    io::write_checkpoint(out + "/checkpoint.h5", data, MPI_COMM_WORLD);  // collective
   };
   // A signal or the wall limit: checkpoint, summary, and the command that continues.
   auto stop_here = [&](const std::string& reason) {

@@ -12,7 +12,7 @@ struct RunOptions {
   std::string out_dir;
   std::string restart;  // checkpoint to continue, "" = a new run
   int ranks = 1;
-  const io::CheckpointData* restart_data = nullptr;  // its contents, read once
+  const io::CheckpointReader* restart_file = nullptr;  // it, opened and verified once
   std::vector<std::string> overrides;  // every --set of the run, a restart's stored ones included
   std::string scene_path;              // as given on the command line
   std::string launch;                  // "mpiexec -n 2", "srun -n 4", "" (launch.hpp)

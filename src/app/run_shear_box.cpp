@@ -47,12 +47,13 @@ int run_shear_box(const config::Scene& scene, const RunOptions& options) {
   // Every input is checked before anything is written.
   std::optional<ed::ShearBoxState> resume;
   std::string origin = "packing";
-  if (options.restart_data) {
-    refuse_other_kind(scene, *options.restart_data, options.restart);
-    refuse_other_scene(scene, *options.restart_data, options.restart);
-    resume = shear_box_state_from_checkpoint(*options.restart_data, options.restart);
-    const auto it = options.restart_data->attributes.find("origin");
-    origin = it == options.restart_data->attributes.end() ? "restart " + options.restart : it->second;
+  if (options.restart_file) {
+    const io::CheckpointData data = options.restart_file->read_all();  // the box is small: rank 0 holds it whole
+    refuse_other_kind(scene, data, options.restart);
+    refuse_other_scene(scene, data, options.restart);
+    resume = shear_box_state_from_checkpoint(data, options.restart);
+    const auto it = data.attributes.find("origin");
+    origin = it == data.attributes.end() ? "restart " + options.restart : it->second;
     spdlog::info("start: restart {} at collision {}", options.restart, resume->engine.stats.collisions);
   }
   std::filesystem::create_directories(out_dir);  // fail now, not after the run
@@ -71,7 +72,7 @@ int run_shear_box(const config::Scene& scene, const RunOptions& options) {
     data.attributes["progress"] =
         "collision " + std::to_string(state.engine.stats.collisions) + " of about " + std::to_string(planned);
     data.attributes["finished"] = finished ? "1" : "0";
-    io::write_checkpoint(out_dir + "/checkpoint.h5", data);
+    io::write_checkpoint(out_dir + "/checkpoint.h5", data, MPI_COMM_SELF);  // rank 0 alone runs the box
   };
   // output.checkpoint_every counts collisions (equilibration included), from the run's start.
   const auto every = static_cast<std::uint64_t>(std::max<std::int64_t>(scene.output.checkpoint_every, 0));

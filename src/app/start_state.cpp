@@ -2,6 +2,7 @@
 #include "start_state.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -22,16 +23,24 @@ std::size_t flowing(const Particles& p) {
 
 }  // namespace
 
-StartState start_state(const config::Scene& scene, const std::string& restart, const io::CheckpointData* restart_data,
-                       const setup::ShouldStop& should_stop) {
+StartState start_state(const config::Scene& scene, const std::string& restart, const io::CheckpointReader* restart_file,
+                       const parallel::Communicator& comm, const setup::ShouldStop& should_stop) {
   StartState start;
   if (!restart.empty()) {
-    io::CheckpointData read;
-    if (restart_data == nullptr) read = io::read_checkpoint(restart);  // BadCheckpoint: exit 2, as bad input
-    const io::CheckpointData& data = restart_data != nullptr ? *restart_data : read;
-    refuse_other_scene(scene, data, restart);
+    std::optional<io::CheckpointReader> opened;
+    if (restart_file == nullptr) restart_file = &opened.emplace(restart, MPI_COMM_WORLD);  // BadCheckpoint: exit 2
+    io::CheckpointData head;
+    head.attributes = restart_file->attributes();
+    refuse_other_scene(scene, head, restart);
+    RankShare share = read_rank_share(*restart_file, comm.rank(), comm.size());
+    const io::CheckpointData& data = share.data;
     start.state = state_from_checkpoint(data, restart);
-    start.layout = layout_from_checkpoint(data, start.state.particles.n_owned, restart);
+    start.layout = layout_from_checkpoint(data, share.particles, restart);
+    start.whole = false;
+    if (!share.own) {
+      start.layout.ownership.reset();
+      start.state.position_at_build.clear();
+    }
     start.record.attributes = data.attributes;
     for (const char* key : {"statistics", "statistics_by_rank"})
       if (const auto it = data.reals.find(key); it != data.reals.end()) start.record.reals[key] = it->second;
@@ -70,22 +79,16 @@ StartState start_state(const config::Scene& scene, const std::string& restart, c
 }
 
 void keep_rank_share(StartState& start, const parallel::Communicator& comm) {
+  if (!start.whole) return;
   dem::State& s = start.state;
   const std::size_t n = s.particles.n_owned;
   const auto ranks = static_cast<std::size_t>(comm.size()), rank = static_cast<std::size_t>(comm.rank());
-  std::size_t begin = n * rank / ranks, end = n * (rank + 1) / ranks;
-  if (start.layout.rank_counts.size() == ranks) {
-    begin = 0;
-    for (std::size_t r = 0; r < rank; ++r) begin += start.layout.rank_counts[r];
-    end = begin + start.layout.rank_counts[rank];
-  } else {
-    start.layout.ownership.reset();
-    s.position_at_build.clear();
-  }
+  const std::size_t begin = n * rank / ranks, end = n * (rank + 1) / ranks;
+  start.whole = false;
+  s.position_at_build.clear();
   if (begin == 0 && end == n) return;
   std::vector<std::uint32_t> share(end - begin);
   for (std::size_t k = 0; k < share.size(); ++k) share[k] = static_cast<std::uint32_t>(begin + k);
-  if (s.position_at_build.size() == n) reorder(s.position_at_build, share);
   if (s.contacts.offset.size() == n + 1) s.contacts.permute(share);
   else s.contacts = {};
   neighbor::permute_owned(s.particles, share);

@@ -120,14 +120,11 @@ std::vector<double> restored_statistics(const io::CheckpointData& d, std::size_t
                                         int ranks) {
   const auto summed = d.reals.find("statistics");
   if (summed == d.reals.end()) return {};
-  const auto by_rank = d.reals.find("statistics_by_rank");
+  const auto mine = d.reals.find("statistics_by_rank");
   const auto stored = d.integers.find("statistics_ranks");
-  if (ranks > 1 && by_rank != d.reals.end() && stored != d.integers.end() && stored->second.size() == 1 &&
-      stored->second[0] == static_cast<std::uint64_t>(ranks) && by_rank->second.size() % ranks == 0) {
-    const std::size_t n = by_rank->second.size() / static_cast<std::size_t>(ranks);
-    const auto from = by_rank->second.begin() + static_cast<std::ptrdiff_t>(n * static_cast<std::size_t>(rank));
-    return {from, from + static_cast<std::ptrdiff_t>(n)};
-  }
+  if (ranks > 1 && mine != d.reals.end() && stored != d.integers.end() && stored->second.size() == 1 &&
+      stored->second[0] == static_cast<std::uint64_t>(ranks))
+    return mine->second;
   return statistics_share(summed->second, statistics_block, rank);
 }
 
@@ -139,9 +136,9 @@ std::vector<double> statistics_share(std::vector<double> packed, std::size_t sta
   return packed;
 }
 
-io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::State& state,
-                                     const std::vector<double>& statistics, std::size_t statistics_block,
-                                     const parallel::OwnershipMap* ownership, const parallel::Communicator& comm) {
+io::CheckpointData rank_checkpoint(const config::Scene& scene, const dem::State& state,
+                                   const std::vector<double>& statistics, std::size_t statistics_block,
+                                   const parallel::OwnershipMap* ownership, const parallel::Communicator& comm) {
   // Rank 0 gives the counts and times, every rank its sums.
   std::vector<double> sums = statistics;
   if (comm.rank() != 0) {
@@ -150,36 +147,23 @@ io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::Stat
       if (!summed[k]) sums[k] = 0.0;
   }
   comm.sum(sums);
-  std::vector<double> by_rank = comm.size() > 1 ? comm.gather(statistics) : std::vector<double>{};
-  io::CheckpointData local = local_checkpoint(scene, state, sums);
-  const std::vector<std::uint64_t> counts = comm.gather(std::vector<std::uint64_t>{state.particles.n_owned});
-  io::CheckpointData d;
-  if (comm.size() == 1) {
-    d = std::move(local);
-  } else {
-    for (const char* key : kPerParticleReals) d.reals[key] = comm.gather(local.reals[key]);
-    for (const char* key : kPerParticleIntegers) d.integers[key] = comm.gather(local.integers[key]);
-    // Each rank's offsets start at 0: shift them by the entries of the ranks before.
-    const std::vector<std::uint64_t> offsets = comm.gather(local.integers["contacts_offset"]);
-    if (comm.rank() != 0) return {};
-    auto& global = d.integers["contacts_offset"];
-    global = {0};
-    std::size_t at = 0;
-    for (const std::uint64_t n : counts) {
-      const std::uint64_t base = global.back();
-      for (std::uint64_t k = 1; k <= n; ++k) global.push_back(base + offsets[at + k]);
-      at += n + 1;
-    }
-    for (const char* key : {"gravity", "box", "time", "statistics"}) d.reals[key] = local.reals[key];
-    for (const char* key : {"step", "forces_current"}) d.integers[key] = local.integers[key];
-    d.attributes = local.attributes;
-  }
-  d.integers["rank_counts"] = counts;
-  for (const char* key : kPerParticleReals) d.columns[key] = 3;  // (N, 3): vectors stay vectors in h5py
+  io::CheckpointData d = local_checkpoint(scene, state, sums);
+  for (const char* key : kPerParticleReals) d.distributed.insert(key), d.columns[key] = 3;  // (N, 3) in h5py
+  for (const char* key : kPerParticleIntegers) d.distributed.insert(key);
+  // The file's contacts_offset is that of all particles: each rank's offsets (from 0) shifted by
+  // the contacts of the ranks before; the leading 0 is rank 0's.
+  auto& offset = d.integers["contacts_offset"];
+  const std::uint64_t before = comm.exclusive_sum(state.contacts.size());
+  for (std::uint64_t& o : offset) o += before;
+  if (comm.rank() != 0 && !offset.empty()) offset.erase(offset.begin());
+  d.distributed.insert("contacts_offset");
+  d.integers["rank_counts"] = {static_cast<std::uint64_t>(state.particles.n_owned)};
+  d.distributed.insert("rank_counts");
   if (comm.size() > 1) {
     // Each rank's own sums too (all of the same length): a restart on as many ranks gives each
     // its own back, so that the statistics, like the particles, continue bit for bit.
-    d.reals["statistics_by_rank"] = std::move(by_rank);
+    d.reals["statistics_by_rank"] = statistics;
+    d.distributed.insert("statistics_by_rank");
     d.integers["statistics_ranks"] = {static_cast<std::uint64_t>(comm.size())};
   }
   if (ownership) {
@@ -189,6 +173,63 @@ io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::Stat
     d.integers["ownership_owner"].assign(ownership->owner.begin(), ownership->owner.end());
   }
   return d;
+}
+
+namespace {
+
+// The one-rank arrays: a few values, or O(ranks + bins + columns).
+const char* const kOneRankReals[] = {"gravity", "box", "time", "statistics", "ownership_lx", "ownership_y_edges"};
+const char* const kOneRankIntegers[] = {"step",      "forces_current", "rank_counts", "statistics_ranks",
+                                        "block_steps", "rebuilds",     "ownership_nx", "ownership_owner"};
+
+}  // namespace
+
+RankShare read_rank_share(const io::CheckpointReader& file, int rank, int ranks) {
+  const std::string& path = file.path();
+  RankShare share;
+  io::CheckpointData& d = share.data;
+  d.attributes = file.attributes();
+  for (const char* key : kOneRankReals)
+    if (file.real_count(key)) d.reals[key] = file.reals(key);
+  for (const char* key : kOneRankIntegers)
+    if (file.integer_count(key)) d.integers[key] = file.integers(key);
+  const auto n = file.integer_count("id");
+  if (!n) throw io::BadCheckpoint(path + ": damaged checkpoint (no id)");
+  share.particles = *n;
+  const auto counts = d.integers.find("rank_counts");
+  const std::vector<std::uint64_t> by_rank = counts == d.integers.end() ? std::vector<std::uint64_t>{*n} : counts->second;
+  std::uint64_t total = 0, first = 0;
+  for (std::size_t r = 0; r < by_rank.size(); ++r) {
+    if (by_rank[r] > *n - total) throw io::BadCheckpoint(path + ": damaged checkpoint (rank_counts do not add up)");
+    if (static_cast<int>(r) < rank) first += by_rank[r];
+    total += by_rank[r];
+  }
+  if (total != *n) throw io::BadCheckpoint(path + ": damaged checkpoint (rank_counts do not add up)");
+  share.own = by_rank.size() == static_cast<std::size_t>(ranks);
+  const auto r = static_cast<std::uint64_t>(rank), p = static_cast<std::uint64_t>(ranks);
+  const std::uint64_t a = share.own ? first : *n * r / p, m = share.own ? by_rank[r] : *n * (r + 1) / p - a;
+  for (const char* key : {"id", "frozen"}) d.integers[key] = file.integers(key, a, m);
+  for (const char* key : {"position", "velocity", "spin", "force", "torque"}) d.reals[key] = file.reals(key, 3 * a, 3 * m);
+  // Positions at the last build only serve a restart on as many ranks (elsewhere the lists are rebuilt).
+  const std::uint64_t at_build = file.real_count("position_at_build").value_or(0);
+  if (at_build != 0 && at_build != 3 * *n) throw io::BadCheckpoint(path + ": damaged checkpoint (array sizes disagree)");
+  d.reals["position_at_build"] = share.own && at_build != 0 ? file.reals("position_at_build", 3 * a, 3 * m)
+                                                            : std::vector<double>{};
+  if (file.integer_count("contacts_offset") != *n + 1)
+    throw io::BadCheckpoint(path + ": damaged checkpoint (array sizes disagree)");
+  auto& offset = d.integers["contacts_offset"] = file.integers("contacts_offset", a, m + 1);
+  const std::uint64_t from = offset.front(), to = offset.back();
+  if (to < from) throw io::BadCheckpoint(path + ": damaged checkpoint (contact offsets)");
+  for (std::uint64_t& o : offset) o -= from;  // a wrong order shows as wrapped, unsorted offsets
+  d.integers["contacts_partner"] = file.integers("contacts_partner", from, to - from);
+  d.reals["contacts_u_t"] = file.reals("contacts_u_t", 3 * from, 3 * (to - from));
+  const auto stored = d.integers.find("statistics_ranks");
+  const auto mine = file.real_count("statistics_by_rank");
+  if (share.own && ranks > 1 && mine && stored != d.integers.end() && stored->second == std::vector<std::uint64_t>{p}) {
+    if (*mine % p != 0) throw io::BadCheckpoint(path + ": damaged checkpoint (statistics_by_rank)");
+    d.reals["statistics_by_rank"] = file.reals("statistics_by_rank", *mine / p * r, *mine / p);
+  }
+  return share;
 }
 
 StoredLayout layout_from_checkpoint(const io::CheckpointData& d, std::size_t particles, const std::string& path) {

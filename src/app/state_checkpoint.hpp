@@ -16,16 +16,30 @@
 
 namespace bagnold::app {
 
-// Collective. Every rank's particles in rank order (each rank's in its local order, so that a
-// restart on as many ranks continues bit for bit), with their contact history and positions at
-// the last build; the statistics' running sums summed over ranks (statistics_block: the size of
-// one block of sums, diagnostics::BinSums::values()); the particle count of each rank and the
-// ownership map, when there is one. Rank 0 gets the file's data, the other ranks an empty one.
-io::CheckpointData gather_checkpoint(const config::Scene& scene, const dem::State& state,
-                                     const std::vector<double>& statistics, std::size_t statistics_block,
-                                     const parallel::OwnershipMap* ownership, const parallel::Communicator& comm);
+// Collective. This rank's part of the checkpoint file (io::write_checkpoint writes all ranks'
+// parts into one file): its particles in their local order, with their contact history and
+// positions at the last build, as slabs of the file's arrays (so that a restart on as many ranks
+// continues bit for bit); its particle count; its own statistics sums, and on every rank the
+// sums over ranks (statistics_block: the size of one block of sums,
+// diagnostics::BinSums::values()); the ownership map, when there is one. No rank holds another's
+// particles.
+io::CheckpointData rank_checkpoint(const config::Scene& scene, const dem::State& state,
+                                   const std::vector<double>& statistics, std::size_t statistics_block,
+                                   const parallel::OwnershipMap* ownership, const parallel::Communicator& comm);
 
-// The state stored in a checkpoint, all ranks' particles; throws io::BadCheckpoint when arrays
+// What rank `rank` of `ranks` reads of a checkpoint to continue it: on as many ranks as wrote it,
+// the slab it wrote (bit for bit); otherwise the particles [N rank / ranks, N (rank + 1) / ranks)
+// of the file, for the engine's first list build to send to their owners (not bit for bit).
+// With them their contact history, and the file's one-rank arrays (clock, statistics over
+// ranks, counts, ownership map) whole. Throws io::BadCheckpoint when they do not fit together.
+struct RankShare {
+  io::CheckpointData data;       // laid out as a whole checkpoint of these particles
+  std::uint64_t particles = 0;  // in the whole file
+  bool own = false;              // the slab this rank wrote
+};
+RankShare read_rank_share(const io::CheckpointReader& file, int rank, int ranks);
+
+// The state stored in a checkpoint (whole, or a rank's share); throws io::BadCheckpoint when arrays
 // do not fit together or the checkpoint is not a chute's.
 dem::State state_from_checkpoint(const io::CheckpointData& data, const std::string& path);
 
@@ -42,8 +56,9 @@ StoredLayout layout_from_checkpoint(const io::CheckpointData& data, std::size_t 
 // kept everywhere), so that sums over ranks stay what they were.
 std::vector<double> statistics_share(std::vector<double> packed, std::size_t statistics_block, int rank);
 
-// What `rank` of `ranks` restores from a checkpoint: its own sums where the checkpoint was
-// written on as many ranks (bit for bit), else statistics_share of the sums over ranks.
+// What `rank` of `ranks` restores from its share of a checkpoint (read_rank_share): its own sums
+// where the checkpoint was written on as many ranks (bit for bit: rank 0 must not get the sums
+// over ranks there), else statistics_share of the sums over ranks.
 std::vector<double> restored_statistics(const io::CheckpointData& data, std::size_t statistics_block, int rank,
                                         int ranks);
 

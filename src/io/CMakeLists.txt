@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: MIT
-bagnold_module(io atomic_file.cpp checkpoint_file.cpp json_file.cpp profiles.cpp snapshot_file.cpp)
+bagnold_module(io atomic_file.cpp checkpoint_integrity.cpp checkpoint_read.cpp checkpoint_write.cpp json_file.cpp profiles.cpp snapshot_file.cpp)

@@ -76,6 +76,12 @@ std::uint64_t Communicator::sum(std::uint64_t x) const {
   return x;
 }
 
+std::uint64_t Communicator::exclusive_sum(std::uint64_t x) const {
+  std::uint64_t before = 0;
+  if (mpi_) MPI_Exscan(&x, &before, 1, MPI_UINT64_T, MPI_SUM, comm_of(handle_));
+  return rank_ == 0 ? 0 : before;  // MPI_Exscan leaves rank 0's undefined
+}
+
 void Communicator::sum(std::vector<double>& v) const {
   if (mpi_ && !v.empty())
     MPI_Allreduce(MPI_IN_PLACE, v.data(), as_int(v.size()), MPI_DOUBLE, MPI_SUM, comm_of(handle_));

@@ -98,13 +98,14 @@ int main(int argc, char** argv) {
     const std::uint64_t particles = comm.sum(static_cast<std::uint64_t>(state.particles.n_owned));
 
     const Phase write = measure([&] {
-      io::CheckpointData data = app::gather_checkpoint(scene, state, stats.pack(), block,
-                                                       engine.has_ownership() ? &engine.ownership() : nullptr, comm);
-      if (comm.rank() == 0) io::write_checkpoint(path, data);
+      const io::CheckpointData data = app::rank_checkpoint(scene, state, stats.pack(), block,
+                                                           engine.has_ownership() ? &engine.ownership() : nullptr, comm);
+      io::write_checkpoint(path, data, MPI_COMM_WORLD);
     });
     std::size_t read_particles = 0;
     const Phase read = measure([&] {
-      const dem::State back = app::state_from_checkpoint(io::read_checkpoint(path), path);
+      const io::CheckpointReader file(path, MPI_COMM_WORLD);
+      const dem::State back = app::state_from_checkpoint(app::read_rank_share(file, comm.rank(), comm.size()).data, path);
       read_particles = back.particles.n_owned;
     });
     const std::vector<double> mine = {static_cast<double>(state.particles.n_owned), write.seconds, write.peak_mib,
@@ -113,7 +114,7 @@ int main(int argc, char** argv) {
     const std::vector<double> all = comm.gather(mine);
     if (comm.rank() == 0) {
       std::ifstream file(path, std::ios::binary | std::ios::ate);
-      std::printf("ranks %d flowing %zu particles %llu contacts %llu file_mib %.2f path gather\n", comm.size(), flowing,
+      std::printf("ranks %d flowing %zu particles %llu contacts %llu file_mib %.2f path collective\n", comm.size(), flowing,
                   static_cast<unsigned long long>(particles), static_cast<unsigned long long>(contacts),
                   static_cast<double>(file.tellg()) / (1 << 20));
       for (std::size_t k = 0; k + mine.size() <= all.size(); k += mine.size())

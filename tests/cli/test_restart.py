@@ -166,13 +166,15 @@ class Refusals(unittest.TestCase):
         self.refused(path, fragment="truncated.h5")
 
     def test_bit_flipped_data(self):
-        def flip(p):
-            with h5py.File(p, "r+") as f:
-                data = f["reals"]["position"]
-                values = data[()]
-                values[7] = np.nextafter(values[7], 1e300)
-                data[...] = values
-        self.refused(self.damaged_copy("flipped.h5", flip), fragment="checksum")
+        def flip(p):  # the last bit of one position, in place: h5py writing would drop the block table
+            with h5py.File(p, "r") as f:
+                at = f["reals"]["position"].id.get_offset() + 8 * 7  # from the start of the file
+            with open(p, "r+b") as f:
+                f.seek(at)
+                byte = f.read(1)[0]
+                f.seek(at)
+                f.write(bytes([byte ^ 1]))
+        self.refused(self.damaged_copy("flipped.h5", flip), fragment="checksum mismatch in block 0")
 
     def test_other_format_version(self):
         def version(p):  # the header in the HDF5 user block names the format

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Fuzz target: any bytes as a checkpoint file, taken as far as a run takes it before stepping:
-// the file, the particle state, the rank layout, the scene it carries and its statistics; for a
-// shear box's, its state and the engine continued from it.
+// the file, each rank's share of it on one and two ranks, the particle state, the rank layout,
+// the scene it carries and its statistics; for a shear box's, its state and the engine continued
+// from it.
 // Everything must be accepted or refused with BadCheckpoint / InputError; nothing may crash.
 // With BAGNOLD_FUZZ_SEAL=1 in the environment each input is given a valid header first, so that
 // mutations get past the checksum into HDF5 and into the validation behind it.
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "../../src/app/shear_box_checkpoint.hpp"
 #include "../../src/app/state_checkpoint.hpp"
@@ -38,10 +40,19 @@ void load_shear_box_as_a_run_would(const bagnold::io::CheckpointData& data, cons
 
 void load_as_a_run_would(const std::string& path) {
   using namespace bagnold;
-  const io::CheckpointData data = io::read_checkpoint(path);
-  if (app::checkpoint_kind(data) == "shear_box") return load_shear_box_as_a_run_would(data, path);
+  const io::CheckpointReader file(path, MPI_COMM_SELF);
+  io::CheckpointData head;
+  head.attributes = file.attributes();
+  if (app::checkpoint_kind(head) == "shear_box") return load_shear_box_as_a_run_would(file.read_all(), path);
+  // A restart's shares: on one rank, and on two (slabs of the arrays and of the contact book).
+  for (const auto& [rank, ranks] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
+    const app::RankShare share = app::read_rank_share(file, rank, ranks);
+    (void)app::state_from_checkpoint(share.data, path);
+    (void)app::layout_from_checkpoint(share.data, share.particles, path);
+  }
+  // run.initial reads it whole; the statistics as a restart's scene bins them.
+  const io::CheckpointData data = file.read_all();
   const dem::State state = app::state_from_checkpoint(data, path);
-  (void)app::layout_from_checkpoint(data, state.particles.n_owned, path);
   const auto scene_text = data.attributes.find("scene");
   const auto statistics = data.reals.find("statistics");
   if (scene_text == data.attributes.end() || statistics == data.reals.end()) return;

@@ -67,6 +67,8 @@ class Communicator {
 
   double sum(double x) const;
   std::uint64_t sum(std::uint64_t x) const;
+  // The sum of x over the ranks before this one (0 on rank 0).
+  std::uint64_t exclusive_sum(std::uint64_t x) const;
   void sum(std::vector<double>& v) const;  // element-wise, in place
   double max(double x) const;
   double min(double x) const;

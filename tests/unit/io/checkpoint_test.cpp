@@ -34,7 +34,7 @@ class CheckpointFile : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("bagnold_checkpoint_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     good_ = (dir_ / "good.h5").string();
-    io::write_checkpoint(good_, sample());
+    io::write_checkpoint(good_, sample(), MPI_COMM_SELF);
     std::ifstream in(good_, std::ios::binary);
     bytes_.assign(std::istreambuf_iterator<char>(in), {});
   }
@@ -102,7 +102,7 @@ TEST(CheckpointFormat2, TheShippedDefaultStateStillReads) {
 
 TEST_F(CheckpointFile, StartsWithTheHeaderAndIsAnHdf5FileBehindIt) {
   ASSERT_GT(bytes_.size(), 512u);
-  EXPECT_EQ(bytes_.rfind("bagnold checkpoint\nformat 3\nbytes " + std::to_string(bytes_.size()) + "\n", 0), 0u);
+  EXPECT_EQ(bytes_.rfind("bagnold checkpoint\nformat 4\nbytes " + std::to_string(bytes_.size()) + "\nhdf5_end ", 0), 0u);
   EXPECT_GT(H5Fis_hdf5(good_.c_str()), 0);  // h5py and h5dump still open it
 }
 
@@ -132,8 +132,8 @@ TEST_F(CheckpointFile, ABodyFlipIsNamedAsAChecksumMismatch) {
 
 TEST_F(CheckpointFile, AnotherFormatVersionIsNamed) {
   std::string other = bytes_;
-  other.replace(other.find("format 3"), 8, "format 7");
-  EXPECT_NE(refusal(write_bytes("v7.h5", other)).find("format version 7, this bagnold reads versions 2 to 3"),
+  other.replace(other.find("format 4"), 8, "format 7");
+  EXPECT_NE(refusal(write_bytes("v7.h5", other)).find("format version 7, this bagnold reads versions 2 to 4"),
             std::string::npos);
   // A format-1 file was a bare HDF5 file, without the header.
   EXPECT_NE(refusal(write_bytes("v1.h5", bytes_.substr(512))).find("format version 1"), std::string::npos);
