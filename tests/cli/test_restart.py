@@ -79,30 +79,38 @@ class Restart(unittest.TestCase):
             sa, sb = json.load(fa), json.load(fb)
         self.assertEqual(sa["bulk"], sb["bulk"])
 
-    def test_restart_on_another_rank_count(self):
-        # Written on 2 ranks, continued on 1: the same particles (round-off apart) and statistics.
-        two, one = os.path.join(self.tmp, "two"), os.path.join(self.tmp, "one")
-        args = ["--set", "run.steps=2000"]
-        r = subprocess.run(["mpiexec", "-n", "2", BINARY, "run", SCENE, *SMALL, "--set", "run.steps=1000",
-                            "--out", two], capture_output=True, text=True, timeout=600)
+    def continued_on_another_rank_count(self, written, continued):
+        # The same particles (round-off apart) and statistics (within their error bars): not bit for bit.
+        cut, whole = os.path.join(self.tmp, "cut"), os.path.join(self.tmp, "whole")
+        launch = lambda ranks: ["mpiexec", "--oversubscribe", "-n", str(ranks)] if ranks > 1 else []
+        run = lambda ranks, *args: subprocess.run([*launch(ranks), BINARY, "run", SCENE, *SMALL, *args],
+                                                  capture_output=True, text=True, timeout=600)
+        r = run(written, "--set", "run.steps=1000", "--out", cut)
         self.assertEqual(r.returncode, 0, r.stderr)
-        r = bagnold(*args, "--out", two, "--restart", os.path.join(two, "checkpoint.h5"))
+        r = run(continued, "--set", "run.steps=2000", "--out", cut, "--restart", os.path.join(cut, "checkpoint.h5"))
         self.assertEqual(r.returncode, 0, r.stderr)
-        r = bagnold(*args, "--out", one)
+        r = run(continued, "--set", "run.steps=2000", "--out", whole)
         self.assertEqual(r.returncode, 0, r.stderr)
-        a, step_a = final_state(one)
-        b, step_b = final_state(two)
+        a, step_a = final_state(whole)
+        b, step_b = final_state(cut)
         self.assertEqual(step_a, step_b)
-        with h5py.File(os.path.join(one, "checkpoint.h5")) as fa, h5py.File(os.path.join(two, "checkpoint.h5")) as fb:
+        with h5py.File(os.path.join(whole, "checkpoint.h5")) as fa, h5py.File(os.path.join(cut, "checkpoint.h5")) as fb:
             order_a = np.argsort(fa["integers"]["id"][()])
             order_b = np.argsort(fb["integers"]["id"][()])
+            self.assertEqual(len(fb["integers"]["rank_counts"]), continued)
         pa = a["position"].reshape(-1, 3)[order_a]
         pb = b["position"].reshape(-1, 3)[order_b]
         self.assertLess(np.abs(pa - pb).max(), 1e-6)
-        with open(os.path.join(one, "summary.json")) as fa, open(os.path.join(two, "summary.json")) as fb:
+        with open(os.path.join(whole, "summary.json")) as fa, open(os.path.join(cut, "summary.json")) as fb:
             sa, sb = json.load(fa)["bulk"], json.load(fb)["bulk"]
         for key in ("phi", "coordination", "T_star", "tan_theta_measured"):
             self.assertLessEqual(abs(sa[key]["mean"] - sb[key]["mean"]), sa[key]["err"] + 1e-12, key)
+
+    def test_restart_on_fewer_ranks(self):
+        self.continued_on_another_rank_count(2, 1)
+
+    def test_restart_on_more_ranks(self):
+        self.continued_on_another_rank_count(1, 2)
 
     def test_sigterm_checkpoints_and_says_how_to_continue(self):
         out = os.path.join(self.tmp, "term")

@@ -100,6 +100,40 @@ TEST(CheckpointFormat2, TheShippedDefaultStateStillReads) {
   EXPECT_EQ(d.reals.at("velocity").size(), 3 * n);
 }
 
+// Format 3 (one checksum over the whole body, written by rank 0 alone) still reads.
+TEST(CheckpointFormat3, AChuteCheckpointOfFormat3StillReads) {
+  const std::string path = BAGNOLD_TESTS_DIR "/data/checkpoint_format3.h5";
+  const io::CheckpointReader file(path, MPI_COMM_SELF);
+  EXPECT_EQ(file.format(), 3);
+  const std::uint64_t n = file.integer_count("id").value();
+  EXPECT_EQ(file.real_count("position"), 3 * n);
+  const std::vector<double> all = file.reals("position");
+  EXPECT_EQ(file.reals("position", 3, 3), std::vector<double>(all.begin() + 3, all.begin() + 6));
+}
+
+TEST_F(CheckpointFile, SlabsOfRowsReadAlone) {
+  const io::CheckpointReader file(good_, MPI_COMM_SELF);
+  EXPECT_EQ(file.reals("velocity", 3, 3), (std::vector<double>{4, 5, 6}));
+  EXPECT_EQ(file.integers("id", 1, 2), (std::vector<std::uint64_t>{7, 18446744073709551615ULL}));
+  EXPECT_THROW(file.reals("velocity", 1, 3), io::BadCheckpoint);  // not a whole row
+  EXPECT_THROW(file.integers("id", 2, 2), io::BadCheckpoint);     // past the end
+  EXPECT_FALSE(file.real_count("missing"));
+}
+
+// Damage in one 1 MiB block is named by its block, from the block table, before HDF5 opens the
+// file (HDF5 knows nothing of blocks).
+TEST_F(CheckpointFile, ADamagedBlockIsNamedBeforeHdf5ParsesIt) {
+  io::CheckpointData d;
+  d.reals["big"] = std::vector<double>(400000, 2.0);  // 3.2 MB: 4 blocks
+  const std::string path = (dir_ / "blocks.h5").string();
+  io::write_checkpoint(path, d, MPI_COMM_SELF);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(in), {}};
+  bytes[512 + 2 * (1 << 20) + 7] ^= 0x04;
+  EXPECT_NE(refusal(write_bytes("blocks.h5", bytes)).find(": checksum mismatch in block 2 of 4 (bytes from "),
+            std::string::npos);
+}
+
 TEST_F(CheckpointFile, StartsWithTheHeaderAndIsAnHdf5FileBehindIt) {
   ASSERT_GT(bytes_.size(), 512u);
   EXPECT_EQ(bytes_.rfind("bagnold checkpoint\nformat 4\nbytes " + std::to_string(bytes_.size()) + "\nhdf5_end ", 0), 0u);
