@@ -23,6 +23,7 @@ add_test(NAME bench.builds.smoke
 set_tests_properties(bench.builds.smoke PROPERTIES LABELS bench TIMEOUT 120)
 
 # checkpoint_bench: time and peak memory per rank of writing and reading the chute's checkpoint
-# (checkpoint_bench.sh: 1, 2, 4 ranks at 64 000 spheres); smoke at 2 000 spheres on 2 ranks.
+# (checkpoint_bench.sh: 1, 2, 4 ranks at 64 000 spheres); its smoke run is in tests/mpi, beside the
+# other MPI benches' (it needs their mpiexec flags).
 add_executable(checkpoint_bench checkpoint_bench.cpp ${PROJECT_SOURCE_DIR}/src/app/state_checkpoint.cpp)
 target_link_libraries(checkpoint_bench PRIVATE bagnold_io bagnold_config bagnold_diagnostics bagnold_dem bagnold_parallel)
