@@ -50,7 +50,7 @@ class Bytes {
   template <class T>
   std::vector<T> array_at(std::size_t& at) const {
     std::vector<T> v(word_at(at));
-    std::memcpy(v.data(), text.data() + at, v.size() * sizeof(T));
+    if (!v.empty()) std::memcpy(v.data(), text.data() + at, v.size() * sizeof(T));
     at += v.size() * sizeof(T);
     return v;
   }
