@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <unistd.h>
+
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <cstring>
 #include <set>
 
 #include "../../src/app/state_checkpoint.hpp"
@@ -29,13 +31,31 @@ int rank_of_world() {
   return r;
 }
 
-// One folder for all ranks, made by rank 0.
-std::string shared_path(const std::string& name) {
-  std::string dir = (fs::temp_directory_path() / "bagnold_mpi_checkpoint").string();
-  if (rank_of_world() == 0) fs::create_directories(dir);
-  MPI_Barrier(MPI_COMM_WORLD);
-  return dir + "/" + name;
+// One folder for all ranks of this run, named by rank 0's pid so that runs on 1, 2 and 4 ranks
+// side by side do not share files; removed when the tests end.
+const std::string& shared_dir() {
+  static const std::string dir = [] {
+    long pid = rank_of_world() == 0 ? static_cast<long>(getpid()) : 0;
+    MPI_Bcast(&pid, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+    std::string d = (fs::temp_directory_path() / ("bagnold_mpi_checkpoint_" + std::to_string(pid))).string();
+    if (rank_of_world() == 0) fs::create_directories(d);
+    MPI_Barrier(MPI_COMM_WORLD);
+    return d;
+  }();
+  return dir;
 }
+
+std::string shared_path(const std::string& name) { return shared_dir() + "/" + name; }
+
+class RemoveSharedDir : public ::testing::Environment {
+  void TearDown() override {
+    const std::string& dir = shared_dir();
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (rank_of_world() == 0) fs::remove_all(dir);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveSharedDir =
+    ::testing::AddGlobalTestEnvironment(new RemoveSharedDir);
 
 TEST(CollectiveCheckpoint, EachRankWritesItsSlabAndRankZeroTheRest) {
   const auto comm = parallel::Communicator::world();
