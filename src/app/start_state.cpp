@@ -54,16 +54,20 @@ StartState start_state(const config::Scene& scene, const std::string& restart, c
   }
   if (!scene.run.initial.empty()) {
     const std::string& path = scene.run.initial;
-    start.state = state_from_checkpoint(io::read_checkpoint(path), path);
+    // Each rank reads the equal block that keep_rank_share would cut from the whole state, so
+    // that no rank holds the whole of it; the engine's first list build sends them to their owners.
+    const io::CheckpointReader file(path, MPI_COMM_WORLD);  // BadCheckpoint: exit 2
+    start.state = state_from_checkpoint(read_rank_share(file, comm.rank(), comm.size(), true).data, path);
+    start.whole = false;
     dem::State& s = start.state;
     if (s.box.lx != scene.box.base_x || s.box.lz != scene.box.base_z)
       throw config::InputError(scene.source + ": run.initial: " + path + " holds a " + std::to_string(s.box.lx) +
                                " d x " + std::to_string(s.box.lz) + " d base, the scene asks for " +
                                std::to_string(scene.box.base_x) + " d x " + std::to_string(scene.box.base_z) + " d");
-    if (flowing(s.particles) != static_cast<std::size_t>(scene.particles.count))
-      throw config::InputError(scene.source + ": run.initial: " + path + " holds " +
-                               std::to_string(flowing(s.particles)) + " flowing particles, particles.count is " +
-                               std::to_string(scene.particles.count));
+    const std::uint64_t moving = comm.sum(static_cast<std::uint64_t>(flowing(s.particles)));
+    if (moving != static_cast<std::uint64_t>(scene.particles.count))
+      throw config::InputError(scene.source + ": run.initial: " + path + " holds " + std::to_string(moving) +
+                               " flowing particles, particles.count is " + std::to_string(scene.particles.count));
     // A new run: clock and statistics from zero, this scene's angle and contact law.
     s.step = 0;
     s.time = 0.0;

@@ -17,13 +17,13 @@ struct StartState {
   std::string origin;              // "pour", "initial <path>", "restart <path>"
   std::string run_origin;          // how the run began: origin, or what a restart's checkpoint says
   StoredLayout layout;             // how a restart's particles were shared among ranks
-  bool whole = true;               // every rank holds every particle (a pour, run.initial)
+  bool whole = true;               // every rank holds every particle (a pour)
 };
 
 // The state a run begins from: --restart (the same run, continued; its scene must match),
 // run.initial (a new run from a saved state, such as a shipped steady flow), or a pour.
-// A restart reads this rank's share of the checkpoint (read_rank_share); a pour or run.initial
-// gives every rank the same whole state (the pour is deterministic; each rank reads the file),
+// A restart reads this rank's share of the checkpoint (read_rank_share), run.initial an equal
+// block of its particles; a pour gives every rank the same whole state (it is deterministic),
 // which keep_rank_share cuts to the rank's share. Collective. Throws io::BadCheckpoint or
 // config::InputError (both exit 2) for a checkpoint that cannot be used. `restart_file`, when
 // given, is the checkpoint at `restart` already opened; `should_stop` is asked during a pour

@@ -184,7 +184,7 @@ const char* const kOneRankIntegers[] = {"step",      "forces_current", "rank_cou
 
 }  // namespace
 
-RankShare read_rank_share(const io::CheckpointReader& file, int rank, int ranks) {
+RankShare read_rank_share(const io::CheckpointReader& file, int rank, int ranks, bool equal_blocks) {
   const std::string& path = file.path();
   RankShare share;
   io::CheckpointData& d = share.data;
@@ -205,7 +205,7 @@ RankShare read_rank_share(const io::CheckpointReader& file, int rank, int ranks)
     total += by_rank[r];
   }
   if (total != *n) throw io::BadCheckpoint(path + ": damaged checkpoint (rank_counts do not add up)");
-  share.own = by_rank.size() == static_cast<std::size_t>(ranks);
+  share.own = !equal_blocks && by_rank.size() == static_cast<std::size_t>(ranks);
   const auto r = static_cast<std::uint64_t>(rank), p = static_cast<std::uint64_t>(ranks);
   const std::uint64_t a = share.own ? first : *n * r / p, m = share.own ? by_rank[r] : *n * (r + 1) / p - a;
   for (const char* key : {"id", "frozen"}) d.integers[key] = file.integers(key, a, m);

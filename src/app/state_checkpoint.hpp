@@ -32,12 +32,14 @@ io::CheckpointData rank_checkpoint(const config::Scene& scene, const dem::State&
 // of the file, for the engine's first list build to send to their owners (not bit for bit).
 // With them their contact history, and the file's one-rank arrays (clock, statistics over
 // ranks, counts, ownership map) whole. Throws io::BadCheckpoint when they do not fit together.
+// equal_blocks: the equal block whatever the rank count (a new run from a saved state, which the
+// engine distributes afresh).
 struct RankShare {
   io::CheckpointData data;       // laid out as a whole checkpoint of these particles
   std::uint64_t particles = 0;  // in the whole file
   bool own = false;              // the slab this rank wrote
 };
-RankShare read_rank_share(const io::CheckpointReader& file, int rank, int ranks);
+RankShare read_rank_share(const io::CheckpointReader& file, int rank, int ranks, bool equal_blocks = false);
 
 // The state stored in a checkpoint (whole, or a rank's share); throws io::BadCheckpoint when arrays
 // do not fit together or the checkpoint is not a chute's.

@@ -48,8 +48,10 @@ add_test(NAME scaling_bench_independent_smoke_np2
                  $<TARGET_FILE:scaling_bench> --particles 2000 --steps 20 --independent --per-rank ${MPIEXEC_POSTFLAGS})
 set_tests_properties(scaling_bench_independent_smoke_np2 PROPERTIES LABELS "mpi;bench" PROCESSORS 2 TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "ranks 2 independent particles 2000 .* ghosts_per_rank 0 .*rank 1 pair")
-bagnold_mpi_test(checkpoint_tests RANKS 1 2 4 LIBS "bagnold_io;bagnold_dem;bagnold_diagnostics;bagnold_config;bagnold_parallel"
-                 SOURCES checkpoint_test.cpp ${PROJECT_SOURCE_DIR}/src/app/state_checkpoint.cpp)
+bagnold_mpi_test(checkpoint_tests RANKS 1 2 4
+                 LIBS "bagnold_io;bagnold_dem;bagnold_diagnostics;bagnold_config;bagnold_parallel;bagnold_setup"
+                 SOURCES checkpoint_test.cpp ${PROJECT_SOURCE_DIR}/src/app/state_checkpoint.cpp
+                         ${PROJECT_SOURCE_DIR}/src/app/start_state.cpp)
 # checkpoint_bench (tests/bench) at a tiny size, so that it keeps building and running.
 add_test(NAME checkpoint_bench_smoke_np2
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${bagnold_mpiexec_flags} ${MPIEXEC_PREFLAGS}

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The collective checkpoint on 1, 2 and 4 ranks: every rank writes its own slab into one file and
 // reads its own back bit for bit; read as another rank count, the shares hold every particle once
-// with its contacts; damage in one block is refused on every rank with the same line; and no
-// rank holds more of a checkpoint than its own particles plus a few values per rank.
+// with its contacts, and as a run's initial state an equal block; damage in one block is refused
+// on every rank with the same line; and no rank holds more of a checkpoint than its own particles
+// plus a few values per rank.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <set>
 
+#include "../../src/app/start_state.hpp"
 #include "../../src/app/state_checkpoint.hpp"
 #include "bagnold/config/load.hpp"
 #include "bagnold/diagnostics/bin_sums.hpp"
@@ -204,6 +206,29 @@ TEST(CollectiveCheckpoint, ReadOnAnotherRankCountTheSharesHoldEveryParticleOnceW
     EXPECT_EQ(ids.size(), particles) << ranks << " ranks";
     EXPECT_EQ(springs, contacts) << ranks << " ranks";
   }
+}
+
+// run.initial (a new run from a saved state): each rank holds an equal block of the particles,
+// never the whole state, whatever rank count wrote the file.
+TEST(CollectiveCheckpoint, AsARunsInitialStateEachRankReadsAnEqualBlock) {
+  const auto comm = parallel::Communicator::world();
+  const Chute c = stepped_chute(comm);
+  const std::string path = shared_path("initial.h5");
+  io::write_checkpoint(path, app::rank_checkpoint(c.scene, c.state, c.statistics, c.block, &c.map, comm), MPI_COMM_WORLD);
+  const std::uint64_t particles = comm.sum(static_cast<std::uint64_t>(c.state.particles.n_owned));
+  config::Scene scene = c.scene;
+  scene.run.initial = path;
+  std::uint64_t flowing = 0;
+  for (std::size_t i = 0; i < c.state.particles.n_owned; ++i) flowing += !c.state.particles.frozen[i];
+  scene.particles.count = static_cast<std::int64_t>(comm.sum(flowing));
+  const app::StartState start = app::start_state(scene, "", nullptr, comm);
+  EXPECT_FALSE(start.whole);
+  const auto r = static_cast<std::uint64_t>(comm.rank()), p = static_cast<std::uint64_t>(comm.size());
+  EXPECT_EQ(start.state.particles.n_owned, particles * (r + 1) / p - particles * r / p);
+  EXPECT_EQ(comm.sum(static_cast<std::uint64_t>(start.state.particles.n_owned)), particles);
+  EXPECT_EQ(start.state.step, 0);
+  EXPECT_TRUE(start.state.position_at_build.empty());
+  EXPECT_EQ(start.origin, "initial " + path);
 }
 
 }  // namespace
