@@ -81,11 +81,7 @@ int main(int argc, char** argv) {
     const auto flowing = static_cast<std::size_t>(argument(argc, argv, "--particles", 64000));
     const int warmup = static_cast<int>(argument(argc, argv, "--warmup", 300));
     const std::string path = text_argument(argc, argv, "--dir", "/tmp") + "/checkpoint_bench.h5";
-    config::Scene scene;
-    bench::size_base_for(scene, flowing);
-    scene.contact.e_n = 0.8;
-    scene.contact.mu = 0.5;
-    config::resolve(scene);
+    const config::Scene scene = bench::lattice_scene(flowing);
     dem::State state = bench::lattice_chute(scene, flowing);
     bench::keep_block(state, comm.rank(), comm.size());
     dem::Engine engine(scene, state, comm);

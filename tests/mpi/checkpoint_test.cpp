@@ -123,10 +123,7 @@ struct Chute {
 
 Chute stepped_chute(const parallel::Communicator& comm) {
   Chute c;
-  bench::size_base_for(c.scene, 3000);
-  c.scene.contact.e_n = 0.8;
-  c.scene.contact.mu = 0.5;
-  config::resolve(c.scene);
+  c.scene = bench::lattice_scene(3000);
   c.state = bench::lattice_chute(c.scene, 3000);
   bench::keep_block(c.state, comm.rank(), comm.size());
   dem::Engine engine(c.scene, c.state, comm);

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "bagnold/config/load.hpp"
 #include "bagnold/config/scene.hpp"
 #include "bagnold/dem/engine.hpp"
 
@@ -19,6 +20,17 @@ inline void size_base_for(config::Scene& scene, std::size_t flowing) {
   scene.particles.count = static_cast<std::int64_t>(flowing);
   scene.box.base_z = std::max(3.0, std::round(std::sqrt(flowing / (2.0 * 40.0 * 0.5 * 6.0 / 3.14159265))));
   scene.box.base_x = 2.0 * scene.box.base_z;
+}
+
+// The benchmarks' scene: the default chute (linear, 24 deg) with e_n = 0.8 and mu = 0.5, on a
+// base sized for `flowing` particles, resolved.
+inline config::Scene lattice_scene(std::size_t flowing) {
+  config::Scene scene;
+  size_base_for(scene, flowing);
+  scene.contact.e_n = 0.8;
+  scene.contact.mu = 0.5;
+  config::resolve(scene);
+  return scene;
 }
 
 inline dem::State lattice_chute(const config::Scene& scene, std::size_t flowing) {

@@ -53,11 +53,7 @@ int main(int argc, char** argv) {
     const std::size_t flowing = independent ? total / comm.size() : total;
     const int steps = static_cast<int>(argument(argc, argv, "--steps", 500));
     const int warmup = static_cast<int>(argument(argc, argv, "--warmup", 300));
-    config::Scene scene;
-    bench::size_base_for(scene, flowing);
-    scene.contact.e_n = 0.8;
-    scene.contact.mu = 0.5;
-    config::resolve(scene);
+    const config::Scene scene = bench::lattice_scene(flowing);
     dem::State state = bench::lattice_chute(scene, flowing);
     if (!independent) bench::keep_block(state, comm.rank(), comm.size());
     dem::Engine engine(scene, state, independent ? parallel::Communicator::serial() : comm);
