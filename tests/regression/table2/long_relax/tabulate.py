@@ -57,6 +57,8 @@ def main():
             continue
         with open(path) as f:
             s = json.load(f)
+        if s["steps"] < s["scene"]["run"]["equilibrate_steps"] + s["scene"]["run"]["steps"]:
+            break  # stopped before its end (it continues by --restart): not a segment yet
         out = row(series, k, os.path.basename(d), s)
         length = s["steps"] * float(s["scene"]["resolved"]["dt"])
         out["t_start"], out["t_end"] = round(t, 3), round(t + length, 3)
