@@ -120,14 +120,23 @@ def crossing(points, y):
     return math.nan
 
 
-def mu_curves(scan):
-    """e_n -> sorted (phi, mu, mu_err) of the shear boxes that are neither ordered nor collapsed."""
+def scan_curves(scan, key="mu", log=False):
+    """e_n -> sorted (phi, value, err) of the random-state shear boxes of the scan, for bulk value
+    `key` ("mu": the table's own column); log: its logarithm (errors dropped)."""
+    column = "mu" if key == "mu" else f"bulk.{key}"
     curves = {}
     for r in scan:
-        if r.get("order") == "random" and math.isfinite(number(r, "mu.mean")):
-            curves.setdefault(round(float(r["e_n"]), 6), []).append(
-                (float(r["phi"]), number(r, "mu.mean"), number(r, "mu.err")))
+        value, err = number(r, f"{column}.mean"), number(r, f"{column}.err")
+        if r.get("order") != "random" or not math.isfinite(value) or (log and value <= 0):
+            continue
+        point = (float(r["phi"]), math.log(value), 0.0) if log else (float(r["phi"]), value, err)
+        curves.setdefault(round(float(r["e_n"]), 6), []).append(point)
     return {e: sorted(points) for e, points in curves.items()}
+
+
+def mu_curves(scan):
+    """e_n -> sorted (phi, mu, mu_err) of the shear boxes that are neither ordered nor collapsed."""
+    return scan_curves(scan)
 
 
 def claims(de, ed, scan=(), flatness=(), accelerating=()):
@@ -248,6 +257,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
     # Fig. 21: a steady chute has sigma_xy/sigma_yy = -tan(theta) (Eq. 1-2); the hard-particle
     # model at the chute's phi supports the angle where the shear box's mu = -B_xy/B_yy is tan(theta).
     curves = mu_curves(scan)
+    log_byy = scan_curves(scan, "B_yy", log=True)  # B_yy diverges towards phi_ad: interpolated in its logarithm
     for r in de:
         points = curves.get(round(float(r["e_n"]), 6))
         if not points:
@@ -260,11 +270,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
         tan = math.tan(math.radians(float(r["theta_deg"])))
         err = math.hypot(mu_err, slope * phi_err)
         hard_phi = crossing(points, tan)
-        # B_yy diverges towards phi_ad: interpolated in its logarithm.
-        byy = sorted((float(b["phi"]), math.log(number(b, "bulk.B_yy.mean")), 0.0) for b in scan
-                     if round(float(b["e_n"]), 6) == round(float(r["e_n"]), 6) and b.get("order") == "random"
-                     and number(b, "bulk.B_yy.mean") > 0)
-        ed_byy = math.exp(interpolate(byy, phi)[0])
+        ed_byy = math.exp(interpolate(log_byy.get(round(float(r["e_n"]), 6), []), phi)[0])
         out.append((f"tan θ against the shear box's −B_xy/B_yy at the chute's φ ({series_label(r)}, "
                     f"k = {float(r['k_n']):g}; Fig. 21)", "agree (DE 2e8, ED, theory)",
                     f"tan θ = {tan:.4f}; ED at φ = {phi:.4f}: {fmt(mu, err, 4)} (B_yy DE/ED {get(r, 'B_yy')[0] / ed_byy:.2f});"
