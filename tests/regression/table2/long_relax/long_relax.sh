@@ -21,21 +21,6 @@ steps=$(/usr/bin/python3 -c "s=$sample*4; print(round($seg/$dt/s)*s)")
 sets=(--set particles.count=2000 --set box.base_x=10.0 --set box.base_z=5.0 --set run.equilibrate_steps=0
       --set "diagnostics.bulk=[5.0,31.0]" --set run.steps=$steps --set run.sample_every=$sample
       --set output.checkpoint_every=$((steps / 10)))
-previous=$root/table2/$series/k${k}_produce/checkpoint.h5
-dir=$root/long_relax/${series}_k$k
-mkdir -p "$dir"
 n=$(/usr/bin/python3 -c "import math; print(math.ceil($total/$seg - 1e-9))")
-for i in $(seq -f %02g 1 "$n"); do
-  out=$dir/seg$i
-  state=$("$bagnold" check "$scene" "${sets[@]}" | /usr/bin/python3 "$checkout/cluster/slurm/run_state.py" "$out" | cut -d' ' -f1)
-  case $state in
-    done) ;;
-    resumable) nice -n 5 "$bagnold" run "$scene" --out "$out" "${sets[@]}" --set "run.initial=\"$previous\"" --restart "$out/checkpoint.h5" >> "$out.log" 2>&1 ;;
-    new) nice -n 5 "$bagnold" run "$scene" --out "$out" "${sets[@]}" --set "run.initial=\"$previous\"" >> "$out.log" 2>&1 ;;
-    *) echo "$out: $state" >&2; exit 1 ;;
-  esac
-  # A segment stopped by a signal (it checkpoints and exits 0) is not a start for the next one.
-  state=$("$bagnold" check "$scene" "${sets[@]}" --set "run.initial=\"$previous\"" | /usr/bin/python3 "$checkout/cluster/slurm/run_state.py" "$out" | cut -d' ' -f1)
-  [[ $state == done ]] || { echo "$out: $state, stopping here" >&2; exit 0; }
-  previous=$out/checkpoint.h5
-done
+source "$here/../segments.sh"
+run_segments "$bagnold" "$scene" "$root/long_relax/${series}_k$k" "$n" "$root/table2/$series/k${k}_produce/checkpoint.h5" -- "${sets[@]}"
