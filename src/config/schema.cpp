@@ -285,6 +285,8 @@ const std::vector<Key>& scene_keys() {
                       "mu not given: no Coulomb cap"),
       number("chute.angle_deg", [](auto& s) -> auto& { return s.chute.angle_deg; }, {0.0, 90.0, true, true}),
       integer("chute.base_layers", [](auto& s) -> auto& { return s.chute.base_layers; }, {1.0, 1000.0}),
+      number("chute.initial_temperature", [](auto& s) -> auto& { return s.chute.initial_temperature; },
+             non_negative, "in g d: the mean square of each velocity component given after the pour"),
       number("run.dt_factor", [](auto& s) -> auto& { return s.run.dt_factor; }, {0.0, 0.5, true, false},
              "dt = dt_factor * t_c; above 0.5 a contact lasts fewer than two steps"),
       integer("run.equilibrate_steps", [](auto& s) -> auto& { return s.run.equilibrate_steps; }, step_count),

@@ -98,6 +98,16 @@ void check_tangential_damping(const Scene& scene, const Origins& origins) {
   }
 }
 
+// The random velocities are given to a poured packing; a saved state keeps its own.
+void check_initial_velocities(const Scene& scene, const Origins& origins) {
+  if (scene.chute.initial_temperature > 0.0 && !scene.run.initial.empty()) {
+    fail(origins, "chute.initial_temperature",
+         "applies to a pour, but run.initial (" + origins.source_of("run.initial") +
+             ") starts from a saved state with its own velocities: expected 0, got " +
+             format_number(scene.chute.initial_temperature));
+  }
+}
+
 }  // namespace
 
 void validate(const Scene& scene, const Origins& origins) {
@@ -108,6 +118,7 @@ void validate(const Scene& scene, const Origins& origins) {
   check_damping(scene, origins);
   check_bulk(scene, origins);
   check_tangential_damping(scene, origins);
+  check_initial_velocities(scene, origins);
 }
 
 }  // namespace bagnold::config::detail

@@ -70,6 +70,30 @@ double kinetic_energy_per_particle(const Particles& p) {
   return n ? e / n : 0.0;
 }
 
+void give_random_velocities(Particles& p, double temperature, std::uint64_t seed) {
+  // A stream of its own, so that the packing of a seed is the same with and without velocities.
+  std::mt19937_64 rng(seed ^ 0x76656c6f63697479ULL);  // 'velocity' in ASCII
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<std::size_t> flowing;
+  Vec3 mean{};
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (p.frozen[i]) continue;
+    p.velocity[i] = {normal(rng), normal(rng), normal(rng)};
+    mean += p.velocity[i];
+    flowing.push_back(i);
+  }
+  if (flowing.size() < 2) return;
+  // No net momentum, and exactly the temperature asked for: (1/3N) sum |v - <v>|^2 = T.
+  mean *= 1.0 / static_cast<double>(flowing.size());
+  double sum2 = 0.0;
+  for (std::size_t i : flowing) {
+    p.velocity[i] -= mean;
+    sum2 += norm2(p.velocity[i]);
+  }
+  const double scale = std::sqrt(temperature * 3.0 * static_cast<double>(flowing.size()) / sum2);
+  for (std::size_t i : flowing) p.velocity[i] *= scale;
+}
+
 dem::State pour_chute(const config::Scene& scene, const Log& log, const ShouldStop& should_stop) {
   dem::State state;
   state.box.lx = scene.box.base_x;
@@ -121,6 +145,7 @@ dem::State pour_chute(const config::Scene& scene, const Log& log, const ShouldSt
     p.frozen[i] = 1;
     p.velocity[i] = p.spin[i] = {};
   }
+  if (scene.chute.initial_temperature > 0.0) give_random_velocities(p, scene.chute.initial_temperature, scene.run.seed);
   state.gravity = dem::tilted_gravity(scene.chute.angle_deg);
   state.step = 0;
   state.time = 0.0;

@@ -39,6 +39,9 @@ struct ContactSpec {
 struct ChuteSpec {
   double angle_deg = 24.0;
   std::int64_t base_layers = 2;
+  // [g d] The paper starts its chutes "with random initial velocities" (Sec. II): after the pour,
+  // each flowing particle gets a Maxwellian velocity of this temperature. 0 = start at rest.
+  double initial_temperature = 0.0;
 };
 
 struct RunSpec {

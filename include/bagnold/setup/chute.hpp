@@ -36,7 +36,12 @@ inline double base_particles(const config::Scene& scene) {
 // fraction `phi`, deterministic for a seed.
 void insert_random(dem::State& state, std::size_t n, double phi, std::uint64_t seed);
 
-// Inserts particles.count + base particles, settles them on a floor, freezes the base and tilts
+// Maxwellian velocities of `temperature` [g d] for the particles not frozen, with no net momentum
+// and exactly that temperature, (1/3N) sum |v|^2 = T; deterministic for a seed. Spins are kept.
+void give_random_velocities(Particles& p, double temperature, std::uint64_t seed);
+
+// Inserts particles.count + base particles, settles them on a floor, freezes the base, gives the
+// flowing particles chute.initial_temperature (Sec. II: "random initial velocities") and tilts
 // gravity. The returned state is at step 0 with forces to be evaluated. Throws PourStopped when
 // should_stop (if given) says so.
 dem::State pour_chute(const config::Scene& scene, const Log& log, const ShouldStop& should_stop = {});

@@ -42,6 +42,7 @@ inline void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.contact.mu, b.contact.mu);
   EXPECT_EQ(a.chute.angle_deg, b.chute.angle_deg);
   EXPECT_EQ(a.chute.base_layers, b.chute.base_layers);
+  EXPECT_EQ(a.chute.initial_temperature, b.chute.initial_temperature);
   EXPECT_EQ(a.run.dt_factor, b.run.dt_factor);
   EXPECT_EQ(a.run.equilibrate_steps, b.run.equilibrate_steps);
   EXPECT_EQ(a.run.steps, b.run.steps);

@@ -23,6 +23,7 @@ TEST(ConfigDefaults, ChuteSceneWithOnlyTheDampingTakesEveryDefault) {
   EXPECT_FALSE(s.contact.mu);
   EXPECT_EQ(s.chute.angle_deg, 24.0);
   EXPECT_EQ(s.chute.base_layers, 2);
+  EXPECT_EQ(s.chute.initial_temperature, 0.0);
   EXPECT_EQ(s.run.dt_factor, 0.02);
   EXPECT_EQ(s.run.equilibrate_steps, 0);
   EXPECT_EQ(s.run.steps, 100000);
@@ -72,6 +73,7 @@ mu = 0.5
 [chute]
 angle_deg = 24.0
 base_layers = 2
+initial_temperature = 0.0
 [run]
 dt_factor = 0.02
 equilibrate_steps = 0

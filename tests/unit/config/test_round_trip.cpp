@@ -11,7 +11,8 @@ namespace {
 using testing::expect_same_scene;
 using testing::scene_error;
 
-// A chute with every key it reads away from its default.
+// A chute with every key it reads away from its default, but chute.initial_temperature: the
+// velocities of a pour, which run.initial excludes (read back on its own below).
 const std::string every_key = R"(
 [scene]
 kind = "chute"
@@ -78,6 +79,9 @@ TEST(ConfigRoundTrip, EveryKeyAwayFromItsDefaultReadsBackUnchanged) {
   const Scene s = parse_scene(every_key, "every.toml");
   expect_same_scene(parse_scene(to_toml(s), "printed.toml"), s);
   EXPECT_EQ(s.run.seed, 9007199254740993u);  // above 2^53: kept exact as an integer
+  const Scene poured = parse_scene("[contact]\ne_n = 0.7\n[chute]\ninitial_temperature = 0.75\n", "poured.toml");
+  expect_same_scene(parse_scene(to_toml(poured), "printed.toml"), poured);
+  EXPECT_EQ(poured.chute.initial_temperature, 0.75);
   const Scene box = parse_scene(every_box_key, "every_box.toml");
   expect_same_scene(parse_scene(to_toml(box), "printed.toml"), box);
   EXPECT_EQ(box.shear_box.tc_duration, 1e-4);
@@ -118,7 +122,7 @@ TEST(ConfigRoundTrip, AChutePrintsEveryKeyOfTheContractItReadsAndItsResolvedTabl
       {"particles", {"count"}},
       {"box", {"base_x", "base_z"}},
       {"contact", {"law", "k_n", "e_n", "kt_over_kn", "gamma_t", "mu"}},
-      {"chute", {"angle_deg", "base_layers"}},
+      {"chute", {"angle_deg", "base_layers", "initial_temperature"}},
       {"run",
        {"dt_factor", "equilibrate_steps", "steps", "sample_every", "thermo_every", "seed", "initial", "wall_limit"}},
       {"neighbor", {"skin"}},

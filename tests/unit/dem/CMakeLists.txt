@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 bagnold_unit_test(dem_tests "bagnold_setup;bagnold_config"
-                  binary_collision_test.cpp friction_test.cpp conservation_test.cpp guards_test.cpp
+                  binary_collision_test.cpp friction_test.cpp conservation_test.cpp guards_test.cpp initial_velocities_test.cpp
                   kernel_test.cpp trajectory_test.cpp)
 # Only in a build whose own target lacks AVX-512 does the kernel's code stand apart.
 if(BAGNOLD_KERNEL_V4)
