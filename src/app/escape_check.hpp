@@ -9,6 +9,9 @@
 //   speed  > 10 sqrt(2 g H) + g t   (ten times the free-fall speed from the top of that column,
 //            plus what free fall adds over the time t the run has simulated: an accelerating
 //            flow stays below it).
+// Above the height bound, a particle within 5 rms of the mean velocity of the flow is carried by it:
+// the flow has accelerated and dilated (e_n = 0.9 without friction, Sec. II), which is reported as
+// such; one faster than that, or any particle beyond the speed bound, is a blow-up.
 #pragma once
 
 #include "bagnold/config/scene.hpp"

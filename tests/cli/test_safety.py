@@ -256,9 +256,22 @@ class LeavingTheBed(unittest.TestCase):
             f.attrs["top_id"] = int(f["integers"]["id"][top])
         path = self.crafted("shot", shot)
         r = self.run_from(path)
-        line = one_line(self, r, 3, "has left the bed", "is at height", "run.dt_factor")
+        line = one_line(self, r, 3, "has left the bed", "is at height", "the integration blew up", "run.dt_factor")
         with h5py.File(path) as f:
             self.assertIn(f"particle {f.attrs['top_id']} ", line)
+
+    def test_a_bed_that_dilates_as_a_whole_is_named_a_flow_not_a_blow_up(self):
+        # The whole bed thrown upwards at 25 sqrt(g d) with a spread of 2: its top particles pass the
+        # height bound about 1.2 sqrt(d/g) later moving with the others, as an accelerating flow's do.
+        def thrown(f):
+            v = f["reals"]["velocity"][()].reshape(-1, 3)
+            moving = np.flatnonzero(f["integers"]["frozen"][()] == 0)
+            rng = np.random.default_rng(3)
+            v[moving] = rng.normal(0.0, 2.0, (len(moving), 3)) + [0.0, 25.0, 0.0]
+            f["reals"]["velocity"][...] = v.reshape(f["reals"]["velocity"].shape)
+        line = one_line(self, self.run_from(self.crafted("thrown", thrown)), 3, "has left the bed", "is at height",
+                        "carried by the flow", "not an integration error", "chute.angle_deg")
+        self.assertNotIn("blew up", line)
 
 
 class ContinueBitForBit(unittest.TestCase):
