@@ -2,17 +2,19 @@
 # SPDX-License-Identifier: MIT
 """Regenerate the figures of Reddy & Kumaran, Phys. Fluids 22, 113302 (2010) that the data allow.
 
-  /usr/bin/python3 postproc/figures.py TABLE.csv --out DIR [--runs RUNDIR ...]
+  /usr/bin/python3 postproc/figures.py TABLE.csv --out DIR [--runs RUNDIR ...] [--relaxation CSV ...]
 
 TABLE.csv: one row per run, summary.json flattened (nested keys joined with '.', list elements by
 index, column `run` = run directory), as cluster/collect.py writes it. --runs: run directories whose
-profiles.h5 feed the profile figures (Figs. 12, 18, 22-24). A figure without data is skipped with a
-message. DE = soft-sphere chute (engine "dem"), ED = event-driven shear box (filled / open symbols).
+profiles.h5 feed the profile figures (Figs. 12, 18, 22-24). --relaxation: continuation tables of
+chutes past the campaign's relaxation cap (tests/regression/table2/long_relax), drawn on Fig. 21 with
+the phi they relax to. A figure without data is skipped with a message. DE = soft-sphere chute (engine "dem"), ED = event-driven shear box (filled / open symbols).
 """
 import argparse
 import json
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -23,6 +25,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import profiles  # noqa: E402
+import relaxation  # noqa: E402
 import theory  # noqa: E402
 from table import (ANGLE_MARKERS, EN_COLOURS, EN_MARKERS, MODEL_TITLES, Skip, flatten, is_ed,  # noqa: E402
                    hertz_dissipation, num, read_table, restitution, select)
@@ -235,8 +238,8 @@ def fig21_phi_tan_theta(data):
     sets = [(select(data.rows, "linear_frictionless", k_n=2e8), "DE $k_n$=2e8", True),
             (select(data.rows, "linear_frictionless", k_n=2e5), "DE $k_n$=2e5", False)]
     ed = select(data.rows, "event_driven")
-    if not any(rows for rows, *_ in sets) and not ed:
-        raise Skip("no DE runs (linear, no friction, k_n = 2e5 or 2e8) or ED runs")
+    if not any(rows for rows, *_ in sets) and not ed and not data.relaxations:
+        raise Skip("no DE runs (linear, no friction, k_n = 2e5 or 2e8), ED runs or relaxation tables")
     fig, (ax,) = new_figure(1, "Fig. 21 (theory of Refs. 28-29 not reproduced)")
     for rows, label, filled in sets:
         for r in rows:
@@ -247,9 +250,28 @@ def fig21_phi_tan_theta(data):
         x = [-num(r, "bulk.B_xy.mean") / num(r, "bulk.B_yy.mean") for r in group]
         ax.plot(x, [num(r, phi_key(r)) for r in group], "s", markerfacecolor="none", color=EN_COLOURS.get(e_n, "k"),
                 label=f"ED $-B_{{xy}}/B_{{yy}}$, $e_n$ = {e_n:g}")
+    for name, rows in data.relaxations:
+        # A chute still relaxing at the cap: the phi its exponential fit goes to, on the main axes at
+        # its tan(theta), and its segments against time, with the fit, in an inset.
+        theta, e_n = float(re.search(r"_theta(\d+)", name)[1]), float(re.search(r"_e([\d.]+)_", name)[1])
+        colour = EN_COLOURS.get(e_n, "k")
+        f = relaxation.fit(rows, "phi")
+        ax.errorbar([math.tan(math.radians(theta))], [f["x_inf"]], yerr=[f["x_inf_err"]], marker="D",
+                    markerfacecolor="none", color=colour, capsize=2, linestyle="none",
+                    label=f"DE {rows[0]['k_n']} relaxing: fitted $\\phi_\\infty$ (inset)")
+        inset = ax.inset_axes([0.1, 0.1, 0.36, 0.32])  # below the ED line: phi falls with tan(theta)
+        t = relaxation.mid_times(rows)
+        inset.errorbar(t, [float(r["phi"]) for r in rows], yerr=[float(r["phi.err"]) for r in rows], fmt=".",
+                       color=colour, markersize=3, capsize=1)
+        tt = np.linspace(0.0, max(t[-1], 3.0 * f["tau"]), 200)
+        inset.plot(tt, relaxation.relax(tt, f["x_inf"], f["dx"], f["tau"]), "-", color=colour,
+                   linewidth=0.7)
+        inset.axhline(f["x_inf"], color=colour, linestyle=":", linewidth=0.7)
+        inset.set_title(f"{theta:g}°, $k_n$ = {rows[0]['k_n']}: $\\phi$ against $t$", fontsize=6)
+        inset.tick_params(labelsize=5)
     ax.set_xlabel("$\\tan\\theta$")
     ax.set_ylabel("$\\phi$")
-    ax.legend(fontsize=6)
+    ax.legend(fontsize=6, loc="upper right")
     return fig
 
 
@@ -297,8 +319,13 @@ FIGURES = k_figures() + [
 
 
 class Data:
-    def __init__(self, rows, run_dirs):
+    def __init__(self, rows, run_dirs, relaxation_tables=()):
         self.rows = rows
+        self.relaxations = []
+        for path in relaxation_tables:
+            segments = relaxation.read_segments(path)
+            if len(segments) >= 4:  # three parameters to fit
+                self.relaxations.append((segments[0]["series"], segments))
         self.runs = []
         for d in run_dirs:
             summary = os.path.join(d, "summary.json")
@@ -317,8 +344,9 @@ def main(argv=None):
     parser.add_argument("table", help="the collector's CSV, one row per run")
     parser.add_argument("--out", required=True, help="folder for the PNGs")
     parser.add_argument("--runs", nargs="*", default=[], help="run directories with profiles.h5")
+    parser.add_argument("--relaxation", nargs="*", default=[], help="continuation tables (long_relax.csv)")
     args = parser.parse_args(argv)
-    data = Data(read_table(args.table), args.runs)
+    data = Data(read_table(args.table), args.runs, args.relaxation)
     os.makedirs(args.out, exist_ok=True)
     written = failed = 0
     for name, make in FIGURES:

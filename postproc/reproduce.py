@@ -374,7 +374,8 @@ def main(argv=None):
     if os.path.isfile(a.doc):
         splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed, scan, flatness, accelerating)))
         print(f"reproduce: claims table -> {a.doc}")
-    return figures.main([table, "--out", a.figures])
+    relaxing = os.path.join(a.results, "long_relax", "long_relax.csv")
+    return figures.main([table, "--out", a.figures] + (["--relaxation", relaxing] if os.path.isfile(relaxing) else []))
 
 
 if __name__ == "__main__":
