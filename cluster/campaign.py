@@ -60,7 +60,9 @@ the queue (what `stop` sends) is passed on as SIGTERM to every bagnold it runs, 
 checkpoint and exits 0; the queue waits for them and exits. Running `run` again continues: done
 stages are not touched, resumable ones go on by --restart. A done chute stage whose summary
 says it started from another state than the list now gives it (the list changed, e.g. a longer
-relax cap put segments before it) is "stale": never taken as done nor run over; the series
+relax cap put segments before it), or was made with other values of the settings its numbers
+depend on (CHUTE_SETTINGS, ED_SETTINGS: e.g. a larger shear box), is "stale": never taken as
+done nor run over; the series
 stops there and `run` exits 1 until the folder is moved aside. A stage that exited non-zero is not
 started again by the same queue (status: failed, with the last line of its run.log); the next
 `run` tries it once more, unless summary.json records a numerical failure.
@@ -117,6 +119,50 @@ def sha256(path):
         for block in iter(lambda: f.read(1 << 20), b""):
             h.update(block)
     return h.hexdigest()
+
+
+# The settings a finished stage's numbers depend on: a done stage whose summary.json has other
+# values than the list now gives (a larger shear box, another phi, another bulk) is stale.
+CHUTE_SETTINGS = ("particles.count", "box.base_x", "box.base_z", "contact.law", "contact.k_n", "contact.kt_over_kn",
+                  "contact.gamma_t", "contact.mu", "chute.angle_deg", "chute.base_layers",
+                  "chute.initial_temperature", "run.dt_factor", "run.sample_every", "diagnostics.bin_width",
+                  "diagnostics.bulk", "resolved.gamma_n")
+ED_SETTINGS = ("shear_box.phi", "shear_box.count", "shear_box.e_n", "shear_box.e_t", "shear_box.shear_rate",
+               "shear_box.collisions_per_particle", "shear_box.equilibrate_collisions_per_particle")
+
+
+def setting_value(text):
+    """A value as `bagnold check` prints it (run_state.scene_keys' text): number, list or string."""
+    text = text.split("  #")[0].strip().strip('"')
+    try:
+        return json.loads(text) if text.startswith("[") else float(text)
+    except ValueError:
+        return text
+
+
+def same_setting(a, b):
+    if isinstance(a, list) or isinstance(b, list):
+        return isinstance(a, list) and isinstance(b, list) and len(a) == len(b) and all(map(same_setting, a, b))
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        return abs(a - b) <= 1e-9 * max(abs(a), abs(b))
+    return a == b
+
+
+def changed_settings(keys, resolved, scene):
+    """'key: run X, list Y' for each of `keys` on which a run's summary scene and the list's resolved
+    scene differ. A key the run's summary lacks is skipped: its binary predates it, so it ran at
+    the key's default, the behaviour before the key."""
+    out = []
+    for path in keys:
+        table, key = path.split(".")
+        if key not in scene.get(table, {}):
+            continue
+        ran = scene[table][key]
+        listed = resolved.get(table, {}).get(key)
+        wanted = None if listed is None else setting_value(listed)
+        if wanted is None or not same_setting(ran, wanted):
+            out.append(f"{path}: run {ran}, list {'absent' if wanted is None else wanted}")
+    return out
 
 
 def write_atomic(path, text):
@@ -335,10 +381,14 @@ class Campaign:
         elif state == "failed":
             stage.note = str((stage.summary or {}).get("failure", ""))[:200]
         start = (stage.summary or {}).get("start")
+        changed = changed_settings(ED_SETTINGS if stage.kind == "ed" else CHUTE_SETTINGS, resolved,
+                                   (stage.summary or {}).get("scene", {})) if state == "done" else []
         if state == "done" and stage.initial and start and start != f"initial {stage.initial}":
             # Made from another state than the list now gives it (e.g. a longer relax cap added
             # segments before it): taking it as done would chain the series through a stale run.
             state, stage.note = "stale", f"made from '{start}', the list starts it from {stage.initial}: move the folder aside to redo it"
+        elif changed:
+            state, stage.note = "stale", f"made with other settings ({'; '.join(changed)}): move the folder aside to redo it"
         stage.state = state
 
     def walk(self, series):

@@ -3,7 +3,7 @@
 """cluster/campaign.py on a tiny campaign (200 spheres on a 5 d x 5 d base, a few hundred to a
 few ten thousand steps per stage, a 100-sphere shear box): one series run to completion (develop,
 relax capped and "not relaxed", produce, ED at the measured phi) and run again without work;
-a longer relax cap then makes the produce stale; then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
+a larger shear box then makes the ED stage stale, and a longer relax cap the produce; then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
 and interrupted, taken over by a background queue, stopped mid-produce with `campaign.py stop`
 and resumed: finished stages untouched, the interrupted ones continued from their checkpoints,
 a results row with provenance. About 30-60 s on one core.
@@ -152,6 +152,18 @@ class Campaign(unittest.TestCase):
         self.assertRegex(r.stdout, r"k2e5_relax02\s+not relaxed")
         self.assertRegex(r.stdout, r"k2e5_ed\s+done")
         self.assertEqual(self.campaign("run", lst, "--slurm").returncode, 2)
+
+        # A larger shear box in the list makes the ED stage made with the smaller one stale: not
+        # taken as done, not run over, and the queue exits 1 until it is moved aside.
+        bigger = campaign_list(os.path.join(self.tmp.name, "bigger.json"),
+                               ed_run=dict(ED, set=["shear_box.count=120"] + ED["set"][1:]))
+        ed_files = files_of(os.path.join(series, "k2e5_ed"))
+        r = self.campaign("status", bigger)
+        self.assertRegex(r.stdout, r"k2e5_ed\s+stale\s.*shear_box.count: run 100, list 120.*move the folder aside")
+        self.assertRegex(r.stdout, r"k2e5_produce\s+done")
+        r = self.campaign("run", bigger)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertEqual(files_of(os.path.join(series, "k2e5_ed")), ed_files)
 
         # A longer cap puts a third segment before the produce: the produce made from the second
         # is stale, not taken as done and not overwritten.
