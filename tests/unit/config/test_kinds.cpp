@@ -57,6 +57,19 @@ TEST(SceneKinds, TextsCompareOverTheKeysOfTheirKind) {
   EXPECT_EQ(capped->path, "contact.mu");
   EXPECT_EQ(capped->a, "no value");
 
+  // A checkpoint from before chute.initial_temperature ran at its default, 0: alike, but not
+  // alike a scene that gives the flow initial velocities.
+  const std::string line = "initial_temperature = 0.0\n";
+  ASSERT_NE(now.find(line), std::string::npos);
+  std::string older = now;
+  older.erase(older.find(line), line.size());
+  EXPECT_FALSE(first_difference(older, now, SceneKind::chute));
+  const auto agitated = first_difference(older, to_toml(parse_scene(chute, "a.toml", {"chute.initial_temperature=2"})),
+                                         SceneKind::chute);
+  ASSERT_TRUE(agitated);
+  EXPECT_EQ(agitated->path, "chute.initial_temperature");
+  EXPECT_EQ(agitated->a, "0.0");
+
   const auto unreadable = first_difference("not toml [", now, SceneKind::chute);
   ASSERT_TRUE(unreadable);
   EXPECT_EQ(unreadable->path, "scene.kind");
