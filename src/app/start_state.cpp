@@ -2,18 +2,25 @@
 #include "start_state.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include "bagnold/config/load.hpp"
 #include "bagnold/core/reorder.hpp"
 #include "bagnold/setup/chute.hpp"
+#include "bagnold/setup/tile.hpp"
 #include "state_checkpoint.hpp"
 
 namespace bagnold::app {
 
 namespace {
+
+// The velocity perturbation that parts the copies of a repeated state: far below the thermal
+// speeds (0.1-1 sqrt(g d)), which chaos amplifies to independence within tens of sqrt(d/g).
+constexpr double kTileKick = 1e-6;
 
 std::size_t flowing(const Particles& p) {
   std::size_t n = 0;
@@ -60,10 +67,26 @@ StartState start_state(const config::Scene& scene, const std::string& restart, c
     start.state = state_from_checkpoint(read_rank_share(file, comm.rank(), comm.size(), true).data, path);
     start.whole = false;
     dem::State& s = start.state;
-    if (s.box.lx != scene.box.base_x || s.box.lz != scene.box.base_z)
-      throw config::InputError(scene.source + ": run.initial: " + path + " holds a " + std::to_string(s.box.lx) +
-                               " d x " + std::to_string(s.box.lz) + " d base, the scene asks for " +
-                               std::to_string(scene.box.base_x) + " d x " + std::to_string(scene.box.base_z) + " d");
+    // A base that is a whole multiple of the saved one repeats the saved flow (setup/tile.hpp).
+    const auto multiple = [](double big, double small) {
+      const double q = big / small;
+      return std::abs(q - std::round(q)) < 1e-9 * q && q >= 1.0 ? static_cast<int>(std::lround(q)) : 0;
+    };
+    const int nx = multiple(scene.box.base_x, s.box.lx), nz = multiple(scene.box.base_z, s.box.lz);
+    if (nx == 0 || nz == 0)
+      throw config::InputError(scene.source + ": run.initial: " + path + " holds a " + fmt::format("{:g}", s.box.lx) +
+                               " d x " + fmt::format("{:g}", s.box.lz) + " d base, the scene asks for " +
+                               fmt::format("{:g}", scene.box.base_x) + " d x " + fmt::format("{:g}", scene.box.base_z) +
+                               " d: expected the same base or a whole multiple of it in x and in z");
+    if (nx * nz > 1) {
+      std::uint64_t top = 0;
+      for (std::size_t i = 0; i < s.particles.n_owned; ++i) top = std::max(top, s.particles.id[i]);
+      setup::tile(s, nx, nz, comm.max(top) + 1, kTileKick, scene.run.seed);
+      if (comm.rank() == 0)
+        spdlog::info("run.initial: the saved {:g} d x {:g} d flow repeated {} x {} onto the scene's base; contact "
+                     "history dropped, copies parted by velocity kicks of {:g} sqrt(g d)",
+                     scene.box.base_x / nx, scene.box.base_z / nz, nx, nz, kTileKick);
+    }
     const std::uint64_t moving = comm.sum(static_cast<std::uint64_t>(flowing(s.particles)));
     if (moving != static_cast<std::uint64_t>(scene.particles.count))
       throw config::InputError(scene.source + ": run.initial: " + path + " holds " + std::to_string(moving) +

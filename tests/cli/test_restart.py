@@ -248,6 +248,48 @@ class OldCheckpoint(unittest.TestCase):
                 self.assertNotIn(b"[shear_box]", f["attributes"].attrs["fingerprint"])
 
 
+class RepeatedOntoALargerBase(unittest.TestCase):
+    """run.initial on a base that is a whole multiple of the saved one repeats the saved flow: the
+    paper's 8000 spheres on 20 d x 10 d from a developed 2000 on 10 d x 5 d (setup/tile.hpp)."""
+
+    def test_two_by_one(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            first, big = os.path.join(tmp, "first"), os.path.join(tmp, "big")
+            self.assertEqual(bagnold("--set", "run.steps=200", "--out", first).returncode, 0)
+            saved = os.path.join(first, "checkpoint.h5")
+            with h5py.File(saved) as f:
+                ids = f["integers"]["id"][()]
+                frozen = f["integers"]["frozen"][()]
+                x = f["reals"]["position"][()].reshape(-1, 3)
+            r = bagnold("--set", "box.base_x=10", "--set", "particles.count=300", "--set", "run.steps=100",
+                        "--set", f'run.initial="{saved}"', "--out", big)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("repeated 2 x 1 onto the scene's base", r.stdout + r.stderr)
+            with h5py.File(os.path.join(big, "checkpoint.h5")) as f:
+                big_ids = f["integers"]["id"][()]
+                big_frozen = f["integers"]["frozen"][()]
+                big_x = f["reals"]["position"][()].reshape(-1, 3)
+            self.assertEqual(len(big_ids), 2 * len(ids))
+            self.assertEqual(len(set(big_ids.tolist())), len(big_ids))  # every id once
+            self.assertEqual(int(big_frozen.sum()), 2 * int(frozen.sum()))  # the base repeated too
+            self.assertLess(big_x[:, 0].max(), 10.0)
+            self.assertGreater(big_x[:, 0].max(), 5.0)
+            self.assertLess(x[:, 0].max(), 5.0)
+            with open(os.path.join(big, "summary.json")) as f:
+                self.assertIn(saved, json.load(f)["start"])
+
+    def test_a_base_that_is_not_a_whole_multiple_is_refused(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            first = os.path.join(tmp, "first")
+            self.assertEqual(bagnold("--set", "run.steps=20", "--out", first).returncode, 0)
+            r = bagnold("--set", "box.base_x=7.5", "--set", "particles.count=225", "--set",
+                        f'run.initial="{os.path.join(first, "checkpoint.h5")}"', "--out", os.path.join(tmp, "odd"))
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("holds a 5 d x 5 d base, the scene asks for 7.5 d x 5 d: expected the same base or a whole "
+                          "multiple", r.stderr)
+            self.assertFalse(os.path.exists(os.path.join(tmp, "odd", "summary.json")))
+
+
 class FullDisk(unittest.TestCase):
     """An output directory that fills up: the failing write is named and the last good
     checkpoint stays usable. Needs root to mount a small tmpfs; skipped (and says so) otherwise."""
