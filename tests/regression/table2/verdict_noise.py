@@ -9,7 +9,9 @@ sqrt(d/g); the chunks' mean kinetic energies give the slow fluctuation (relative
 autocorrelation rho) and the chain's drift per 100 sqrt(d/g), least squares through the chunk
 means with its error inflated by sqrt((1 + rho)/(1 - rho)) (AR(1) chunks, rho >= 0).
 One CSV row per (series, k_n) with at least two windows after the first, on stdout.
-  verdict_noise.py [ROOT] [--chunk 25] > verdict_noise.csv      (ROOT: /work/campaign)"""
+  verdict_noise.py [ROOT] [--chunk 25] [--aside SUFFIX ...] > verdict_noise.csv   (ROOT: /work/campaign)
+--aside: also the chains moved aside as <stage>SUFFIX (e.g. .cap200: made under an older list),
+reported with k_n = <K>SUFFIX."""
 import argparse
 import csv
 import glob
@@ -22,9 +24,10 @@ import h5py
 import numpy as np
 
 
-def windows(series_dir, k):
+def windows(series_dir, k, suffix=""):
     """The chain at stiffness k in order: relax01, 02, ..., produce (those with profiles.h5)."""
-    names = sorted(glob.glob(os.path.join(series_dir, f"k{k}_relax[0-9][0-9]"))) + [os.path.join(series_dir, f"k{k}_produce")]
+    names = sorted(glob.glob(os.path.join(series_dir, f"k{k}_relax[0-9][0-9]{suffix}"))) + \
+        [os.path.join(series_dir, f"k{k}_produce{suffix}")]
     out = []
     for d in names:
         summary, h5 = os.path.join(d, "summary.json"), os.path.join(d, "profiles.h5")
@@ -63,25 +66,26 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("root", nargs="?", default="/work/campaign")
     p.add_argument("--chunk", type=float, default=25.0)
+    p.add_argument("--aside", nargs="*", default=[])
     a = p.parse_args()
     w = csv.writer(sys.stdout)
     w.writerow(["series", "k_n", "windows", "verdicts", "z", "rms_z", "sign_changes", "chain_time", "chunks",
                 "chunk_scatter", "chunk_rho", "drift_per_100", "drift_per_100.err"])
     for series_dir in sorted(glob.glob(os.path.join(a.root, "table2", "*"))):
-        ks = sorted({re.match(r"k(.+?)_", os.path.basename(d))[1] for d in glob.glob(os.path.join(series_dir, "k*_relax01"))},
-                    key=float)
-        for k in ks:
-            chain = windows(series_dir, k)[1:]  # the first window after the switch holds the relaxation
-            if len(chain) < 2:
-                continue
-            z = np.array([d["slope"] / d["err"] for _, _, d, *_ in chain])
-            c = chain_drift(chain, a.chunk)
-            w.writerow([os.path.basename(series_dir), k, len(chain), " ".join(v for _, v, *_ in chain),
-                        " ".join(f"{v:+.1f}" for v in z), f"{np.sqrt(np.mean(z**2)):.2f}",
-                        int(np.sum(np.sign(z[1:]) != np.sign(z[:-1]))), f"{c['chain_time']:.0f}", c["chunks"],
-                        f"{c['chunk_scatter']:.4f}", f"{c['chunk_rho']:.2f}", f"{c['drift_per_100']:+.4f}",
-                        f"{c['drift_per_100.err']:.4f}"])
-
+        for suffix in [""] + a.aside:
+            ks = {re.match(r"k(.+?)_", os.path.basename(d))[1]
+                  for d in glob.glob(os.path.join(series_dir, f"k*_relax01{suffix}"))}
+            for k in sorted(ks, key=float):
+                chain = windows(series_dir, k, suffix)[1:]  # the first window after the switch holds the relaxation
+                if len(chain) < 2:
+                    continue
+                z = np.array([d["slope"] / d["err"] for _, _, d, *_ in chain])
+                c = chain_drift(chain, a.chunk)
+                w.writerow([os.path.basename(series_dir), k + suffix, len(chain), " ".join(v for _, v, *_ in chain),
+                            " ".join(f"{v:+.1f}" for v in z), f"{np.sqrt(np.mean(z**2)):.2f}",
+                            int(np.sum(np.sign(z[1:]) != np.sign(z[:-1]))), f"{c['chain_time']:.0f}", c["chunks"],
+                            f"{c['chunk_scatter']:.4f}", f"{c['chunk_rho']:.2f}", f"{c['drift_per_100']:+.4f}",
+                            f"{c['drift_per_100.err']:.4f}"])
 
 if __name__ == "__main__":
     main()
