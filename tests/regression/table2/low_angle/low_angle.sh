@@ -1,0 +1,32 @@
+#!/bin/bash
+# SPDX-License-Identifier: MIT
+# Does the frictionless e_n = 0.8 chute flow at 21-22 deg, and from which start? k_n = 2e5, 2000
+# spheres on 10 d x 5 d (the campaign's settings) unless said otherwise, one run per case:
+#   rest21/22  from the pour at rest, 21 or 22 deg, 200 sqrt(d/g)
+#   hot21      from the pour with chute.initial_temperature = 2 g d (Sec. II: random velocities)
+#   tilt21/22  from the campaign's steady 24 deg flow (k2e5_produce) tilted down, 300 sqrt(d/g)
+#   big21      hot21 at the paper's size, 8000 spheres on 20 d x 10 d
+#   [STEPS=N] low_angle.sh CASE...   (runs in ${CAMPAIGN_ROOT:-/work/campaign}/low_angle/CASE;
+#   resumable; STEPS extends a case past its length by --restart)
+set -euo pipefail
+bagnold=${BAGNOLD:-$(cd "$(dirname "$0")/../../../.." && pwd)/build/release/bagnold}
+checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
+root=${CAMPAIGN_ROOT:-/work/campaign}
+steady24=$root/table2/linear_frictionless_e0.8_theta24/k2e5_produce/checkpoint.h5
+small=(--set particles.count=2000 --set box.base_x=10.0 --set box.base_z=5.0)
+common=(--set run.equilibrate_steps=0 --set "diagnostics.bulk=[5.0,31.0]" --set run.sample_every=1000
+        --set output.checkpoint_every=500000)
+for case in "$@"; do
+  case $case in
+    rest21 | rest22) theta=${case#rest} sets=("${small[@]}" --set run.steps=${STEPS:-2000000}) ;;
+    hot21) theta=21 sets=("${small[@]}" --set run.steps=${STEPS:-2000000} --set chute.initial_temperature=2.0) ;;
+    tilt21 | tilt22) theta=${case#tilt} sets=("${small[@]}" --set run.steps=${STEPS:-3000000} --set "run.initial=\"$steady24\"") ;;
+    big21) theta=21 sets=(--set run.steps=${STEPS:-2000000} --set chute.initial_temperature=2.0) ;;
+    *) echo "low_angle.sh: unknown case $case" >&2; exit 2 ;;
+  esac
+  out=$root/low_angle/$case
+  restart=()
+  [ -f "$out/checkpoint.h5" ] && restart=(--restart "$out/checkpoint.h5")
+  nice "$bagnold" run "$checkout/input/table2/linear_frictionless/k2e5_e0.8_theta$theta.toml" --out "$out" \
+    "${sets[@]}" "${common[@]}" "${restart[@]}" > "$out.log" 2>&1 || echo "low_angle.sh: $case exit $?" >&2
+done
