@@ -74,7 +74,8 @@ from the child's rusage: os.wait4). A stage's wall and CPU times are the sums ov
 "unmeasured_launches").
 
 Results: when a produce or ed stage is done, DIR/<series>/<stage>.json (summary excerpt,
-relaxation, provenance) and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed),
+relaxation, provenance; for a produce also chain_drift: cluster/chain_drift.py over the relax
+segments after the first and the produce, in chunks of relax.chain_chunk, default 25 sqrt(d/g)) and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed),
 replaced if there; see tests/regression/table2/README.md for the columns. Raw snapshots and
 checkpoints are never copied there.
 
@@ -97,6 +98,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 CHECKOUT = os.path.dirname(HERE)
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path[:0] = [HERE, os.path.join(HERE, "slurm")]
+import chain_drift  # noqa: E402  (steadiness over a chain of windows)
 import collect  # noqa: E402  (flatten)
 import run_state  # noqa: E402  (run_state, scene_keys)
 
@@ -516,6 +518,11 @@ class Campaign:
         if stage.kind == "ed":
             record["chute"] = {"stage": produce.name, "bulk": produce.summary["bulk"],
                                "flow_state": produce.summary["flow_state"]}
+        else:
+            # The relax segments after the first (which holds the relaxation) and the produce.
+            segments = [x for x in stages if x.name in chain[1:]]
+            record["chain_drift"] = chain_drift.chain_stats([chain_drift.window(x.out) for x in segments],
+                                                            stage.series.spec["relax"].get("chain_chunk", 25.0))
         write_atomic(os.path.join(self.results, stage.series.name, stage.name + ".json"),
                      json.dumps(record, indent=1, sort_keys=False) + "\n")
         row = {"series": stage.series.name, "stage": stage.name, "family": stage.series.family,
@@ -530,6 +537,9 @@ class Campaign:
                 drift = (s.get("drifts") or {}).get(name) or (s.get("flow_state_test") or {}).get(f"{name}_drift") or {}
                 row[f"drift.{name}.slope"] = drift.get("slope", drift.get("mean"))
                 row[f"drift.{name}.err"] = drift.get("err")
+            c = record["chain_drift"] or {}
+            for key in ("windows", "rms_z", "sign_changes", "drift_per_100", "drift_per_100_err"):
+                row[f"chain.{key}"] = c.get(key)
         else:
             row.update({"phi": produce.summary["bulk"]["phi"]["mean"], "collisions": s.get("collisions"),
                         "particles": s.get("particles")})

@@ -12,3 +12,6 @@ set_tests_properties(cluster_slurm PROPERTIES LABELS cluster TIMEOUT 480 SKIP_RE
 add_test(NAME cluster_campaign
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cluster_campaign PROPERTIES LABELS cluster TIMEOUT 120)
+# cluster/chain_drift.py on synthetic chains of known drift (seconds).
+add_test(NAME cluster_chain_drift COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_chain_drift.py)
+set_tests_properties(cluster_chain_drift PROPERTIES LABELS cluster TIMEOUT 120)

@@ -10,6 +10,7 @@ a results row with provenance. About 30-60 s on one core.
 Usage: test_campaign.py BAGNOLD SOURCE_DIR"""
 import csv
 import json
+import math
 import os
 import signal
 import subprocess
@@ -33,7 +34,7 @@ ED = {"set": ["shear_box.count=100", "shear_box.collisions_per_particle=20",
 def campaign_list(path, **changes):
     spec = {"family": "linear_frictionless", "scene": SCENE, "e_n": [0.8], "theta": [23], "stiffness": ["2e5"],
             "set": SMALL, "ed": True, "develop": {"steps": 2000, "set": DEVELOP_SETS},
-            "relax": {"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.05},
+            "relax": {"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.05, "chain_chunk": 0.01},
             "produce": {"length": 0.1, "sample": 0.005, "checkpoint": 0.05}, "ed_run": ED}
     spec.update(changes)
     with open(path, "w") as f:
@@ -135,6 +136,13 @@ class Campaign(unittest.TestCase):
                                                if e["event"] == "end" and e["stage"] == "k2e5_produce"))
         self.assertTrue(p["bagnold_version"].startswith("bagnold"))
         self.assertEqual(record["relaxation"]["segments"], 2)
+        # Steadiness over the chain: relax02 and the produce (relax01 holds the relaxation).
+        chain = record["chain_drift"]
+        self.assertEqual(chain["windows"], 2)
+        self.assertEqual(len(chain["z"]), 2)
+        self.assertGreaterEqual(chain["chunks"], 14)  # 0.15 sqrt(d/g) in chunks of 0.01
+        self.assertTrue(math.isfinite(chain["drift_per_100"]) and chain["drift_per_100_err"] > 0)
+        self.assertEqual(float(row["chain.windows"]), 2)
         self.assertFalse(record["relaxation"]["relaxed"])
         self.assertGreater(record["relaxation"]["time"], 0.09)
         self.assertIn("bulk", record["summary"])

@@ -1,0 +1,65 @@
+# SPDX-License-Identifier: MIT
+"""Steadiness over a chain of consecutive windows of one flow (a stiffness's relax segments and
+its produce). One window's drift error comes from its own fluctuations and misses those slower
+than the window (2000 spheres: +-2 % over 25-100 sqrt(d/g)), so its verdict speaks for the window,
+not for the flow. Over the chain, for a flow steady on long times, the windows' kinetic-energy
+drifts z = slope/err scatter about zero and change sign; a trend keeps one sign. The chain cut
+into chunks of `chunk` sqrt(d/g) gives the slow fluctuation (the chunk means' relative scatter
+and lag-1 autocorrelation rho) and the chain's drift per 100 sqrt(d/g): least squares through the
+chunk means, its error inflated by sqrt((1 + rho)/(1 - rho)) for AR(1) chunks (rho >= 0, its
+small-sample bias corrected); measured coverage on synthetic chains in tests/cluster/test_chain_drift.py.
+Used by campaign.py (results) and tests/regression/table2/verdict_noise.py."""
+import json
+import math
+import os
+
+import numpy as np
+
+
+def window(run_dir):
+    """(drift of the kinetic energy from summary.json, times, kinetic energies) of a finished
+    window, or None without h5py, profiles.h5 or a drift."""
+    try:
+        import h5py
+    except ImportError:
+        return None
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            drift = json.load(f)["drifts"]["kinetic_energy"]
+        with h5py.File(os.path.join(run_dir, "profiles.h5"), "r") as f:
+            return drift, f["series/time"][()], f["series/kinetic_energy"][()]
+    except (OSError, KeyError, ValueError):
+        return None
+
+
+def chain_stats(windows, chunk=25.0):
+    """windows: [(drift, t, e), ...] in time order. None for fewer than two windows or four chunks.
+    A window too short for its own drift error has z = None; rms_z and sign_changes count the rest."""
+    if len(windows) < 2 or any(w is None for w in windows):
+        return None
+    z = [w[0]["slope"] / w[0]["err"] if w[0].get("slope") is not None and w[0].get("err") else None for w in windows]
+    known = np.array([v for v in z if v is not None])
+    t0, ts, es = 0.0, [], []
+    for _, t, e in windows:  # each window's length: its samples' span and one sampling interval
+        ts.append(t - t[0] + t0)
+        es.append(e)
+        t0 += t[-1] - t[0] + (t[1] - t[0] if len(t) > 1 else 0.0)
+    t, e = np.concatenate(ts), np.concatenate(es)
+    index = (t // chunk).astype(int)
+    full = [i for i in range(int(t0 / chunk + 0.1)) if np.any(index == i)]  # a last chunk under 90 % left out
+    if len(full) < 4:
+        return None
+    m = np.array([e[index == i].mean() for i in full])
+    tc = (np.array(full) + 0.5) * chunk
+    a = np.vstack([np.ones_like(tc), tc - tc.mean()]).T
+    coef, *_ = np.linalg.lstsq(a, m, rcond=None)
+    r = m - a @ coef
+    # Lag-1 autocorrelation of the residuals, with the first-order small-sample bias of an AR(1)
+    # estimate put back (Kendall: E[rho_hat] = rho - (1 + 3 rho)/n), clipped to [0, 0.9].
+    raw = float(np.corrcoef(r[:-1], r[1:])[0, 1])
+    rho = min(0.9, max(0.0, (raw * len(r) + 1.0) / (len(r) - 3.0)))
+    err = math.sqrt(r @ r / (len(m) - 2) / ((tc - tc.mean()) @ (tc - tc.mean()))) * math.sqrt((1 + rho) / (1 - rho))
+    return {"windows": len(windows), "z": z, "rms_z": float(np.sqrt(np.mean(known ** 2))) if len(known) else None,
+            "sign_changes": int(np.sum(np.sign(known[1:]) != np.sign(known[:-1]))), "time": float(t0), "chunk": chunk,
+            "chunks": len(m), "chunk_scatter": float(r.std() / coef[0]), "chunk_rho": rho,
+            "drift_per_100": float(coef[1] * 100 / coef[0]), "drift_per_100_err": float(err * 100 / coef[0])}
