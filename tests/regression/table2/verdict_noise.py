@@ -30,7 +30,10 @@ def windows(series_dir, k, suffix=""):
         if w is None:
             break
         with open(os.path.join(d, "summary.json")) as f:
-            out.append((json.load(f).get("flow_state", ""), w))
+            s = json.load(f)
+        if s.get("steps", 0) < s["scene"]["run"]["steps"]:
+            break  # stopped before its end: resumable, not finished
+        out.append((s.get("flow_state", ""), w))
     return out
 
 
