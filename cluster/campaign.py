@@ -62,10 +62,10 @@ stages are not touched, resumable ones go on by --restart. A done chute stage wh
 says it started from another state than the list now gives it (the list changed, e.g. a longer
 relax cap put segments before it), or was made with other values of the settings its numbers
 depend on (CHUTE_SETTINGS, ED_SETTINGS: e.g. a larger shear box), is "stale": never taken as
-done nor run over; the series
-stops there and `run` exits 1 until the folder is moved aside. A stage that exited non-zero is not
-started again by the same queue (status: failed, with the last line of its run.log); the next
-`run` tries it once more, unless summary.json records a numerical failure.
+done nor run over; the series stops there and `run` exits 1 until the folder is moved aside. A
+stage that exited non-zero is not started again by the same queue (status: failed, with the last
+line of its run.log); the next `run` tries it once more, unless summary.json records a numerical
+failure.
 
 Every launch appends two lines (start, end) to ROOT/table2/<series>/campaign.jsonl: host, binary
 and its sha256, argv, steps before and after, exit code, wall time, and CPU time (user + system,
@@ -75,9 +75,10 @@ from the child's rusage: os.wait4). A stage's wall and CPU times are the sums ov
 
 Results: when a produce or ed stage is done, DIR/<series>/<stage>.json (summary excerpt,
 relaxation, provenance; for a produce also chain_drift: cluster/chain_drift.py over the relax
-segments after the first and the produce, in chunks of relax.chain_chunk, default 25 sqrt(d/g)) and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed),
-replaced if there; see tests/regression/table2/README.md for the columns. Raw snapshots and
-checkpoints are never copied there.
+segments after the first and the produce, in chunks of relax.chain_chunk, default 25 sqrt(d/g))
+and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed), replaced if there; see
+tests/regression/table2/README.md for the columns. Raw snapshots and checkpoints are never
+copied there.
 
 Exit: 0 done or stopped, 1 some stage failed, 2 bad list or command line."""
 import argparse

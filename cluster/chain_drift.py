@@ -18,14 +18,17 @@ import numpy as np
 
 def window(run_dir):
     """(drift of the kinetic energy from summary.json, times, kinetic energies) of a finished
-    window, or None without h5py, profiles.h5 or a drift."""
+    window; None without h5py, profiles.h5 or a drift, or for a run stopped before its end."""
     try:
         import h5py
     except ImportError:
         return None
     try:
         with open(os.path.join(run_dir, "summary.json")) as f:
-            drift = json.load(f)["drifts"]["kinetic_energy"]
+            summary = json.load(f)
+        if summary["steps"] < summary["scene"]["run"]["steps"]:
+            return None  # resumable, not finished
+        drift = summary["drifts"]["kinetic_energy"]
         with h5py.File(os.path.join(run_dir, "profiles.h5"), "r") as f:
             return drift, f["series/time"][()], f["series/kinetic_energy"][()]
     except (OSError, KeyError, ValueError):

@@ -8,7 +8,8 @@ TABLE.csv: one row per run, summary.json flattened (nested keys joined with '.',
 index, column `run` = run directory), as cluster/collect.py writes it. --runs: run directories whose
 profiles.h5 feed the profile figures (Figs. 12, 18, 22-24). --relaxation: continuation tables of
 chutes past the campaign's relaxation cap (tests/regression/table2/long_relax), drawn on Fig. 21 with
-the phi they relax to. A figure without data is skipped with a message. DE = soft-sphere chute (engine "dem"), ED = event-driven shear box (filled / open symbols).
+the phi they relax to. A figure without data is skipped with a message. DE = soft-sphere chute
+(engine "dem"), ED = event-driven shear box (filled / open symbols).
 """
 import argparse
 import json

@@ -134,11 +134,6 @@ def scan_curves(scan, key="mu", log=False):
     return {e: sorted(points) for e, points in curves.items()}
 
 
-def mu_curves(scan):
-    """e_n -> sorted (phi, mu, mu_err) of the shear boxes that are neither ordered nor collapsed."""
-    return scan_curves(scan)
-
-
 def claims(de, ed, scan=(), flatness=(), accelerating=()):
     """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
     the phi scan (mu = -B_xy/B_yy against phi); flatness: the profiles' changes across the bulk
@@ -256,7 +251,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
                     "agrees" if all(abs(float(p.split()[-1]) - 1) < 0.1 for p in parts) else "disagrees"))
     # Fig. 21: a steady chute has sigma_xy/sigma_yy = -tan(theta) (Eq. 1-2); the hard-particle
     # model at the chute's phi supports the angle where the shear box's mu = -B_xy/B_yy is tan(theta).
-    curves = mu_curves(scan)
+    curves = scan_curves(scan)
     log_byy = scan_curves(scan, "B_yy", log=True)  # B_yy diverges towards phi_ad: interpolated in its logarithm
     for r in de:
         points = curves.get(round(float(r["e_n"]), 6))

@@ -12,7 +12,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kLoosePhi = 0.35;  // setup's pour packing
 // A particle within this many rms fluctuation speeds of the mean velocity moves with the flow: of
-// 10^4 Maxwellian particles the fastest is at about 2.5 times the rms |v - <v>|.
+// 10^4 Maxwellian particles the fastest is at about 2.7 times the rms |v - <v>|.
 constexpr double kWithTheFlow = 5.0;
 
 // Mean velocity and rms |v - <v>| of the owned flowing particles but `skip`: this rank's share of
@@ -23,19 +23,15 @@ struct FlowSpeeds {
 };
 
 FlowSpeeds flow_speeds(const Particles& p, std::size_t skip) {
+  const auto counted = [&](std::size_t i) { return i != skip && !p.frozen[i] && std::isfinite(norm2(p.velocity[i])); };
   FlowSpeeds f;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (i == skip || p.frozen[i] || !std::isfinite(norm2(p.velocity[i]))) continue;
-    f.mean += p.velocity[i];
-    ++n;
-  }
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    if (counted(i)) f.mean += p.velocity[i], ++n;
   if (n == 0) return f;
   f.mean *= 1.0 / static_cast<double>(n);
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (i == skip || p.frozen[i] || !std::isfinite(norm2(p.velocity[i]))) continue;
-    f.rms += norm2(p.velocity[i] - f.mean);
-  }
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    if (counted(i)) f.rms += norm2(p.velocity[i] - f.mean);
   f.rms = std::sqrt(f.rms / static_cast<double>(n));
   return f;
 }

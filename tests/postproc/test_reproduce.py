@@ -124,9 +124,9 @@ class Reproduce(unittest.TestCase):
         self.assertTrue(lines[0].endswith("| disagrees |"), lines[0])  # 0.0095 off, err 0.001
         self.assertTrue(lines[1].endswith("| agrees |"), lines[1])
         # Outside the scan's phi range there is no claim, and ordered boxes are not on the line.
-        self.assertTrue(math.isnan(reproduce.interpolate(reproduce.mu_curves(scan)[0.8], 0.60)[0]))
+        self.assertTrue(math.isnan(reproduce.interpolate(reproduce.scan_curves(scan)[0.8], 0.60)[0]))
         scan[2]["order"] = "ordered"
-        self.assertEqual(len(reproduce.mu_curves(scan)[0.8]), 4)
+        self.assertEqual(len(reproduce.scan_curves(scan)[0.8]), 4)
 
 
 if __name__ == "__main__":

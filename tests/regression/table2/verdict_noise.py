@@ -21,7 +21,8 @@ import chain_drift  # noqa: E402
 
 
 def windows(series_dir, k, suffix=""):
-    """The chain at stiffness k in order: relax01, 02, ..., produce, up to the first not finished."""
+    """The chain at stiffness k in order: relax01, 02, ..., produce, up to the first not finished
+    (chain_drift.window: None)."""
     names = sorted(glob.glob(os.path.join(series_dir, f"k{k}_relax[0-9][0-9]{suffix}"))) + \
         [os.path.join(series_dir, f"k{k}_produce{suffix}")]
     out = []
@@ -30,10 +31,7 @@ def windows(series_dir, k, suffix=""):
         if w is None:
             break
         with open(os.path.join(d, "summary.json")) as f:
-            s = json.load(f)
-        if s.get("steps", 0) < s["scene"]["run"]["steps"]:
-            break  # stopped before its end: resumable, not finished
-        out.append((s.get("flow_state", ""), w))
+            out.append((json.load(f).get("flow_state", ""), w))
     return out
 
 
