@@ -38,7 +38,8 @@ A series is (family, e_n, theta), named <family>_e<e_n>_theta<theta>. Its stages
   k<K>_produce       production from the last segment's state (4 blocks for the error bars)
   k<K>_ed            (ed = true) the event-driven shear box at the produce's bulk phi
                      (bulk.phi.mean), the series' e_n, e_t = 1: only after a produce whose
-                     flow_state is one of ed_run.accept (default "steady");
+                     chain verdict (below) is one of ed_run.accept (default "steady",
+                     "slow drift");
                      it does not hold up the next stiffness. It has no checkpoint: an
                      interrupted one is run again.
 Lengths in the list are in sqrt(d/g) and become steps with the scene's dt (`bagnold check`,
@@ -75,7 +76,11 @@ from the child's rusage: os.wait4). A stage's wall and CPU times are the sums ov
 
 Results: when a produce or ed stage is done, DIR/<series>/<stage>.json (summary excerpt,
 relaxation, provenance; for a produce also chain_drift: cluster/chain_drift.py over the relax
-segments after the first and the produce, in chunks of relax.chain_chunk, default 25 sqrt(d/g))
+segments and the produce at that stiffness, less the first segment after a stiffness switch, in
+chunks of relax.chain_chunk (default 12.5 sqrt(d/g)) and longer, with its verdict against the
+tolerance relax.drift_per_production per production: steady, slow drift, accelerating,
+decelerating or unknown; one window's flow_state overstates its significance, see
+tests/regression/table2/verdict_noise.csv)
 and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed), replaced if there; see
 tests/regression/table2/README.md for the columns. Raw snapshots and checkpoints are never
 copied there.
@@ -202,9 +207,10 @@ def load_list(path):
     if spec.get("ed"):
         spec.setdefault("ed_run", {})
         spec["ed_run"]["scene"] = absolute(spec["ed_run"].get("scene", "input/shear_box.toml"))
-        spec["ed_run"].setdefault("accept", ["steady"])
+        spec["ed_run"].setdefault("accept", ["steady", "slow drift"])
     relax = spec["relax"]
     relax.setdefault("accept", ["steady"])
+    relax.setdefault("chain_chunk", 12.5)
     relax.setdefault("not_relaxed", "produce")
     if relax["not_relaxed"] not in ("produce", "stop"):
         raise ValueError(f"{path}: relax.not_relaxed is 'produce' or 'stop'")
@@ -248,6 +254,7 @@ class Stage:
         self.state, self.steps, self.target, self.dt = "new", 0, 0, None
         self.summary, self.note, self.relax, self.source = None, "", None, None
         self.initial = None  # the checkpoint a chute stage starts from (run.initial)
+        self.chain, self.chain_verdict = None, None  # a produce's chain_drift stats and verdict
 
     @property
     def key(self):
@@ -439,7 +446,14 @@ class Campaign:
             if produce.state != "done":
                 return stages
             previous = produce
-            if spec.get("ed") and (produce.summary or {}).get("flow_state") in spec["ed_run"]["accept"]:
+            # Judged over the chain, not by the produce's own window (chain_drift.py): at the first
+            # stiffness every segment continues the develop; after a switch the first holds the
+            # relaxation and is left out.
+            produce.chain = chain_drift.chain_stats([chain_drift.window(x.out)
+                                                     for x in (segments if rank == 0 else segments[1:]) + [produce]],
+                                                    relax["chain_chunk"])
+            produce.chain_verdict = chain_drift.verdict(produce.chain, chain_tolerance(relax, spec["produce"]))
+            if spec.get("ed") and produce.chain_verdict in spec["ed_run"]["accept"]:
                 stages.append(self.ed_stage(series, k, rank, produce))
         return stages
 
@@ -518,12 +532,10 @@ class Campaign:
                   "provenance": self.provenance(stage, chain, names)}
         if stage.kind == "ed":
             record["chute"] = {"stage": produce.name, "bulk": produce.summary["bulk"],
-                               "flow_state": produce.summary["flow_state"]}
+                               "flow_state": produce.summary["flow_state"], "chain_verdict": produce.chain_verdict}
         else:
-            # The relax segments after the first (which holds the relaxation) and the produce.
-            segments = [x for x in stages if x.name in chain[1:]]
-            record["chain_drift"] = chain_drift.chain_stats([chain_drift.window(x.out) for x in segments],
-                                                            stage.series.spec["relax"].get("chain_chunk", 25.0))
+            record["chain_drift"] = dict(stage.chain, verdict=stage.chain_verdict) if stage.chain else \
+                {"verdict": stage.chain_verdict}
         write_atomic(os.path.join(self.results, stage.series.name, stage.name + ".json"),
                      json.dumps(record, indent=1, sort_keys=False) + "\n")
         row = {"series": stage.series.name, "stage": stage.name, "family": stage.series.family,
@@ -538,8 +550,9 @@ class Campaign:
                 drift = (s.get("drifts") or {}).get(name) or (s.get("flow_state_test") or {}).get(f"{name}_drift") or {}
                 row[f"drift.{name}.slope"] = drift.get("slope", drift.get("mean"))
                 row[f"drift.{name}.err"] = drift.get("err")
-            c = record["chain_drift"] or {}
-            for key in ("windows", "rms_z", "sign_changes", "drift_per_100", "drift_per_100_err"):
+            c = record["chain_drift"]
+            for key in ("verdict", "windows", "time", "chunk", "rms_z", "sign_changes", "drift_per_100",
+                        "drift_per_100_err"):
                 row[f"chain.{key}"] = c.get(key)
         else:
             row.update({"phi": produce.summary["bulk"]["phi"]["mean"], "collisions": s.get("collisions"),
@@ -562,7 +575,8 @@ class Campaign:
             if stage.kind in ("produce", "ed") and stage.state == "done" and self.results:
                 path = os.path.join(self.results, stage.series.name, stage.name + ".json")
                 old = read_json(path)
-                if not old or (old.get("summary") or {}).get("wall_s") != stage.summary.get("wall_s"):
+                if not old or (old.get("summary") or {}).get("wall_s") != stage.summary.get("wall_s") or \
+                        (stage.kind == "produce" and (old.get("chain_drift") or {}).get("verdict") != stage.chain_verdict):
                     self.write_results(stage, stages)
                     print(f"{now()} results: {stage.series.name} {stage.name} -> {path}", flush=True)
 
@@ -618,6 +632,14 @@ class Campaign:
             self.failed_here[stage.key] = rc
         print(f"{now()} end {stage.series.name} {stage.name} rc={rc} {stage.state} "
               f"{stage.steps}/{stage.target} steps, {usage.ru_utime + usage.ru_stime:.1f} s CPU", flush=True)
+
+
+def chain_tolerance(relax, produce):
+    """The relative kinetic-energy change per 100 sqrt(d/g) a produced flow may drift by and still
+    stand for its stiffness: relax.drift_per_production over the production's length (0.1 if unset)."""
+    bound = relax.get("drift_per_production")
+    length = produce.get("length")
+    return (0.1 if bound is None else bound) * (100.0 / length if length else 1.0)
 
 
 def slow_enough(summary, relax, produce):

@@ -13,7 +13,7 @@
 3. The paper's quantitative claims against the campaign, as a table written into
    docs/reproduction.md between its <!-- claims:begin --> and <!-- claims:end --> markers.
 4. The hard-particle limit of each observable, per series (e_n, theta): the fit
-   x(k) = x_inf + a k^-1/2 over the steady stiffnesses (at least 3), weighted by 1/err^2, with
+   x(k) = x_inf + a k^-1/2 over the stiffnesses whose chain stands for the flow (STANDS; at least 3), weighted by 1/err^2, with
    x_inf's standard error (scaled up by sqrt(chi^2/dof) when the points scatter more than their
    errors); beside it the stiffest run's value and, where the event-driven engine defines the
    observable, the shear box's value at the stiffest run's phi. RESULTS/limit.csv.
@@ -52,6 +52,26 @@ def number(row, key):
         return math.nan
 
 
+# A produce stands for its stiffness when its chain (campaign.py, cluster/chain_drift.py) drifts
+# by less than the campaign's tolerance, significantly or not; one window's flow_state overstates
+# its significance (tests/regression/table2/verdict_noise.csv).
+STANDS = ("steady", "slow drift")
+
+
+def state(row):
+    """The chain's verdict and drift, e.g. "slow drift +6.9 ± 0.7 %/100"; the window's flow_state
+    for a row without one."""
+    verdict = row.get("chain.verdict")
+    if not verdict:
+        return f"window {row['flow_state']}"
+    d, err = number(row, "chain.drift_per_100"), number(row, "chain.drift_per_100_err")
+    return verdict + (f" {100 * d:+.1f} ± {100 * err:.1f} %/100" if math.isfinite(d) else "")
+
+
+def stands(row):
+    return row.get("chain.verdict") in STANDS
+
+
 def as_collected(row, engine):
     """A campaign row with the scene columns figures.py reads."""
     out = dict(row)
@@ -69,7 +89,7 @@ def as_collected(row, engine):
 def limit_table(de, ed):
     out = []
     for series in sorted({r["series"] for r in de}):
-        rows = sorted((r for r in de if r["series"] == series and r["flow_state"] == "steady"),
+        rows = sorted((r for r in de if r["series"] == series and stands(r)),
                       key=lambda r: float(r["k_n"]))
         if not rows:
             continue
@@ -225,7 +245,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
         if changes:
             out.append((f"Bagnold coefficients change < 10 % per decade of k ({series_label(rows[0])})", "< 10 %",
                         "B_yy: " + ", ".join(f"{100 * c:+.0f} %" for c in changes)
-                        + " (flow_state: " + ", ".join(r["flow_state"] for r in rows) + ")",
+                        + " (" + "; ".join(state(r) for r in rows) + ")",
                         "agrees" if all(abs(c) < 0.1 for c in changes) else "disagrees"))
     # phi at 23 deg, e_n = 0.8, 2e8.
     for r in de:
@@ -233,7 +253,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
             phi, phi_err = get(r, "phi")
             spread = get(r, "phi_spread")[0]
             out.append(("φ(23°, e_n = 0.8, k = 2e8)", "0.5697 ± 0.0039 (bin spread)",
-                        f"{fmt(phi, phi_err)} (bin spread {spread:.4f}; {r['flow_state']}, relaxed {r['relaxed']})",
+                        f"{fmt(phi, phi_err)} (bin spread {spread:.4f}; {state(r)}, relaxed {r['relaxed']})",
                         "agrees" if abs(phi - 0.5697) < math.hypot(0.0039, spread) else "disagrees"))
     # DE against ED at matched phi.
     for e in ed:
@@ -270,7 +290,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
                     f"k = {float(r['k_n']):g}; Fig. 21)", "agree (DE 2e8, ED, theory)",
                     f"tan θ = {tan:.4f}; ED at φ = {phi:.4f}: {fmt(mu, err, 4)} (B_yy DE/ED {get(r, 'B_yy')[0] / ed_byy:.2f});"
                     " ED gives tan θ at φ = " + (f"{hard_phi:.4f}" if math.isfinite(hard_phi) else "– (outside the scan)")
-                    + f" ({r['flow_state']})", "agrees" if abs(tan - mu) < 2 * err else "disagrees"))
+                    + f" ({state(r)})", "agrees" if abs(tan - mu) < 2 * err else "disagrees"))
     # The shear box against the paper's own ED fit of the collision frequency (Eq. 6, Table III).
     for e_n in sorted({round(float(r["e_n"]), 6) for r in scan}):
         boxes = sorted((r for r in scan if round(float(r["e_n"]), 6) == e_n and r.get("order") == "random"),
@@ -293,7 +313,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
         out.append((f"T* and D* flat in height ({series_label(r)}, k = {float(r['k_n']):g})",
                     "flat (Fig. 12)", "change across the bulk: " + ", ".join(
                         f"{k} {100 * c:+.0f} ± {100 * e:.0f} %" for k, (c, e) in change.items() if k != "phi")
-                    + f"; φ {change['phi'][0]:+.4f} ({r['flow_state']})",
+                    + f"; φ {change['phi'][0]:+.4f} ({state(r)})",
                     "agrees" if all(abs(change[k][0]) < 0.1 for k in ("T_star", "D_star")) else "disagrees"))
     # e_n = 0.9 without friction accelerates without bound (Sec. II): every segment after the
     # start-up accelerating.

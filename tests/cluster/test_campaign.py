@@ -28,7 +28,7 @@ SMALL = ["particles.count=200", "box.base_x=5.0", "box.base_z=5.0", "run.equilib
 DEVELOP_SETS = ["run.sample_every=50", "output.checkpoint_every=20000"]
 ED = {"set": ["shear_box.count=100", "shear_box.collisions_per_particle=20",
               "shear_box.equilibrate_collisions_per_particle=20"],
-      "accept": ["steady", "unknown", "accelerating", "decelerating", "arrested"]}
+      "accept": ["steady", "slow drift", "unknown", "accelerating", "decelerating", "arrested"]}
 
 
 def campaign_list(path, **changes):
@@ -136,13 +136,19 @@ class Campaign(unittest.TestCase):
                                                if e["event"] == "end" and e["stage"] == "k2e5_produce"))
         self.assertTrue(p["bagnold_version"].startswith("bagnold"))
         self.assertEqual(record["relaxation"]["segments"], 2)
-        # Steadiness over the chain: relax02 and the produce (relax01 holds the relaxation).
+        # Steadiness over the chain: at the develop's stiffness both segments and the produce
+        # (no switch to relax from).
         chain = record["chain_drift"]
-        self.assertEqual(chain["windows"], 2)
-        self.assertEqual(len(chain["z"]), 2)
-        self.assertGreaterEqual(chain["chunks"], 14)  # 0.15 sqrt(d/g) in chunks of 0.01
+        self.assertEqual(chain["windows"], 3)
+        self.assertEqual(len(chain["z"]), 3)
+        # About 0.2 sqrt(d/g) (steps rounded to whole blocks): chunks of 0.01 or 0.02 fill it, 8 at least.
+        self.assertAlmostEqual(chain["time"], 0.2, delta=0.03)
+        self.assertIn(chain["chunk"], (0.01, 0.02))
+        self.assertLessEqual(abs(chain["chunks"] * chain["chunk"] - chain["time"]), chain["chunk"])
         self.assertTrue(math.isfinite(chain["drift_per_100"]) and chain["drift_per_100_err"] > 0)
-        self.assertEqual(float(row["chain.windows"]), 2)
+        self.assertIn(chain["verdict"], ("steady", "slow drift", "accelerating", "decelerating", "unknown"))
+        self.assertEqual(float(row["chain.windows"]), 3)
+        self.assertEqual(row["chain.verdict"], chain["verdict"])
         self.assertFalse(record["relaxation"]["relaxed"])
         self.assertGreater(record["relaxation"]["time"], 0.09)
         self.assertIn("bulk", record["summary"])

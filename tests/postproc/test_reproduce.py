@@ -19,7 +19,8 @@ KS = [2e5, 2e6, 2e7, 2e8]
 
 def row(k, **bulk):
     r = {"series": "linear_frictionless_e0.8_theta23", "stage": f"k{k:g}_produce".replace("+0", ""), "e_n": "0.8",
-         "theta_deg": "23", "k_n": repr(k), "flow_state": "steady", "relaxed": "True"}
+         "theta_deg": "23", "k_n": repr(k), "flow_state": "steady", "relaxed": "True", "chain.verdict": "steady",
+         "chain.drift_per_100": "0.01", "chain.drift_per_100_err": "0.02"}
     for name, (mean, err) in bulk.items():
         r[f"bulk.{name}.mean"], r[f"bulk.{name}.err"] = repr(mean), repr(err)
     return r
@@ -38,6 +39,16 @@ class Reproduce(unittest.TestCase):
         self.assertAlmostEqual(phi["limit"], 0.57, places=9)
         coord = next(r for r in limits if r["observable"] == "coordination")
         self.assertAlmostEqual(coord["limit"], 0.0, places=9)
+
+    def test_only_rows_whose_chain_stands_for_the_flow_enter_the_limit(self):
+        rows = self.rows()
+        rows[0]["bulk.phi.mean"] = repr(0.60)  # far off the line: would pull the fit
+        rows[0]["chain.verdict"] = "accelerating"
+        rows[1]["chain.verdict"], rows[1]["flow_state"] = "slow drift", "accelerating"  # the window's verdict does not count
+        phi = next(r for r in reproduce.limit_table(rows, []) if r["observable"] == "phi")
+        self.assertEqual(phi["stiffnesses"], "2e+06 2e+07 2e+08")
+        self.assertAlmostEqual(phi["limit"], 0.57, places=9)
+        self.assertEqual(reproduce.state(rows[1]), "slow drift +1.0 ± 2.0 %/100")
 
     def test_claims_table_goes_between_the_markers(self):
         with tempfile.TemporaryDirectory() as tmp:

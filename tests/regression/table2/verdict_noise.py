@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """Are the flow-state verdicts' drift errors honest over a chain of consecutive windows?
-For each (series, k_n) of the raw campaign: the relax segments after the first (which holds the
-relaxation) and the produce, through cluster/chain_drift.py (the windows' kinetic-energy drifts
-z = slope/err, their sign changes, and the chain's drift per 100 sqrt(d/g) from chunk means).
-One CSV row per chain of at least two windows, on stdout.
-  verdict_noise.py [ROOT] [--chunk 25] [--aside SUFFIX ...] > verdict_noise.csv   (ROOT: /work/campaign)
+For each (series, k_n) of the raw campaign, the chain campaign.py judges a produce by: the relax
+segments (less the first after a stiffness switch, which holds the relaxation) and the produce,
+as far as they are finished, through cluster/chain_drift.py (the windows' kinetic-energy drifts
+z = slope/err, their sign changes, the chain's drift per 100 sqrt(d/g) from chunk means, and its
+verdict against the list's tolerance of 0.1 per 100). One CSV row per chain of at least two
+windows, on stdout.
+  verdict_noise.py [ROOT] [--chunk 12.5] [--aside SUFFIX ...] > verdict_noise.csv   (ROOT: /work/campaign)
 --aside: also the chains moved aside as <stage>SUFFIX (e.g. .cap200: made under an older list),
 reported with k_n = <K>SUFFIX."""
 import argparse
@@ -38,26 +40,31 @@ def windows(series_dir, k, suffix=""):
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("root", nargs="?", default="/work/campaign")
-    p.add_argument("--chunk", type=float, default=25.0)
+    p.add_argument("--chunk", type=float, default=12.5)
     p.add_argument("--aside", nargs="*", default=[])
     a = p.parse_args()
     w = csv.writer(sys.stdout)
-    w.writerow(["series", "k_n", "windows", "verdicts", "z", "rms_z", "sign_changes", "chain_time", "chunks",
-                "chunk_scatter", "chunk_rho", "drift_per_100", "drift_per_100.err"])
+    w.writerow(["series", "k_n", "windows", "verdicts", "z", "rms_z", "sign_changes", "chain_time", "chunk", "chunks",
+                "chunk_scatter", "chunk_rho", "drift_per_100", "drift_per_100.err", "chain_verdict"])
     for series_dir in sorted(glob.glob(os.path.join(a.root, "table2", "*"))):
         for suffix in [""] + a.aside:
             ks = {re.match(r"k(.+?)_", os.path.basename(d))[1]
                   for d in glob.glob(os.path.join(series_dir, f"k*_relax01{suffix}"))}
+            with open(os.path.join(series_dir, "develop", "summary.json")) as f:
+                first = float(json.load(f)["scene"]["contact"]["k_n"])  # the develop's stiffness: no switch
             for k in sorted(ks, key=float):
-                chain = windows(series_dir, k, suffix)[1:]  # the first window after the switch holds the relaxation
+                chain = windows(series_dir, k, suffix)
+                if float(k) != first:
+                    chain = chain[1:]  # the first window after the switch holds the relaxation
                 c = chain_drift.chain_stats([w for _, w in chain], a.chunk)
-                if c is None:
+                if c is None or len(chain) < 2:
                     continue
                 w.writerow([os.path.basename(series_dir), k + suffix, c["windows"], " ".join(v for v, _ in chain),
                             " ".join("-" if v is None else f"{v:+.1f}" for v in c["z"]),
                             "" if c["rms_z"] is None else f"{c['rms_z']:.2f}", c["sign_changes"],
-                            f"{c['time']:.0f}", c["chunks"], f"{c['chunk_scatter']:.4f}", f"{c['chunk_rho']:.2f}",
-                            f"{c['drift_per_100']:+.4f}", f"{c['drift_per_100_err']:.4f}"])
+                            f"{c['time']:.0f}", f"{c['chunk']:g}", c["chunks"], f"{c['chunk_scatter']:.4f}",
+                            f"{c['chunk_rho']:.2f}", f"{c['drift_per_100']:+.4f}", f"{c['drift_per_100_err']:.4f}",
+                            chain_drift.verdict(c, 0.1)])
 
 if __name__ == "__main__":
     main()
