@@ -17,6 +17,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import tomllib
 import unittest
 
 BAGNOLD = os.path.abspath(sys.argv.pop(1))
@@ -189,6 +190,18 @@ class Campaign(unittest.TestCase):
         self.assertEqual(files_of(os.path.join(series, "k2e5_produce")), produce)
         r = self.campaign("status", lst)
         self.assertRegex(r.stdout, r"k2e5_produce\s+stale\s.*k2e5_relax02/checkpoint.h5.*move the folder aside")
+
+    def test_the_committed_lists_start_every_series_from_an_existing_scene(self):
+        folder = os.path.join(SOURCE, "cluster", "campaign")
+        for name in sorted(os.listdir(folder)):
+            with self.subTest(name):
+                r = self.campaign("run", os.path.join(folder, name), "--dry-run", "--jobs", "20")
+                self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+                starts = [line for line in r.stdout.splitlines() if line.startswith("would start")]
+                with open(os.path.join(folder, name), "rb") as f:
+                    spec = tomllib.load(f)
+                self.assertEqual(len(starts), len(spec["e_n"]) * len(spec["theta"]), r.stdout)
+                self.assertTrue(all(" develop (new" in line for line in starts), r.stdout)
 
     def test_a_stage_that_cannot_start_is_failed_and_the_queue_says_so(self):
         lst = campaign_list(os.path.join(self.tmp.name, "list.json"), stiffness=["9e9"])
