@@ -16,7 +16,8 @@
    x(k) = x_inf + a k^-1/2 over the stiffnesses whose chain stands for the flow (STANDS; at least 3), weighted by 1/err^2, with
    x_inf's standard error (scaled up by sqrt(chi^2/dof) when the points scatter more than their
    errors); beside it the stiffest run's value and, where the event-driven engine defines the
-   observable, the shear box's value at the stiffest run's phi. RESULTS/limit.csv.
+   observable, the shear box's value at the stiffest run's phi, and the hard-particle chute: the
+   shear box of the phi scan at the phi where its mu is tan(theta). RESULTS/limit.csv.
 """
 import argparse
 import csv
@@ -86,7 +87,12 @@ def as_collected(row, engine):
     return out
 
 
-def limit_table(de, ed):
+def limit_table(de, ed, scan=()):
+    """Per series and observable: the fit's x_inf, the stiffest standing run, the shear box at its
+    phi, and the hard-particle chute: the shear box of the phi scan where its mu = -B_xy/B_yy is
+    tan(theta) (a steady chute's bulk has -sigma_xy/sigma_yy = tan(theta), Eq. 1-2), hard_phi,
+    with the scan's values interpolated there (phi itself: hard_phi)."""
+    mu = scan_curves(scan)
     out = []
     for series in sorted({r["series"] for r in de}):
         rows = sorted((r for r in de if r["series"] == series and stands(r)),
@@ -94,6 +100,8 @@ def limit_table(de, ed):
         if not rows:
             continue
         stiffest = rows[-1]
+        e_n = round(float(stiffest["e_n"]), 6)
+        hard_phi = crossing(mu.get(e_n, []), math.tan(math.radians(float(stiffest["theta_deg"]))))
         ed_row = next((r for r in ed if r["series"] == series and r["stage"] == stiffest["stage"].replace(
             "_produce", "_ed")), None)
         for name in LIMIT_OBSERVABLES:
@@ -106,7 +114,12 @@ def limit_table(de, ed):
                      "stiffest_k_n": stiffest["k_n"], "stiffest": number(stiffest, f"bulk.{name}.mean"),
                      "stiffest_err": number(stiffest, f"bulk.{name}.err"),
                      "ed": number(ed_row, f"bulk.{name}.mean") if ed_row and name in ED_DEFINED else math.nan,
-                     "ed_err": number(ed_row, f"bulk.{name}.err") if ed_row and name in ED_DEFINED else math.nan}
+                     "ed_err": number(ed_row, f"bulk.{name}.err") if ed_row and name in ED_DEFINED else math.nan,
+                     "hard_phi": hard_phi, "ed_hard": math.nan, "ed_hard_err": math.nan}
+            if name == "phi":
+                entry["ed_hard"] = hard_phi
+            elif name in ED_DEFINED and math.isfinite(hard_phi):
+                entry["ed_hard"], entry["ed_hard_err"] = interpolate(scan_curves(scan, name).get(e_n, []), hard_phi)
             out.append(entry)
     return out
 
@@ -269,6 +282,19 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
         out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
                     "quantitative agreement", "DE/ED: " + ", ".join(parts),
                     "agrees" if all(abs(float(p.split()[-1]) - 1) < 0.1 for p in parts) else "disagrees"))
+    # The paper's question: do the soft chutes tend to the hard-particle flow as k grows? The
+    # k-series' x_inf against the hard-particle chute (the shear box where mu = tan(theta)).
+    limits = limit_table(de, ed, scan)
+    for series in sorted({x["series"] for x in limits}):
+        rows = {x["observable"]: x for x in limits if x["series"] == series}
+        phi, byy = rows["phi"], rows["B_yy"]
+        if not (math.isfinite(phi["limit"]) and math.isfinite(phi["hard_phi"])):
+            continue
+        out.append((f"the k-series tends to the hard-particle chute (e_n {float(phi['e_n']):g}, "
+                    f"{float(phi['theta_deg']):g}°; k = {phi['stiffnesses']})", "DE → ED as k → ∞ (Sec. I's question)",
+                    f"x∞ of x = x∞ + a k^−1/2: φ {fmt(phi['limit'], phi['limit_err'])}, B_yy {fmt(byy['limit'], byy['limit_err'])}; "
+                    f"the shear box where μ = tan θ: φ {phi['hard_phi']:.4f}, B_yy {fmt(byy['ed_hard'], None)}",
+                    "agrees" if abs(phi["limit"] - phi["hard_phi"]) < 2 * phi["limit_err"] + 0.0025 else "disagrees"))
     # Fig. 21: a steady chute has sigma_xy/sigma_yy = -tan(theta) (Eq. 1-2); the hard-particle
     # model at the chute's phi supports the angle where the shear box's mu = -B_xy/B_yy is tan(theta).
     curves = scan_curves(scan)
@@ -383,7 +409,7 @@ def main(argv=None):
         return 1
     table = os.path.join(a.results, "table.csv")
     write_csv(table, [as_collected(r, "dem") for r in de] + [as_collected(r, "event_driven") for r in ed + scan])
-    limits = limit_table(de, ed)
+    limits = limit_table(de, ed, scan)
     write_csv(os.path.join(a.results, "limit.csv"), limits)
     print(f"reproduce: {len(de)} DE and {len(ed)} ED rows -> {table}; {len(limits)} limits -> limit.csv")
     if os.path.isfile(a.doc):

@@ -40,6 +40,25 @@ class Reproduce(unittest.TestCase):
         coord = next(r for r in limits if r["observable"] == "coordination")
         self.assertAlmostEqual(coord["limit"], 0.0, places=9)
 
+    def test_the_hard_particle_chute_is_the_shear_box_where_mu_is_tan_theta(self):
+        # mu = 0.45 - (phi - 0.52) and B_yy = 100 + 1000 (phi - 0.52): tan 23 deg = 0.42447 at
+        # phi = 0.54553, where B_yy = 125.53.
+        scan = [{"e_n": "0.8", "phi": repr(p), "order": "random", "mu.mean": repr(0.45 - (p - 0.52)), "mu.err": "0.001",
+                 "bulk.B_yy.mean": repr(100 + 1000 * (p - 0.52)), "bulk.B_yy.err": "1.0"}
+                for p in (0.52, 0.53, 0.54, 0.55, 0.56)]
+        limits = {r["observable"]: r for r in reproduce.limit_table(self.rows(), [], scan)}
+        hard = 0.52 + 0.45 - math.tan(math.radians(23))
+        self.assertAlmostEqual(limits["phi"]["hard_phi"], hard, places=9)
+        self.assertAlmostEqual(limits["phi"]["ed_hard"], hard, places=9)
+        self.assertAlmostEqual(limits["B_yy"]["ed_hard"], 100 + 1000 * (hard - 0.52), places=6)
+        self.assertTrue(math.isnan(limits["coordination"]["ed_hard"]))  # the shear box does not define it
+        self.assertTrue(math.isnan(reproduce.limit_table(self.rows(), [])[0]["hard_phi"]))  # no scan
+        # The rows' phi tends to 0.57, not to the hard-particle chute's 0.5455: the claim disagrees.
+        claim = [c for c in reproduce.claims(self.rows(), [], scan) if c[0].startswith("the k-series tends")]
+        self.assertEqual(len(claim), 1)
+        self.assertIn("φ 0.5455", claim[0][2])
+        self.assertEqual(claim[0][3], "disagrees")
+
     def test_only_rows_whose_chain_stands_for_the_flow_enter_the_limit(self):
         rows = self.rows()
         rows[0]["bulk.phi.mean"] = repr(0.60)  # far off the line: would pull the fit
