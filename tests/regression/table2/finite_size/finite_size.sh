@@ -2,14 +2,14 @@
 # SPDX-License-Identifier: MIT
 # Finite size (issue 19 item 7): a steady 2000-sphere campaign chute (its kK_produce checkpoint)
 # repeated 2 x 2 onto the paper's 20 d x 10 d base (8000 spheres), relaxed for the copies to part,
-# then produced 100 sqrt(d/g) with the campaign's produce settings (samples every 0.01 sqrt(d/g),
-# checkpoints every 5). Resumable: run it again.
-#   finite_size.sh [SERIES K RELAX]   (default: linear_frictionless_e0.8_theta24 2e5 100)
-# RELAX in sqrt(d/g); the run's folder is ROOT/finite_size/<SERIES without its family>_k<K>.
+# then produced with the campaign's produce settings (samples every 0.01 sqrt(d/g), checkpoints
+# every 5). Resumable: run it again.
+#   finite_size.sh [SERIES K RELAX PRODUCE]   (default: linear_frictionless_e0.8_theta24 2e5 100 100)
+# RELAX, PRODUCE in sqrt(d/g); the run's folder is ROOT/finite_size/<SERIES without its family>_k<K>.
 set -euo pipefail
 checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
 B=${BAGNOLD:-$checkout/build/release/bagnold}
-series=${1:-linear_frictionless_e0.8_theta24} K=${2:-2e5} relax=${3:-100}
+series=${1:-linear_frictionless_e0.8_theta24} K=${2:-2e5} relax=${3:-100} produce=${4:-100}
 tag=${series#linear_frictionless_}            # e0.8_theta24
 e=${tag%%_*} theta=${tag##*theta}
 S=$checkout/input/table2/linear_frictionless/k${K}_${e}_theta${theta}.toml
@@ -28,4 +28,4 @@ go() {  # name steps initial
   else nice $B run $S --out $D/$1 "${SETS[@]}" --set run.steps=$2 --set run.initial=\"$3\" > $D/$1.log 2>&1; fi
 }
 go relax $(steps $relax) $source/checkpoint.h5
-go produce $(steps 100) $D/relax/checkpoint.h5
+go produce $(steps $produce) $D/relax/checkpoint.h5
