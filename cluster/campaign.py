@@ -877,6 +877,10 @@ def cmd_status(args, lists):
                 times[e["stage"]] = times.get(e["stage"], 0.0) + e["cpu_s"]
         for s in stages:
             flow = (s.summary or {}).get("flow_state", "") if s.state != "running" else ""
+            if s.chain_verdict:  # a produce: its window's verdict, then its chain's
+                c = s.chain or {}
+                flow += f"; chain {s.chain_verdict}" + (f" {100 * c['drift_per_100']:+.1f} ± "
+                                                        f"{100 * c['drift_per_100_err']:.1f} %/100" if c else "")
             cpu = f"{times[s.name]:.0f}" if s.name in times else "-"
             steps = f"{s.steps} collisions" if s.kind == "ed" else f"{s.steps}/{s.target}"
             print(f"{series.name:40s} {s.name:16s} {s.state:12s} {steps:>21s} {cpu:>9s}  "
