@@ -5,7 +5,8 @@ For each (series, k_n) of the raw campaign, the chain campaign.py judges a produ
 segments (less the first after a stiffness switch, which holds the relaxation) and the produce,
 as far as they are finished, through cluster/chain_drift.py (the windows' kinetic-energy drifts
 z = slope/err, their sign changes, the chain's drift per 100 sqrt(d/g) from chunk means, and its
-verdict against the list's tolerance of 0.1 per 100). One CSV row per chain of at least two
+verdict against the list's tolerance of 0.1 per 100; and whether the windows' 4-block errors of
+phi, B_yy and T* hold across windows: error_ratio). One CSV row per chain of at least two
 windows, on stdout.
   verdict_noise.py [ROOT] [--chunk 12.5] [--aside SUFFIX ...] > verdict_noise.csv   (ROOT: /work/campaign)
 --aside: also the chains moved aside as <stage>SUFFIX (e.g. .cap200: made under an older list),
@@ -20,6 +21,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "cluster"))
 import chain_drift  # noqa: E402
+import numpy as np  # noqa: E402
 
 
 def windows(series_dir, k, suffix=""):
@@ -33,8 +35,20 @@ def windows(series_dir, k, suffix=""):
         if w is None:
             break
         with open(os.path.join(d, "summary.json")) as f:
-            out.append((json.load(f).get("flow_state", ""), w))
+            summary = json.load(f)
+        out.append((summary.get("flow_state", ""), w, summary["bulk"]))
     return out
+
+
+def error_ratio(bulks, name):
+    """Do the windows' 4-block errors hold across windows? The rms successive difference of the
+    windows' means over sqrt(2) (blind to a slow trend), over their rms error: about 1 if they do,
+    less where neighbouring windows correlate. None under three windows."""
+    m = np.array([b[name]["mean"] for b in bulks])
+    e = np.array([b[name]["err"] for b in bulks])
+    if len(m) < 3:
+        return None
+    return float(np.sqrt(np.mean(np.diff(m) ** 2) / 2) / np.sqrt(np.mean(e ** 2)))
 
 
 def main():
@@ -45,26 +59,31 @@ def main():
     a = p.parse_args()
     w = csv.writer(sys.stdout)
     w.writerow(["series", "k_n", "windows", "verdicts", "z", "rms_z", "sign_changes", "chain_time", "chunk", "chunks",
-                "chunk_scatter", "chunk_rho", "drift_per_100", "drift_per_100.err", "chain_verdict"])
+                "chunk_scatter", "chunk_rho", "drift_per_100", "drift_per_100.err", "chain_verdict",
+                "phi.err_ratio", "B_yy.err_ratio", "T_star.err_ratio"])
     for series_dir in sorted(glob.glob(os.path.join(a.root, "table2", "*"))):
         for suffix in [""] + a.aside:
             ks = {re.match(r"k(.+?)_", os.path.basename(d))[1]
                   for d in glob.glob(os.path.join(series_dir, f"k*_relax01{suffix}"))}
+            if not ks:
+                continue
             with open(os.path.join(series_dir, "develop", "summary.json")) as f:
                 first = float(json.load(f)["scene"]["contact"]["k_n"])  # the develop's stiffness: no switch
             for k in sorted(ks, key=float):
                 chain = windows(series_dir, k, suffix)
                 if float(k) != first:
                     chain = chain[1:]  # the first window after the switch holds the relaxation
-                c = chain_drift.chain_stats([w for _, w in chain], a.chunk)
+                c = chain_drift.chain_stats([w for _, w, _ in chain], a.chunk)
                 if c is None or len(chain) < 2:
                     continue
-                w.writerow([os.path.basename(series_dir), k + suffix, c["windows"], " ".join(v for v, _ in chain),
+                w.writerow([os.path.basename(series_dir), k + suffix, c["windows"], " ".join(v for v, _, _ in chain),
                             " ".join("-" if v is None else f"{v:+.1f}" for v in c["z"]),
                             "" if c["rms_z"] is None else f"{c['rms_z']:.2f}", c["sign_changes"],
                             f"{c['time']:.0f}", f"{c['chunk']:g}", c["chunks"], f"{c['chunk_scatter']:.4f}",
                             f"{c['chunk_rho']:.2f}", f"{c['drift_per_100']:+.4f}", f"{c['drift_per_100_err']:.4f}",
-                            chain_drift.verdict(c, 0.1)])
+                            chain_drift.verdict(c, 0.1)] +
+                           ["" if r is None else f"{r:.2f}"
+                            for r in (error_ratio([b for _, _, b in chain], n) for n in ("phi", "B_yy", "T_star"))])
 
 if __name__ == "__main__":
     main()
