@@ -42,8 +42,8 @@ def windows(series_dir, k, suffix=""):
 
 def error_ratio(bulks, name):
     """Do the windows' 4-block errors hold across windows? The rms successive difference of the
-    windows' means over sqrt(2) (blind to a slow trend), over their rms error: about 1 if they do,
-    less where neighbouring windows correlate. None under three windows."""
+    windows' means over sqrt(2), over their rms error: about 1 if they do, less where neighbouring
+    windows correlate, more where a trend adds its step per window. None under three windows."""
     m = np.array([b[name]["mean"] for b in bulks])
     e = np.array([b[name]["err"] for b in bulks])
     if len(m) < 3:
