@@ -372,6 +372,24 @@ def claims_markdown(rows):
     return "\n".join(lines) + "\n"
 
 
+def matched_markdown(rows):
+    """RESULTS/matched.csv (tests/regression/table2/matched.py) as a table: each observable as
+    "DE / ED" at the chute's phi."""
+    names = [("B_xx", "B_xx"), ("B_yy", "B_yy"), ("B_zz", "B_zz"), ("B_xy", "B_xy"), ("T_star", "T*"),
+             ("nu_star", "ν/γ̇"), ("alpha", "α"), ("T_wn", "T_wn"), ("C", "C")]
+    lines = ["| series | k_n | φ | verdict: chute chain / box | " + " | ".join(label for _, label in names) + " |",
+             "|" + "---|" * (4 + len(names))]
+    for r in rows:
+        cells = []
+        for key, _ in names:
+            de, ed = number(r, f"de.{key}"), number(r, f"ed.{key}")
+            de_err, ed_err = number(r, f"de.{key}.err"), number(r, f"ed.{key}.err")
+            cells.append(f"{fmt(de, de_err, 3)} / {fmt(ed, ed_err, 3)}")
+        lines.append(f"| {series_label(r)} | {float(r['k_n']):g} | {r['phi']} | {r['chain_verdict']} / {r['ed_flow_state']} | " +
+                     " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def splice(path, begin, end, text):
     """Replaces what lies between the markers in path (the rest is prose written by hand)."""
     with open(path) as f:
@@ -412,8 +430,11 @@ def main(argv=None):
     limits = limit_table(de, ed, scan)
     write_csv(os.path.join(a.results, "limit.csv"), limits)
     print(f"reproduce: {len(de)} DE and {len(ed)} ED rows -> {table}; {len(limits)} limits -> limit.csv")
+    matched = read_rows(os.path.join(a.results, "matched.csv"))
     if os.path.isfile(a.doc):
         splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed, scan, flatness, accelerating)))
+        if matched:
+            splice(a.doc, "<!-- matched:begin -->", "<!-- matched:end -->", matched_markdown(matched))
         print(f"reproduce: claims table -> {a.doc}")
     relaxing = os.path.join(a.results, "long_relax", "long_relax.csv")
     return figures.main([table, "--out", a.figures] + (["--relaxation", relaxing] if os.path.isfile(relaxing) else []))

@@ -121,6 +121,18 @@ def t_wn_from_distribution(edges, f):
     return _moment_ratio(edges, f) / 2.0
 
 
+def composite_weight_from_distribution(edges, f):
+    """Eq. 7's C for a measured f of unit area on w >= 0, with alpha from Eq. 8 and T_wn from
+    Eq. 9: least squares over the bins' midpoints, f being linear in C (as the shear box fits it)."""
+    edges, f = np.asarray(edges, dtype=float), np.asarray(f, dtype=float)
+    w = 0.5 * (edges[1:] + edges[:-1])
+    alpha = alpha_from_distribution(edges, f)
+    exponential = wn_distribution(w, alpha, 1.0, c=1.0, unit_area=True)
+    gaussian = wn_distribution(w, alpha, 1.0, c=0.0, unit_area=True)
+    d = exponential - gaussian
+    return float(np.sum((f - gaussian) * d) / np.sum(d * d))
+
+
 def to_fig18_axis(w, f):
     """(w_n/sqrt(T), f) -> (w_n/sqrt(2T), f): x = w/sqrt(2), density sqrt(2) f."""
     return np.asarray(w) / math.sqrt(2.0), math.sqrt(2.0) * np.asarray(f)

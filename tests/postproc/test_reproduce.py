@@ -59,6 +59,20 @@ class Reproduce(unittest.TestCase):
         self.assertIn("φ 0.5455", claim[0][2])
         self.assertEqual(claim[0][3], "disagrees")
 
+    def test_matched_table_sets_de_beside_ed(self):
+        r = {"series": "linear_frictionless_e0.8_theta24", "e_n": "0.8", "theta_deg": "24", "k_n": "2e7",
+             "phi": "0.5594", "chain_verdict": "slow drift", "ed_flow_state": "steady",
+             "de.B_yy": "103", "de.B_yy.err": "2.4", "ed.B_yy": "85.29", "ed.B_yy.err": "1.2", "de.alpha": "2.022",
+             "de.alpha.err": "", "ed.alpha": "1.69", "ed.alpha.err": "0.0025"}
+        lines = reproduce.matched_markdown([r]).splitlines()
+        self.assertEqual(len(lines), 3)
+        cells = [c.strip() for c in lines[2].split("|")]
+        header = [c.strip() for c in lines[0].split("|")]
+        self.assertEqual(cells[1:5], ["e_n 0.8, 24°", "2e+07", "0.5594", "slow drift / steady"])
+        self.assertEqual(cells[header.index("B_yy")], "103 ± 2.4 / 85.3 ± 1.2")
+        self.assertEqual(cells[header.index("α")], "2.02 / 1.69 ± 0.0025")
+        self.assertEqual(cells[header.index("C")], "– / –")
+
     def test_only_rows_whose_chain_stands_for_the_flow_enter_the_limit(self):
         rows = self.rows()
         rows[0]["bulk.phi.mean"] = repr(0.60)  # far off the line: would pull the fit

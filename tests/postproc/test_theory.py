@@ -116,6 +116,16 @@ class RelativeVelocityDistribution(unittest.TestCase):
         self.assertAlmostEqual(theory.alpha_from_distribution(edges, f), 1.8, delta=1e-4)
         self.assertAlmostEqual(theory.t_wn_from_distribution(edges, f), 3 / 1.8**2, delta=1e-4)
 
+    def test_composite_weight_from_a_histogram(self):
+        # On the histograms the engines write (80 bins to w = 8 sqrt(T)): C comes back within
+        # 0.005 (0.0016 at most, measured), for C = 0, 0.4, 1 and alpha = 1.7, 2.0.
+        edges = np.linspace(0, 8, 81)
+        w = 0.5 * (edges[1:] + edges[:-1])
+        for alpha in (1.7, 2.0):
+            for c in (0.0, 0.4, 1.0):
+                f = theory.wn_distribution(w, alpha, 0.8, c=c, unit_area=True)
+                self.assertAlmostEqual(theory.composite_weight_from_distribution(edges, f), c, delta=0.005)
+
     def test_fig18_axis(self):
         # The elastic pair f (half-Gaussian of variance 2 in w/sqrt(T)) is Fig. 18's Gaussian.
         w = np.linspace(0.05, 6, 50)
