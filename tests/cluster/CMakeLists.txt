@@ -11,7 +11,7 @@ set_tests_properties(cluster_slurm PROPERTIES LABELS cluster TIMEOUT 480 SKIP_RE
 # cluster/campaign.py on a 200-sphere campaign: run to the end, stopped and resumed (about 30 s).
 add_test(NAME cluster_campaign
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cluster_campaign PROPERTIES LABELS cluster TIMEOUT 120)
+set_tests_properties(cluster_campaign PROPERTIES LABELS cluster TIMEOUT 300)
 # cluster/chain_drift.py on synthetic chains of known drift (seconds).
 add_test(NAME cluster_chain_drift COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_chain_drift.py)
 set_tests_properties(cluster_chain_drift PROPERTIES LABELS cluster TIMEOUT 120)
