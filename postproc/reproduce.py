@@ -249,16 +249,20 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
                     "|B_xx/B_yy − 1| < 0.01; B_zz < B_xx", f"B_xx/B_yy − 1 = {diff:+.3f}; B_zz/B_xx = {bzz / bxx:.3f}",
                     "agrees" if abs(diff) < 0.01 + 2 * math.hypot(bxx_err / bxx, byy_err / byy) and bzz < bxx
                     else "disagrees"))
-    # Bagnold coefficients per decade of k.
-    for rows in by_series.values():
+    # Bagnold coefficients per decade of k, between the stiffnesses whose chain stands for the
+    # flow (a drifting production's B is the flow's at that moment only).
+    for every in by_series.values():
+        rows = [r for r in every if stands(r)]
         changes = []
         for a, b in zip(rows, rows[1:]):
             decades = math.log10(float(b["k_n"]) / float(a["k_n"]))
             changes.append((get(b, "B_yy")[0] / get(a, "B_yy")[0] - 1) / decades)
         if changes:
+            left = [r for r in every if not stands(r)]
             out.append((f"Bagnold coefficients change < 10 % per decade of k ({series_label(rows[0])})", "< 10 %",
-                        "B_yy: " + ", ".join(f"{100 * c:+.0f} %" for c in changes)
-                        + " (" + "; ".join(state(r) for r in rows) + ")",
+                        "B_yy: " + ", ".join(f"{100 * c:+.0f} %" for c in changes) + " between k = "
+                        + ", ".join(f"{float(r['k_n']):g}" for r in rows) + " (" + "; ".join(state(r) for r in rows) + ")"
+                        + ("; left out: " + "; ".join(f"{float(r['k_n']):g} ({state(r)})" for r in left) if left else ""),
                         "agrees" if all(abs(c) < 0.1 for c in changes) else "disagrees"))
     # phi at 23 deg, e_n = 0.8, 2e8.
     for r in de:

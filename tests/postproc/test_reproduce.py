@@ -59,6 +59,15 @@ class Reproduce(unittest.TestCase):
         self.assertIn("φ 0.5455", claim[0][2])
         self.assertEqual(claim[0][3], "disagrees")
 
+    def test_bagnold_per_decade_only_between_rows_that_stand(self):
+        rows = self.rows()
+        rows[3]["bulk.B_yy.mean"] = repr(150.0)  # half: -50 % in one decade
+        claim = lambda rs: [c for c in reproduce.claims(rs, []) if c[0].startswith("Bagnold")][0]  # noqa: E731
+        self.assertEqual(claim(rows)[3], "disagrees")
+        rows[3]["chain.verdict"] = "accelerating"
+        self.assertEqual(claim(rows)[3], "agrees")
+        self.assertIn("left out: 2e+08 (accelerating", claim(rows)[2])
+
     def test_matched_table_sets_de_beside_ed(self):
         r = {"series": "linear_frictionless_e0.8_theta24", "e_n": "0.8", "theta_deg": "24", "k_n": "2e7",
              "phi": "0.5594", "chain_verdict": "slow drift", "ed_flow_state": "steady",
