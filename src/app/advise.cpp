@@ -91,6 +91,13 @@ void campaign_part(const config::Scene& scene, const SpeedAccuracyTable& t, doub
   out << fmt::format("Campaign table {}: {}, e_n {}, {} deg, {} flowing spheres; reference (the hard-particle "
                      "limit): {}\n",
                      t.source, about("law"), about("e_n"), about("angle_deg"), about("particles"), about("reference"));
+  // A short run measures a stiff flow early in its relaxation: say how short the table's were.
+  const auto lengths = t.about.find("run lengths (sqrt(d/g), equilibration included)");
+  if (lengths != t.about.end())
+    out << "  note: the table's runs are " << lengths->second
+        << " sqrt(d/g) long, start-up included; a stiff frictionless chute of the Table II campaign keeps "
+           "relaxing at 2e8 for hundreds of sqrt(d/g) (docs/speed-accuracy.md), so the stiff rows and the limit "
+           "may describe an early state\n";
   std::vector<std::string> differences;
   if (about("law") != model_of(scene)) differences.push_back("law " + model_of(scene));
   auto differs = [&](const std::string& key, double value) {

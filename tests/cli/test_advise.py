@@ -85,6 +85,7 @@ class Advise(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("the shipped table (default chute)", r.stdout)
         self.assertNotIn("differs", r.stdout)
+        self.assertIn("note: the table's runs are 13.0, 17.0 sqrt(d/g) long", r.stdout)  # its header's run lengths
         self.assertEqual(len(choices(r.stdout)), len(LABELS))
         self.assertIn("note: this scene differs from the campaign's (angle 22 deg)",
                       advise(DEFAULT, "--set", "chute.angle_deg=22").stdout)
