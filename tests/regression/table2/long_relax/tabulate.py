@@ -2,9 +2,10 @@
 # SPDX-License-Identifier: MIT
 """One row per segment of a chute's history, in time order, with the time since its first
 segment began: the segments are run folders holding summary.json, given in order, or found for a
-campaign stiffness (--campaign SERIES K: ROOT/table2/SERIES/k<K>_relax*, then k<K>_produce, then
-long_relax.sh's ROOT/long_relax/SERIES_k<K>/seg*).
-  tabulate.py [--header] --campaign SERIES K [--root ROOT]    >> long_relax.csv
+campaign stiffness (--campaign SERIES K: ROOT/table2/SERIES/k<K>_relaxNN, then k<K>_produce, then
+long_relax.sh's ROOT/long_relax/SERIES_k<K>/seg*; --suffix S: the campaign's stages moved aside as
+<stage>S, e.g. .cap200, which the continuation was started from).
+  tabulate.py [--header] --campaign SERIES K [--suffix S] [--root ROOT]    >> long_relax.csv
   tabulate.py [--header] --label SERIES,K DIR...              (e.g. en09.sh's segments)"""
 import argparse
 import glob
@@ -38,12 +39,14 @@ def main():
     p.add_argument("--campaign", nargs=2, metavar=("SERIES", "K"))
     p.add_argument("--label", help="SERIES,K for the rows of explicit folders")
     p.add_argument("dirs", nargs="*")
+    p.add_argument("--suffix", default="", help="the campaign stages' suffix, moved aside (e.g. .cap200)")
     p.add_argument("--root", default="/work/campaign")
     p.add_argument("--header", action="store_true")
     a = p.parse_args()
     if a.campaign:
         series, k = a.campaign
-        dirs = sorted(glob.glob(f"{a.root}/table2/{series}/k{k}_relax*")) + [f"{a.root}/table2/{series}/k{k}_produce"]
+        dirs = sorted(glob.glob(f"{a.root}/table2/{series}/k{k}_relax[0-9][0-9]{a.suffix}")) + \
+            [f"{a.root}/table2/{series}/k{k}_produce{a.suffix}"]
         dirs += sorted(glob.glob(f"{a.root}/long_relax/{series}_k{k}/seg*[0-9]"))
     else:
         series, k = (a.label or ",").split(",")
