@@ -5,7 +5,7 @@
   /usr/bin/python3 postproc/reproduce.py [--results tests/regression/table2] [--figures docs/figures/table2]
 
 1. The Table II campaign's rows (RESULTS/linear_frictionless.csv, RESULTS/ed_matched.csv, written
-   by cluster/campaign.py) and the shear boxes of the phi scan (RESULTS/ed_mu_scan.csv, written by
+   by cluster/campaign.py) and the shear boxes of the phi scans (RESULTS/ed_mu_scan*.csv, written by
    RESULTS/ed_mu_scan_table.py) become one table in the collector's format, RESULTS/table.csv: the
    scene columns that postproc/figures.py selects on are filled in from each row's identity
    (k_n, e_n, angle; the shear box's e_n and phi).
@@ -21,6 +21,7 @@
 """
 import argparse
 import csv
+import glob
 import math
 import os
 import sys
@@ -423,7 +424,7 @@ def main(argv=None):
     a = p.parse_args(argv)
     de = read_rows(os.path.join(a.results, "linear_frictionless.csv"))
     ed = read_rows(os.path.join(a.results, "ed_matched.csv"))
-    scan = read_rows(os.path.join(a.results, "ed_mu_scan.csv"))
+    scan = [r for path in sorted(glob.glob(os.path.join(a.results, "ed_mu_scan*.csv"))) for r in read_rows(path)]
     flatness = read_rows(os.path.join(a.results, "profile_flatness.csv"))
     accelerating = read_rows(os.path.join(a.results, "en09.csv"))
     if not de:

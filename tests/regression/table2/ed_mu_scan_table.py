@@ -4,8 +4,10 @@
 postproc/reproduce.py reads (series, stage, e_n, phi, flow_state, bulk.<name>.mean/err, ...),
 plus mu = -sigma_xy/sigma_yy: the summary's per-block bulk.mu, or for older summaries -B_xy/B_yy
 with its error propagated as if the two were independent (an upper bound: they move together).
-  ed_mu_scan_table.py [ROOT/ed_mu_scan] > ed_mu_scan.csv
-The binary named in the provenance columns is $BAGNOLD, as for ed_mu_scan.sh."""
+  ed_mu_scan_table.py [ROOT/ed_mu_scan] [--e-n E] > ed_mu_scan.csv
+--e-n: only the boxes of that e_n (each e_n's scan was made with its own binary: e_n = 0.8 with
+032505a > ed_mu_scan.csv, 0.6 with 4c2ebbc > ed_mu_scan_e0.6.csv). The binary named in the
+provenance columns is $BAGNOLD, as for ed_mu_scan.sh."""
 import csv
 import glob
 import hashlib
@@ -21,7 +23,13 @@ import collect  # noqa: E402  (flatten)
 
 
 def main():
-    root = sys.argv[1] if len(sys.argv) > 1 else "/work/campaign/ed_mu_scan"
+    args = sys.argv[1:]
+    only = None
+    if "--e-n" in args:
+        i = args.index("--e-n")
+        only = float(args[i + 1])
+        del args[i:i + 2]
+    root = args[0] if args else "/work/campaign/ed_mu_scan"
     binary = os.environ.get("BAGNOLD", "/work/campaign/bin/bagnold-032505a")
     with open(binary, "rb") as f:
         provenance = {"host": socket.gethostname(), "bagnold": binary, "bagnold_sha256": hashlib.sha256(f.read()).hexdigest()}
@@ -31,11 +39,18 @@ def main():
             s = json.load(f)
         name = os.path.basename(os.path.dirname(path))
         e_n = s["scene"]["shear_box"]["e_n"]
+        if only is not None and abs(e_n - only) > 1e-9:
+            continue
         row = {"series": f"ed_mu_scan_e{e_n:g}", "stage": name, "family": "event_driven", "e_n": e_n,
                "phi": s["scene"]["shear_box"]["phi"], "seed": s["scene"]["run"]["seed"],
                "flow_state": s["flow_state"], "order": s.get("order"), "collisions": s["collisions"],
                "particles": s["particles"], "wall_s": s["wall_s"]}
         b = s["bulk"]
+        if b is None:  # a numerical failure (e.g. inelastic collapse): the row says so, no values
+            row["failure"] = s.get("failure", "")
+            row.update(provenance)
+            rows.append(row)
+            continue
         if "mu" in b:  # per block (binaries from 032505a on)
             row["mu.mean"], row["mu.err"] = b["mu"]["mean"], b["mu"]["err"]
         else:
