@@ -534,8 +534,7 @@ class Campaign:
             record["chute"] = {"stage": produce.name, "bulk": produce.summary["bulk"],
                                "flow_state": produce.summary["flow_state"], "chain_verdict": produce.chain_verdict}
         else:
-            record["chain_drift"] = dict(stage.chain, verdict=stage.chain_verdict) if stage.chain else \
-                {"verdict": stage.chain_verdict}
+            record["chain_drift"] = {**(stage.chain or {}), "verdict": stage.chain_verdict}
         write_atomic(os.path.join(self.results, stage.series.name, stage.name + ".json"),
                      json.dumps(record, indent=1, sort_keys=False) + "\n")
         row = {"series": stage.series.name, "stage": stage.name, "family": stage.series.family,

@@ -26,8 +26,11 @@ FlowSpeeds flow_speeds(const Particles& p, std::size_t skip) {
   const auto counted = [&](std::size_t i) { return i != skip && !p.frozen[i] && std::isfinite(norm2(p.velocity[i])); };
   FlowSpeeds f;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i)
-    if (counted(i)) f.mean += p.velocity[i], ++n;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (!counted(i)) continue;
+    f.mean += p.velocity[i];
+    ++n;
+  }
   if (n == 0) return f;
   f.mean *= 1.0 / static_cast<double>(n);
   for (std::size_t i = 0; i < p.n_owned; ++i)

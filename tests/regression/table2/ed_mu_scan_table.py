@@ -8,6 +8,7 @@ with its error propagated as if the two were independent (an upper bound: they m
 --e-n: only the boxes of that e_n (each e_n's scan was made with its own binary: e_n = 0.8 with
 032505a > ed_mu_scan.csv, 0.6 with 4c2ebbc > ed_mu_scan_e0.6.csv). The binary named in the
 provenance columns is $BAGNOLD, as for ed_mu_scan.sh."""
+import argparse
 import csv
 import glob
 import hashlib
@@ -23,13 +24,11 @@ import collect  # noqa: E402  (flatten)
 
 
 def main():
-    args = sys.argv[1:]
-    only = None
-    if "--e-n" in args:
-        i = args.index("--e-n")
-        only = float(args[i + 1])
-        del args[i:i + 2]
-    root = args[0] if args else "/work/campaign/ed_mu_scan"
+    p = argparse.ArgumentParser()
+    p.add_argument("root", nargs="?", default="/work/campaign/ed_mu_scan")
+    p.add_argument("--e-n", type=float, help="only the boxes of this e_n")
+    a = p.parse_args()
+    root, only = a.root, a.e_n
     binary = os.environ.get("BAGNOLD", "/work/campaign/bin/bagnold-032505a")
     with open(binary, "rb") as f:
         provenance = {"host": socket.gethostname(), "bagnold": binary, "bagnold_sha256": hashlib.sha256(f.read()).hexdigest()}

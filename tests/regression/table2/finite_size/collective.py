@@ -28,9 +28,10 @@ def share(profiles, checkpoint):
     width = y[1] - y[0]
     flow = frozen == 0
     rows = np.floor((x[flow, 1] - top) / width).astype(int)
+    v = v[flow]
     collective = thermal = 0.0
     for b in np.flatnonzero((y >= BULK[0]) & (y <= BULK[1])):
-        u = v[flow][rows == b]
+        u = v[rows == b]
         if len(u) < 5:
             continue
         off = u.mean(axis=0) - mean[b]
