@@ -36,6 +36,11 @@ A series is (family, e_n, theta), named <family>_e<e_n>_theta<theta>. Its stages
                      or "stop" (the series ends there). A segment that is "arrested" (and not
                      accepted) ends the series: an arrested bed does not start again by itself.
   k<K>_produce       production from the last segment's state (4 blocks for the error bars)
+  k<K>_relaxNN…,     after a produce whose chain verdict (below) is one of relax.again_after
+  k<K>_produce02…    (default "accelerating", "decelerating": the flow is still on its way), at
+                     most relax.tries (default 2) times in all: relax again from that produce's
+                     state, the segments numbered on, to the same rule and cap, and produce
+                     again; the last try is what the stiffness's row and its ED stage stand on
   k<K>_ed            (ed = true) the event-driven shear box at the produce's bulk phi
                      (bulk.phi.mean), the series' e_n, e_t = 1: only after a produce whose
                      chain verdict (below) is one of ed_run.accept (default "steady",
@@ -81,7 +86,8 @@ chunks of relax.chain_chunk (default 12.5 sqrt(d/g)) and longer, with its verdic
 tolerance relax.drift_per_production per production: steady, slow drift, accelerating,
 decelerating or unknown; one window's flow_state overstates its significance, see
 tests/regression/table2/verdict_noise.csv)
-and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed), replaced if there; see
+and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed), replacing the row of the
+same series and stiffness (a later try's produce replaces the earlier one's row; its json stays); see
 tests/regression/table2/README.md for the columns. Raw snapshots and checkpoints are never
 copied there.
 
@@ -212,6 +218,10 @@ def load_list(path):
     relax.setdefault("accept", ["steady"])
     relax.setdefault("chain_chunk", 12.5)
     relax.setdefault("not_relaxed", "produce")
+    relax.setdefault("again_after", ["accelerating", "decelerating"])
+    relax.setdefault("tries", 2)
+    if not isinstance(relax["tries"], int) or relax["tries"] < 1:
+        raise ValueError(f"{path}: relax.tries is a whole number >= 1")
     if relax["not_relaxed"] not in ("produce", "stop"):
         raise ValueError(f"{path}: relax.not_relaxed is 'produce' or 'stop'")
     for name in ("develop", "relax", "produce"):
@@ -412,47 +422,55 @@ class Campaign:
             return stages
         previous = develop
         for rank, k in enumerate(series.stiffness):
-            segments = []
-            while True:
-                seg = self.chute_stage(series, f"k{k}_relax{len(segments) + 1:02d}", "relax", k, rank,
-                                       {"length": relax["segment"], **relax}, previous.checkpoint())
-                stages.append(seg)
-                if seg.state != "done":
+            numbered = 0  # relax segments at this stiffness before this try
+            for attempt in range(1, relax["tries"] + 1):
+                segments = []
+                while True:
+                    seg = self.chute_stage(series, f"k{k}_relax{numbered + len(segments) + 1:02d}", "relax", k,
+                                           rank, {"length": relax["segment"], **relax}, previous.checkpoint())
+                    stages.append(seg)
+                    if seg.state != "done":
+                        return stages
+                    segments.append(seg)
+                    previous = seg
+                    verdict = (seg.summary or {}).get("flow_state", "unknown")
+                    relax_time = sum(s.steps * s.dt for s in segments)
+                    if verdict in relax["accept"] and slow_enough(seg.summary, relax, spec["produce"]):
+                        relaxed = True
+                        break
+                    if verdict == "arrested":
+                        seg.state, seg.note = "arrested", "arrested: the series ends here"
+                        return stages
+                    if len(segments) * relax["segment"] >= relax["cap"] * (1 - 1e-9):  # nominal lengths
+                        relaxed = False
+                        seg.state = "not relaxed"
+                        seg.note = f"no {'/'.join(relax['accept'])} verdict in {relax_time:.4g} sqrt(d/g)"
+                        break
+                if not relaxed and relax["not_relaxed"] == "stop":
                     return stages
-                segments.append(seg)
-                previous = seg
-                verdict = (seg.summary or {}).get("flow_state", "unknown")
-                relax_time = sum(s.steps * s.dt for s in segments)
-                if verdict in relax["accept"] and slow_enough(seg.summary, relax, spec["produce"]):
-                    relaxed = True
-                    break
-                if verdict == "arrested":
-                    seg.state, seg.note = "arrested", "arrested: the series ends here"
+                produce = self.chute_stage(series, f"k{k}_produce" + (f"{attempt:02d}" if attempt > 1 else ""),
+                                           "produce", k, rank, spec["produce"], previous.checkpoint())
+                produce.relax = {"relaxed": relaxed, "time": relax_time, "segments": len(segments),
+                                 "segment_length": relax["segment"], "cap": relax["cap"], "try": attempt,
+                                 "verdicts": [(s.summary or {}).get("flow_state") for s in segments],
+                                 "stages": [s.name for s in segments]}
+                stages.append(produce)
+                if produce.state != "done":
                     return stages
-                if len(segments) * relax["segment"] >= relax["cap"] * (1 - 1e-9):  # nominal lengths
-                    relaxed = False
-                    seg.state = "not relaxed"
-                    seg.note = f"no {'/'.join(relax['accept'])} verdict in {relax_time:.4g} sqrt(d/g)"
+                previous = produce
+                # Judged over the chain, not by the produce's own window (chain_drift.py): at the
+                # first stiffness every segment continues the develop, and so does a later try's
+                # first segment its previous produce; after a switch the first holds the
+                # relaxation and is left out.
+                judged = segments if rank == 0 or attempt > 1 else segments[1:]
+                produce.chain = chain_drift.chain_stats([chain_drift.window(x.out) for x in judged + [produce]],
+                                                        relax["chain_chunk"])
+                produce.chain_verdict = chain_drift.verdict(produce.chain, chain_tolerance(relax, spec["produce"]))
+                # A lucky steady window in a flow still on its way (the chain's drift significant and
+                # beyond the tolerance) relaxes again from the produce's state and produces anew.
+                if produce.chain_verdict not in relax["again_after"]:
                     break
-            if not relaxed and relax["not_relaxed"] == "stop":
-                return stages
-            produce = self.chute_stage(series, f"k{k}_produce", "produce", k, rank, spec["produce"],
-                                       previous.checkpoint())
-            produce.relax = {"relaxed": relaxed, "time": relax_time, "segments": len(segments),
-                             "segment_length": relax["segment"], "cap": relax["cap"],
-                             "verdicts": [(s.summary or {}).get("flow_state") for s in segments],
-                             "stages": [s.name for s in segments]}
-            stages.append(produce)
-            if produce.state != "done":
-                return stages
-            previous = produce
-            # Judged over the chain, not by the produce's own window (chain_drift.py): at the first
-            # stiffness every segment continues the develop; after a switch the first holds the
-            # relaxation and is left out.
-            produce.chain = chain_drift.chain_stats([chain_drift.window(x.out)
-                                                     for x in (segments if rank == 0 else segments[1:]) + [produce]],
-                                                    relax["chain_chunk"])
-            produce.chain_verdict = chain_drift.verdict(produce.chain, chain_tolerance(relax, spec["produce"]))
+                numbered += len(segments)
             if spec.get("ed") and produce.chain_verdict in spec["ed_run"]["accept"]:
                 stages.append(self.ed_stage(series, k, rank, produce))
         return stages
@@ -715,14 +733,15 @@ def running_elsewhere(out):
 
 
 def replace_row(path, row):
-    """Put row into the CSV at path, replacing the row of the same series and stage."""
+    """Put row into the CSV at path, replacing the row of the same series and stiffness (one row
+    per stiffness: a later try's produce replaces the earlier try's)."""
     rows = []
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
     except OSError:
         pass
-    rows = [r for r in rows if (r["series"], r["stage"]) != (row["series"], row["stage"])] + [row]
+    rows = [r for r in rows if (r["series"], float(r["k_n"])) != (row["series"], float(row["k_n"]))] + [row]
     columns = {}
     for r in rows:
         for key in r:

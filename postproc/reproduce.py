@@ -74,6 +74,12 @@ def stands(row):
     return row.get("chain.verdict") in STANDS
 
 
+def same_row(a, b):
+    """The same series and stiffness: the campaign keeps one produce row per stiffness (the last
+    try's) and runs at most one shear box there."""
+    return a["series"] == b["series"] and math.isclose(float(a["k_n"]), float(b["k_n"]))
+
+
 def as_collected(row, engine):
     """A campaign row with the scene columns figures.py reads."""
     out = dict(row)
@@ -103,8 +109,7 @@ def limit_table(de, ed, scan=()):
         stiffest = rows[-1]
         e_n = round(float(stiffest["e_n"]), 6)
         hard_phi = crossing(mu.get(e_n, []), math.tan(math.radians(float(stiffest["theta_deg"]))))
-        ed_row = next((r for r in ed if r["series"] == series and r["stage"] == stiffest["stage"].replace(
-            "_produce", "_ed")), None)
+        ed_row = next((r for r in ed if same_row(r, stiffest)), None)
         for name in LIMIT_OBSERVABLES:
             points = [(float(r["k_n"]), number(r, f"bulk.{name}.mean"), number(r, f"bulk.{name}.err")) for r in rows]
             points = [p for p in points if math.isfinite(p[1])]
@@ -275,8 +280,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
                         "agrees" if abs(phi - 0.5697) < math.hypot(0.0039, spread) else "disagrees"))
     # DE against ED at matched phi.
     for e in ed:
-        chute = next((r for r in de if r["series"] == e["series"] and r["stage"] == e["stage"].replace("_ed", "_produce")),
-                     None)
+        chute = next((r for r in de if same_row(r, e)), None)
         if not chute:
             continue
         parts = []

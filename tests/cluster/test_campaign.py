@@ -3,6 +3,7 @@
 """cluster/campaign.py on a tiny campaign (200 spheres on a 5 d x 5 d base, a few hundred to a
 few ten thousand steps per stage, a 100-sphere shear box): one series run to completion (develop,
 relax capped and "not relaxed", produce, ED at the measured phi) and run again without work;
+a series relaxed and produced a second time after its first produce's chain (as if) not bounded;
 a larger shear box then makes the ED stage stale, and a longer relax cap the produce; then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
 and interrupted, taken over by a background queue, stopped mid-produce with `campaign.py stop`
 and resumed: finished stages untouched, the interrupted ones continued from their checkpoints,
@@ -35,7 +36,10 @@ ED = {"set": ["shear_box.count=100", "shear_box.collisions_per_particle=20",
 def campaign_list(path, **changes):
     spec = {"family": "linear_frictionless", "scene": SCENE, "e_n": [0.8], "theta": [23], "stiffness": ["2e5"],
             "set": SMALL, "ed": True, "develop": {"steps": 2000, "set": DEVELOP_SETS},
-            "relax": {"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.05, "chain_chunk": 0.01},
+            # again_after = []: these runs are far too short for their chain verdict to be known
+            # in advance, so no try after the first unless a test asks for it.
+            "relax": {"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.05, "chain_chunk": 0.01,
+                      "again_after": []},
             "produce": {"length": 0.1, "sample": 0.005, "checkpoint": 0.05}, "ed_run": ED}
     spec.update(changes)
     with open(path, "w") as f:
@@ -46,6 +50,11 @@ def campaign_list(path, **changes):
 def journal(series_dir):
     with open(os.path.join(series_dir, "campaign.jsonl")) as f:
         return [json.loads(line) for line in f]
+
+
+def read_json(*path):
+    with open(os.path.join(*path)) as f:
+        return json.load(f)
 
 
 def files_of(folder):
@@ -182,7 +191,8 @@ class Campaign(unittest.TestCase):
 
         # A longer cap puts a third segment before the produce: the produce made from the second
         # is stale, not taken as done and not overwritten.
-        lst = campaign_list(lst, relax={"segment": 0.05, "cap": 0.15, "sample": 0.005, "checkpoint": 0.05})
+        lst = campaign_list(lst, relax={"segment": 0.05, "cap": 0.15, "sample": 0.005, "checkpoint": 0.05,
+                                        "again_after": []})
         produce = files_of(os.path.join(series, "k2e5_produce"))
         r = self.campaign("run", lst)
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
@@ -190,6 +200,37 @@ class Campaign(unittest.TestCase):
         self.assertEqual(files_of(os.path.join(series, "k2e5_produce")), produce)
         r = self.campaign("status", lst)
         self.assertRegex(r.stdout, r"k2e5_produce\s+stale\s.*k2e5_relax02/checkpoint.h5.*move the folder aside")
+
+    def test_a_produce_whose_chain_is_not_bounded_is_relaxed_and_produced_again(self):
+        # Every verdict counts as not bounded here, so the outcome does not hang on 0.05 sqrt(d/g)
+        # runs' verdicts: one segment (the cap), the produce, then the second and last try.
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"),
+                            relax={"segment": 0.05, "cap": 0.05, "sample": 0.005, "checkpoint": 0.05,
+                                   "chain_chunk": 0.005, "tries": 2,
+                                   "again_after": ["steady", "slow drift", "accelerating", "decelerating", "unknown"]})
+        r = self.campaign("run", lst, "--jobs", "2")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        series = os.path.join(self.root, "table2", "linear_frictionless_e0.8_theta23")
+        stages = ["develop", "k2e5_relax01", "k2e5_produce", "k2e5_relax02", "k2e5_produce02", "k2e5_ed"]
+        self.assertEqual([e["stage"] for e in journal(series) if e["event"] == "start"], stages)
+        self.assertTrue(read_json(series, "k2e5_relax02", "summary.json")["start"].endswith("k2e5_produce/checkpoint.h5"))
+        self.assertTrue(read_json(series, "k2e5_produce02", "summary.json")["start"].endswith("k2e5_relax02/checkpoint.h5"))
+        self.assertAlmostEqual(read_json(series, "k2e5_ed", "summary.json")["bulk"]["phi"]["mean"],
+                               read_json(series, "k2e5_produce02", "summary.json")["bulk"]["phi"]["mean"], places=9)
+        # One row per stiffness, the last try's; the first try's record stays beside it.
+        with open(os.path.join(self.results, "linear_frictionless.csv")) as f:
+            self.assertEqual([r["stage"] for r in csv.DictReader(f)], ["k2e5_produce02"])
+        records = os.path.join(self.results, "linear_frictionless_e0.8_theta23")
+        first, second = (read_json(records, f"{n}.json") for n in ("k2e5_produce", "k2e5_produce02"))
+        self.assertEqual((first["relaxation"]["try"], first["relaxation"]["stages"]), (1, ["k2e5_relax01"]))
+        self.assertEqual((second["relaxation"]["try"], second["relaxation"]["stages"]), (2, ["k2e5_relax02"]))
+        # The second try's chain: its own segment (it continues the produce: nothing left out) and itself.
+        self.assertEqual(second["chain_drift"]["windows"], 2)
+        self.assertEqual(second["provenance"]["chain"]["stages"], ["k2e5_relax02", "k2e5_produce02"])
+        self.assertEqual(read_json(records, "k2e5_ed.json")["chute"]["stage"], "k2e5_produce02")
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertNotIn(" start ", r.stdout)  # tries = 2: no third
 
     def test_the_committed_lists_start_every_series_from_an_existing_scene(self):
         folder = os.path.join(SOURCE, "cluster", "campaign")

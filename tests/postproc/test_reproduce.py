@@ -92,6 +92,17 @@ class Reproduce(unittest.TestCase):
         self.assertAlmostEqual(phi["limit"], 0.57, places=9)
         self.assertEqual(reproduce.state(rows[1]), "slow drift +1.0 ± 2.0 %/100")
 
+    def test_the_shear_box_belongs_to_the_last_try_at_its_stiffness(self):
+        rows = self.rows()
+        rows[-1]["stage"] = "k2e8_produce02"  # campaign.py produced 2e8 again after a chain not bounded
+        box = {"series": rows[-1]["series"], "stage": "k2e8_ed", "k_n": "200000000.0",
+               "bulk.B_yy.mean": "290.0", "bulk.B_yy.err": "3.0"}
+        b_yy = next(r for r in reproduce.limit_table(rows, [box]) if r["observable"] == "B_yy")
+        self.assertEqual((b_yy["ed"], b_yy["ed_err"]), (290.0, 3.0))
+        other = dict(box, series="linear_frictionless_e0.8_theta24")
+        b_yy = next(r for r in reproduce.limit_table(rows, [other]) if r["observable"] == "B_yy")
+        self.assertTrue(math.isnan(b_yy["ed"]))
+
     def test_claims_table_goes_between_the_markers(self):
         with tempfile.TemporaryDirectory() as tmp:
             doc = os.path.join(tmp, "doc.md")

@@ -45,14 +45,18 @@ def main():
     w.writerow(["series", "e_n", "theta_deg", "k_n", "phi", "chain_verdict", "ed_flow_state"] +
                [f"{engine}.{n}{part}" for n in BULK + WN for engine in ("de", "ed") for part in ("", ".err")])
     for ed_dir in sorted(glob.glob(os.path.join(root, "table2", "*", "k*_ed"))):
-        chute_dir = ed_dir[:-3] + "_produce"
+        series = os.path.basename(os.path.dirname(ed_dir))
+        k = os.path.basename(ed_dir)[1:-3]
+        # The campaign's records: the box's names the produce whose phi it took (a later try's,
+        # after a produce whose chain was not bounded), the produce's its chain verdict.
+        record = os.path.join(HERE, series, f"k{k}_ed.json")
+        chute = (read(record) if os.path.isfile(record) else {}).get("chute") or {}
+        chute_dir = os.path.join(os.path.dirname(ed_dir), chute.get("stage", f"k{k}_produce"))
         if not (os.path.isfile(os.path.join(ed_dir, "summary.json")) and os.path.isfile(os.path.join(chute_dir, "summary.json"))):
             continue
         ed, de = read(os.path.join(ed_dir, "summary.json")), read(os.path.join(chute_dir, "summary.json"))
-        series = os.path.basename(os.path.dirname(ed_dir))
-        k = os.path.basename(ed_dir)[1:-3]
-        record = os.path.join(HERE, series, f"k{k}_produce.json")  # the campaign's record: its chain verdict
-        verdict = (read(record).get("chain_drift") or {}).get("verdict", "") if os.path.isfile(record) else ""
+        produced = read(os.path.join(HERE, series, os.path.basename(chute_dir) + ".json"))
+        verdict = (produced.get("chain_drift") or {}).get("verdict", "")
         e_n, theta = re.search(r"_e([0-9.]+)_theta([0-9.]+)$", series).groups()
         row = [series, e_n, theta, k, f"{de['bulk']['phi']['mean']:.4f}", verdict, ed.get("flow_state", "")]
         de_wn = dict(zip(WN, wn_fit(chute_dir)))

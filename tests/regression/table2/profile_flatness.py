@@ -11,6 +11,7 @@ import argparse
 import csv
 import glob
 import os
+import re
 import sys
 
 import h5py
@@ -36,7 +37,9 @@ def main():
     w = csv.writer(sys.stdout)
     w.writerow(["series", "stage", "bins", "T_star.mean", "T_star.change", "T_star.change_err",
                 "D_star.mean", "D_star.change", "D_star.change_err", "phi.mean", "phi.change", "phi.change_err"])
-    for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_produce", "profiles.h5"))):
+    for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_produce*", "profiles.h5"))):
+        if not re.search(r"_produce([0-9][0-9])?$", os.path.dirname(path)):  # not a folder moved aside
+            continue
         with h5py.File(path, "r") as f:
             y, t, d, g, phi = (f[n][:] for n in ("y", "T", "D", "gammadot", "phi"))
         inside = (y >= a.bulk[0]) & (y <= a.bulk[1])

@@ -17,6 +17,8 @@ import os
 import re
 import sys
 
+HERE = os.path.dirname(os.path.abspath(__file__))
+
 
 def read(path):
     try:
@@ -26,13 +28,24 @@ def read(path):
         return None
 
 
+def shear_box(series, stage_dir):
+    """The summary of the shear box run at this produce's phi, if any: the campaign's record of
+    k<K>_ed names the produce (the last try's) it took phi from."""
+    k = re.match(r"k(.+?)_produce", os.path.basename(stage_dir))
+    record = read(os.path.join(HERE, series, f"k{k[1]}_ed.json")) if k else None
+    if not record or record["chute"]["stage"] != os.path.basename(stage_dir):
+        return None
+    return read(os.path.join(os.path.dirname(stage_dir), f"k{k[1]}_ed", "summary.json"))
+
+
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else "/work/campaign"
     w = csv.writer(sys.stdout)
     w.writerow(["series", "stage", "k_n", "phi", "phi.err", "coordination", "released_share", "released_share.err",
                 "B_yy", "B_yy.err", "ed.B_yy", "ed.B_yy.err", "B_yy.de_over_ed"])
     for series_dir in sorted(glob.glob(os.path.join(root, "table2", "*"))):
-        stages = sorted(glob.glob(os.path.join(series_dir, "k*_produce"))) + \
+        stages = sorted(d for d in glob.glob(os.path.join(series_dir, "k*_produce*"))
+                        if re.search(r"_produce([0-9][0-9])?$", d)) + \
             sorted(glob.glob(os.path.join(series_dir, "k2e8_relax[0-9][0-9]")))
         rows(w, os.path.basename(series_dir), series_dir, stages)
     for folder in sorted(glob.glob(os.path.join(root, "long_relax", "*_k2e8"))):
@@ -49,7 +62,7 @@ def rows(w, series, series_dir, stages):
         share_err = share * math.hypot(dis["released"]["err"] / dis["released"]["mean"],
                                        dis["total"]["err"] / dis["total"]["mean"])
         b = s["bulk"]
-        ed = read(os.path.join(re.sub(r"_produce$", "_ed", d), "summary.json")) if d.endswith("_produce") else None
+        ed = shear_box(series, d)
         ed_b = ed["bulk"]["B_yy"] if ed else None
         w.writerow([series, os.path.basename(d), f"{float(s['scene']['contact']['k_n']):.0e}".replace("e+0", "e"),
                     f"{b['phi']['mean']:.4f}", f"{b['phi']['err']:.4f}", f"{b['coordination']['mean']:.3f}",

@@ -25,18 +25,29 @@ import numpy as np  # noqa: E402
 
 
 def windows(series_dir, k, suffix=""):
-    """The chain at stiffness k in order: relax01, 02, ..., produce, up to the first not finished
-    (chain_drift.window: None)."""
-    names = sorted(glob.glob(os.path.join(series_dir, f"k{k}_relax[0-9][0-9]{suffix}"))) + \
-        [os.path.join(series_dir, f"k{k}_produce{suffix}")]
+    """The chain at stiffness k in time order, up to the first window not finished
+    (chain_drift.window: None): from relax01, each next window the one started from the last
+    one's checkpoint (relax segments, a produce, and after a produce whose chain was not bounded
+    campaign.py's relax segments and produce of the next try)."""
+    stages = {}
+    own = re.compile(rf"k{re.escape(k)}_(relax[0-9][0-9]|produce([0-9][0-9])?){re.escape(suffix)}$")
+    for d in glob.glob(os.path.join(series_dir, f"k{k}_*")):
+        if own.match(os.path.basename(d)) and os.path.isfile(os.path.join(d, "summary.json")):
+            with open(os.path.join(d, "summary.json")) as f:
+                summary = json.load(f)
+            # the folder it started from, by its name when it was made (aside folders took a suffix later)
+            parent = os.path.basename(os.path.dirname(summary.get("start", "").removeprefix("initial ")))
+            stages[parent] = (d, summary)
     out = []
-    for d in names:
+    name = os.path.basename(next((d for d, _ in stages.values() if d.endswith(f"_relax01{suffix}")), ""))
+    step = next(((d, s) for d, s in stages.values() if os.path.basename(d) == name), None)
+    while step:
+        d, summary = step
         w = chain_drift.window(d)
         if w is None:
             break
-        with open(os.path.join(d, "summary.json")) as f:
-            summary = json.load(f)
         out.append((summary.get("flow_state", ""), w, summary["bulk"]))
+        step = stages.get(os.path.basename(d)[: len(os.path.basename(d)) - len(suffix)])
     return out
 
 
