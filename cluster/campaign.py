@@ -16,7 +16,8 @@ and writes each result with its provenance as it finishes.
   --background  detach (new session, stdin closed); the queue writes ROOT/campaign.pid and
              appends its log to ROOT/campaign.log; `stop` ends it
   --bagnold  the binary (default $BAGNOLD, else build/release/bagnold of this checkout)
-  --series   only the series whose name matches GLOB (fnmatch)
+  --series   only the series whose name matches GLOB (fnmatch); repeated: any of them, run in
+             the order the lists give the series
   --dry-run  print what would be launched now, launch nothing
   --slurm    not yet (exit 2): a relax stage's next segment depends on the verdict of the last
              one, so a series cannot be one dependency chain of fixed jobs; run the queue on a node
@@ -245,13 +246,13 @@ class Series:
         return self.spec["scene"].format(k=k, e=fmt(self.e), theta=fmt(self.theta))
 
 
-def all_series(lists, pattern):
+def all_series(lists, patterns):
     out = []
     for spec in lists:
         for e in spec["e_n"]:
             for theta in spec["theta"]:
                 s = Series(spec, e, theta)
-                if fnmatch.fnmatch(s.name, pattern or "*"):
+                if any(fnmatch.fnmatch(s.name, p) for p in patterns or ["*"]):
                     out.append(s)
     return out
 
@@ -941,7 +942,7 @@ def main(argv=None):
             continue
         p.add_argument("lists", nargs="+", metavar="LIST")
         p.add_argument("--bagnold", default=default_bin)
-        p.add_argument("--series", default="*")
+        p.add_argument("--series", action="append")
         if name == "run":
             p.add_argument("--jobs", type=int, default=1)
             p.add_argument("--results", default=os.path.join(CHECKOUT, "tests", "regression", "table2"))

@@ -244,6 +244,15 @@ class Campaign(unittest.TestCase):
                 self.assertEqual(len(starts), len(spec["e_n"]) * len(spec["theta"]), r.stdout)
                 self.assertTrue(all(" develop (new" in line for line in starts), r.stdout)
 
+    def test_series_chosen_by_any_of_several_globs(self):
+        lst = os.path.join(SOURCE, "cluster", "campaign", "table2_linear_frictionless.toml")
+        r = self.campaign("run", lst, "--dry-run", "--jobs", "20", "--series", "*_e0.8_theta23",
+                          "--series", "*_e0.6_theta2[12]")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        starts = [line.split()[2] for line in r.stdout.splitlines() if line.startswith("would start")]
+        self.assertEqual(sorted(starts), ["linear_frictionless_e0.6_theta21", "linear_frictionless_e0.6_theta22",
+                                          "linear_frictionless_e0.8_theta23"])
+
     def test_a_stage_that_cannot_start_is_failed_and_the_queue_says_so(self):
         lst = campaign_list(os.path.join(self.tmp.name, "list.json"), stiffness=["9e9"])
         r = self.campaign("run", lst)
