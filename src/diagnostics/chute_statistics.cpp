@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace bagnold::diagnostics {
@@ -13,8 +14,10 @@ ChuteStatistics::ChuteStatistics(const config::Scene& scene, const BinSpec& bins
 }
 
 void ChuteStatistics::begin_sample(const dem::State& state) {
+  if (!sample_.empty()) throw std::logic_error("ChuteStatistics: a sample ended without merge_sample()");
   state_ = &state;
   scratch_ready_ = false;
+  sample_.assign(bins_.count * kSampleMoments, 0.0);
 }
 
 void ChuteStatistics::LargestTwo::add(const Vec3& force) {
@@ -129,7 +132,13 @@ void ChuteStatistics::end_sample(const dem::State& state) {
       open_.at(b, field::eta) += mw * eta;
       open_.at(b, field::eta + 1) += mw * eta * eta;
       open_.at(b, field::gravity) += fraction * gravity_power;
+      double* moments = &sample_[b * kSampleMoments];  // M, P, W, Q of this sample
+      moments[0] += mw;
+      moments[7] += mw * eta;
+      moments[8] += mw * mw;
       for (int k = 0; k < 3; ++k) {
+        moments[1 + k] += mw * u[k];
+        moments[4 + k] += mw * w[k];
         open_.at(b, field::momentum + k) += mw * u[k];
         open_.at(b, field::spin + k) += mw * w[k];
         open_.at(b, field::momentum_eta + k) += mw * u[k] * eta;
@@ -176,6 +185,32 @@ void ChuteStatistics::end_sample(const dem::State& state) {
   scratch_ready_ = false;
 }
 
+void ChuteStatistics::merge_sample(const SumAll& sum_all) {
+  std::vector<double> all = sample_;
+  sum_all(all);
+  for (std::size_t b = 0; b < bins_.count; ++b) {
+    const double* g = &all[b * kSampleMoments];
+    const double mine = sample_[b * kSampleMoments];
+    if (!(g[0] > 0.0) || mine == 0.0) continue;
+    // The bin's terms, from its sums over all ranks, shared by mass: summed over ranks they are
+    // the terms once, whatever the decomposition.
+    const double share = mine / g[0];
+    const double *p = g + 1, *w = g + 4, q = g[7];
+    static constexpr int kA[6] = {0, 1, 2, 0, 0, 1}, kB[6] = {0, 1, 2, 1, 2, 2};
+    for (int k = 0; k < 6; ++k) {
+      open_.at(b, field::own_mean + k) += share * p[kA[k]] * p[kB[k]] / g[0];
+      open_.at(b, field::own_mean + 6 + k) += share * w[kA[k]] * w[kB[k]] / g[0];
+    }
+    for (int k = 0; k < 3; ++k) {
+      open_.at(b, field::own_mean + 12 + k) += share * p[k] * q / g[0];
+      open_.at(b, field::own_mean + 15 + k) += share * w[k] * q / g[0];
+    }
+    open_.at(b, field::own_mean + 18) += share * q * q / g[0];
+    open_.at(b, field::own_mean + 19) += share * g[8] / g[0];
+  }
+  sample_.clear();
+}
+
 void ChuteStatistics::close_block() {
   blocks_.push_back(open_);
   open_ = BinSums(bins_.count);
@@ -192,6 +227,30 @@ std::vector<double> ChuteStatistics::pack() const {
     out.insert(out.end(), {series_[k].time, series_[k].kinetic_energy, series_[k].mass_flux, flowing_[k]});
   }
   return out;
+}
+
+bool widen_packed_statistics(std::vector<double>& packed, std::size_t bins) {
+  const std::size_t old_fields = field::count - field::own_mean_fields;
+  const std::size_t old_block = bins * old_fields + bed::count + 1, block = BinSums(bins).values().size();
+  if (packed.size() < 2 || !(packed[0] >= 0.0 && packed[1] >= 0.0) || packed[0] > packed.size() ||
+      packed[1] > packed.size())
+    return false;
+  const auto n_blocks = static_cast<std::size_t>(packed[0]);
+  const auto n_series = static_cast<std::size_t>(packed[1]);
+  if (packed.size() != 2 + n_blocks + old_block * (n_blocks + 1) + 4 * n_series) return false;
+  std::vector<double> out(packed.begin(), packed.begin() + static_cast<std::ptrdiff_t>(2 + n_blocks));
+  auto it = packed.begin() + static_cast<std::ptrdiff_t>(2 + n_blocks);
+  for (std::size_t k = 0; k <= n_blocks; ++k) {
+    std::vector<double> widened(block, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t b = 0; b < bins; ++b, it += static_cast<std::ptrdiff_t>(old_fields))
+      std::copy(it, it + static_cast<std::ptrdiff_t>(old_fields), widened.begin() + static_cast<std::ptrdiff_t>(b * field::count));
+    std::copy(it, it + static_cast<std::ptrdiff_t>(bed::count + 1), widened.end() - static_cast<std::ptrdiff_t>(bed::count + 1));
+    it += static_cast<std::ptrdiff_t>(bed::count + 1);
+    out.insert(out.end(), widened.begin(), widened.end());
+  }
+  out.insert(out.end(), it, packed.end());
+  packed = std::move(out);
+  return true;
 }
 
 bool ChuteStatistics::unpack(const std::vector<double>& in) {
@@ -226,6 +285,7 @@ bool ChuteStatistics::unpack(const std::vector<double>& in) {
 }
 
 Reduced ChuteStatistics::reduce(const SumAll& sum_all) const {
+  if (!sample_.empty()) throw std::logic_error("ChuteStatistics: a sample ended without merge_sample()");
   const std::size_t per_block = open_.values().size();
   const std::size_t n = series_.size();
   std::vector<double> flat;

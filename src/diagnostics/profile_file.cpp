@@ -41,6 +41,8 @@ io::ProfileFile profile_file(const Reduced& r, const std::string& scene_toml) {
   add("gammadot", {n}, p.gammadot, "dU/dy, central differences");
   add("spin", {n, 3}, flatten(p.spin), "mean angular velocity Omega");
   add("T", {n}, p.temperature, "granular temperature of Eq. 5, translational + rotational");
+  add("T_own", {n}, p.temperature_own,
+      "T about each sample's own bin mean flow, not the production's mean profile (bins moving as a whole left out)");
   add("anisotropy", {n, 6}, flatten(p.anisotropy),
       "m<u'_x^2>/T, m<u'_y^2>/T, m<u'_z^2>/T, I<w'_x^2>/T, I<w'_y^2>/T, I<w'_z^2>/T (Fig. 15)");
   add("sigma", {n, 3, 3}, flatten(p.sigma),

@@ -22,6 +22,27 @@ Tensor full(const std::array<double, 6>& s) {
 
 double ratio(double num, double den) { return den > 0.0 ? num / den : kNaN; }
 
+// T about each sample's own mean flow in bin b: the within-sample least-squares line through the
+// velocities (and spins) against eta, pooled over the samples,
+//   sum_s sum_i m (u - U_s - B (eta - eta_s))^2 = C - B^2 V,
+// C = sum m u^2 - sum_s P_s^2/M_s, V = sum m eta^2 - sum_s Q_s^2/M_s, B = (sum m u eta - sum_s P_s Q_s/M_s)/V.
+// Each sample's mean takes sum (w m)^2 / M of the bin's weight (for n equal particles, one of n):
+// the expectation of C is m <u'^2> (M - sum_s S_s/M_s), so that, not M, divides it. Without it, T
+// about the mean of a bin of 50 spheres reads 2 % low.
+double own_temperature(const BinSums& sums, std::size_t b) {
+  const double number = (sums.at(b, field::mass) - sums.at(b, field::own_mean + 19)) / kMass;
+  const double v = sums.at(b, field::eta + 1) - sums.at(b, field::own_mean + 18);
+  double six_t = 0.0;
+  for (int k = 0; k < 3; ++k) {  // the diagonal: xx, yy, zz
+    const double cu = sums.at(b, field::velocity2 + k) - sums.at(b, field::own_mean + k);
+    const double cw = sums.at(b, field::spin2 + k) - sums.at(b, field::own_mean + 6 + k);
+    const double xu = sums.at(b, field::momentum_eta + k) - sums.at(b, field::own_mean + 12 + k);
+    const double xw = sums.at(b, field::spin_eta + k) - sums.at(b, field::own_mean + 15 + k);
+    six_t += (v > 0.0 ? cu - xu * xu / v : cu) + (kInertia / kMass) * (v > 0.0 ? cw - xw * xw / v : cw);
+  }
+  return six_t / (6.0 * number);
+}
+
 }  // namespace
 
 Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt) {
@@ -35,6 +56,7 @@ Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt) {
   p.gammadot.resize(n);
   p.spin.resize(n);
   p.temperature.resize(n);
+  p.temperature_own.resize(n);
   p.anisotropy.resize(n);
   p.sigma.resize(n);
   p.sigma_kinetic.resize(n);
@@ -88,6 +110,7 @@ Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt) {
     // Eq. 5: 6T = <m u'^2 + I w'^2> per particle.
     const double six_t = kin_u[xx] + kin_u[yy] + kin_u[zz] + kin_w[xx] + kin_w[yy] + kin_w[zz];
     p.temperature[b] = filled ? six_t / (6.0 * number) : kNaN;
+    p.temperature_own[b] = filled ? own_temperature(sums, b) : kNaN;
     for (int k = 0; k < 3; ++k) {  // Fig. 15
       p.anisotropy[b][k] = filled ? kin_u[k] / (number * p.temperature[b]) : kNaN;
       p.anisotropy[b][3 + k] = filled ? kin_w[k] / (number * p.temperature[b]) : kNaN;

@@ -77,7 +77,10 @@ Outcome run(const config::Scene& scene, const dem::State& from, parallel::Commun
     const bool sample = stats && n % 25 == 24;
     if (sample) stats->begin_sample(r.state);
     engine.step(sample ? stats : nullptr);
-    if (sample) stats->end_sample(r.state);
+    if (sample) {
+      stats->end_sample(r.state);
+      stats->merge_sample([&comm](std::vector<double>& v) { comm.sum(v); });
+    }
     r.max_imbalance = std::max(r.max_imbalance, engine.imbalance());
   }
   engine.store();

@@ -60,7 +60,15 @@ inline constexpr std::size_t contact_stress = 72;// sum r_ij,a F_ij,b, branch pa
 inline constexpr std::size_t dissipation = 81;// power: normal, tangential dashpot, slip, released (4)
 inline constexpr std::size_t collisions = 85;// new contacts, at the contact point
 inline constexpr std::size_t wn = 86;       // their w_n histogram (kRawBins + 1)
-inline constexpr std::size_t count = wn + kRawBins + 1;
+// Each sample's own bin mean (over all ranks: ChuteStatistics::merge_sample), with that sample's
+// M = sum w m, P = sum w m u, W = sum w m omega, Q = sum w m eta, S = sum (w m)^2: sum over samples
+// of P_a P_b / M (6, Sym), W_a W_b / M (6), P_a Q / M (3), W_a Q / M (3), Q^2 / M (1), S / M (1,
+// the degrees of freedom the sample's mean takes). The fluctuations about the production's mean
+// profile (Eq. 5) count a bin's motion as a whole from sample to sample; these give them about
+// each sample's own mean (Profiles::temperature_own).
+inline constexpr std::size_t own_mean = wn + kRawBins + 1;
+inline constexpr std::size_t own_mean_fields = 20;
+inline constexpr std::size_t count = own_mean + own_mean_fields;
 }  // namespace field
 
 // Whole-bed sums, after the bins.

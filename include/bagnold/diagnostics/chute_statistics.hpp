@@ -2,12 +2,15 @@
 // Height-binned statistics of a chute flow (Sec. III-VI), accumulated on sampling steps:
 //
 //   stats.begin_sample(state);  engine.step(&stats);  stats.end_sample(state);
+//   stats.merge_sample(sum_all);  (collective)
 //
 // The engine reports every touching pair to contact() during the step; end_sample() then reads
 // the particles (positions, velocities and spins of the same instant as the contacts). Other
 // steps run without a sink and cost nothing here. Each rank sums its own particles and contacts;
 // reduce() sums across ranks once, when results are written, through a callable the app gives
-// (an MPI_Allreduce in place; the identity on one rank), so nothing here knows MPI.
+// (an MPI_Allreduce in place; the identity on one rank), so nothing here knows MPI. The one
+// exception is merge_sample(): each sample's bin masses and momenta summed over ranks (9 numbers a
+// bin), for the fluctuations about that sample's own bin mean (bin_sums.hpp field::own_mean).
 //
 // Contract with the halo: a pair (i, j) with j a periodic image of a particle of this rank
 // (ghost_source[j] >= 0) is reported once and fills both particles' contact statistics. A pair
@@ -61,6 +64,12 @@ struct Reduced {
   BinSums total() const;  // all samples, closed blocks and open
 };
 
+// A pack() written before the sums of field::own_mean existed (bin_sums.hpp), laid out again for
+// `bins` bins with those sums NaN: the samples before it have no own-mean temperature, so a run
+// continued from it reports none (null), and nothing else changes. False, untouched, when
+// `packed` is not of that older layout.
+bool widen_packed_statistics(std::vector<double>& packed, std::size_t bins);
+
 class ChuteStatistics final : public dem::ContactSink {
  public:
   ChuteStatistics(const config::Scene& scene, const BinSpec& bins);
@@ -70,6 +79,8 @@ class ChuteStatistics final : public dem::ContactSink {
                const contact::PairForce& f, bool is_new) override;
   void contact_ended(std::size_t i, std::size_t j, const Vec3& r_ij, double released) override;
   void end_sample(const dem::State& state);
+  // Collective: every rank calls it after end_sample(), with the same callable as reduce().
+  void merge_sample(const SumAll& sum_all);
   void close_block();
 
   std::size_t samples() const { return series_.size(); }
@@ -113,6 +124,9 @@ class ChuteStatistics final : public dem::ContactSink {
   const dem::State* state_ = nullptr;
   std::vector<Scratch> scratch_;
   bool scratch_ready_ = false;
+  // This sample's sums per bin on this rank, for merge_sample(): M, P (3), W (3), Q, S.
+  static constexpr std::size_t kSampleMoments = 9;
+  std::vector<double> sample_;
 };
 
 }  // namespace bagnold::diagnostics

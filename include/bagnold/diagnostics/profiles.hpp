@@ -29,6 +29,10 @@ struct Profiles {
   std::vector<double> gammadot;              // dU/dy, central differences
   std::vector<std::array<double, 3>> spin;   // mean angular velocity Omega
   std::vector<double> temperature;           // T of Eq. 5 (translational + rotational)
+  // T about each sample's own bin mean flow (its mean and the within-bin shear of that sample):
+  // without the bin's motion as a whole from sample to sample, which T counts and which falls
+  // with the box size (2000 against 8000 spheres: tests/regression/table2/finite_size).
+  std::vector<double> temperature_own;
   std::vector<std::array<double, 6>> anisotropy;  // m<u'_a^2>/T, I<w'_a^2>/T, a = x,y,z (Fig. 15)
   std::vector<Tensor> sigma, sigma_kinetic, sigma_contact;
   std::vector<std::array<double, 4>> dissipation_parts;  // normal, tangential dashpot, slip, released

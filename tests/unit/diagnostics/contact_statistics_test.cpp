@@ -25,6 +25,7 @@ TEST(ContactStatistics, HandBuiltConfiguration) {
   test::report(stats, s, 4, 5, 1.0);                     // on 4: (1, 0, 0)
   test::report(stats, s, 4, 6, 0.4, {0.0, 0.0, 0.3});    // on 4: (-0.4, 0, 0.3), |F| = 0.5
   stats.end_sample(s);
+  stats.merge_sample([](std::vector<double>&) {});  // one rank
 
   const auto v = bulk_values(stats.reduce([](std::vector<double>&) {}).total(), stats.bins(),
                              scene.resolved.dt, scene.diagnostics.bulk);
@@ -53,12 +54,14 @@ TEST(ContactStatistics, ForceRatioVariants) {
   test::report(stats, s, 0, 2, 2.0, {1.5, 0.0, 0.0});  // on 0: (1.5, -2, 0), |F| = 2.5
   test::report(stats, s, 0, 3, -0.5);                  // on 0: (0, 0, -0.5)
   stats.end_sample(s);
+  stats.merge_sample([](std::vector<double>&) {});  // one rank
   stats.close_block();
   stats.begin_sample(s);
   test::report(stats, s, 0, 1, 3.0);
   test::report(stats, s, 0, 2, 2.0, {1.5, 0.0, 0.0});
   test::report(stats, s, 0, 3, -0.5);
   stats.end_sample(s);
+  stats.merge_sample([](std::vector<double>&) {});  // one rank
   stats.close_block();
   const nlohmann::json j = force_variants_json(stats.reduce([](std::vector<double>&) {}));
   auto mean = [&](const char* variant, const char* value) { return j[variant][value]["mean"].get<double>(); };

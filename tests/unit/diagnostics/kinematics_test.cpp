@@ -47,6 +47,7 @@ TEST(Kinematics, PrescribedShearFlowComesBack) {
       fill_sample(s, rng);
       stats.begin_sample(s);
       stats.end_sample(s);
+      stats.merge_sample([](std::vector<double>&) {});  // one rank
     }
     stats.close_block();
   }
@@ -101,6 +102,7 @@ TEST(Kinematics, TemperatureDoesNotDependOnTheBinWidth) {
       fill_sample(s, rng);
       stats.begin_sample(s);
       stats.end_sample(s);
+      stats.merge_sample([](std::vector<double>&) {});  // one rank
     }
     const Reduced r = stats.reduce([](std::vector<double>&) {});
     const auto v = bulk_values(r.total(), r.bins, r.dt, r.bulk);
@@ -152,6 +154,134 @@ TEST(Collisions, HistogramIsThePairDistribution) {
   const std::vector<double> f = scaled_wn_density(sums, p, 0, 1);
   EXPECT_NEAR(f[10] / f[20], 2.0125 / 1.0125, 1e-9);
   EXPECT_NEAR((f[10] + f[20]) * (kScaledMax / kScaledBins), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace bagnold::diagnostics
+
+namespace bagnold::diagnostics {
+namespace {
+
+// The whole flow moving as one from sample to sample (an offset a_s of the velocity, the same at
+// every height, as a small box's collective motion): T about the production's mean profile (Eq. 5)
+// counts it, m <a^2>/6 more per particle; T about each sample's own bin mean (T_own) does not, and
+// reads the thermal T within 0.5 % at every bin width. Over 4 ranks (particles dealt round-robin,
+// merge_sample's collective played by hand) the own-mean sums are those of one rank.
+TEST(Kinematics, OwnMeanTemperatureLeavesOutTheBinsMotionAsAWhole) {
+  const double ux2 = kSpreadU * kSpreadU * (1.0 + kCorrelation * kCorrelation);
+  const double uy2 = kSpreadU * kSpreadU, w2 = kInertia * kSpreadW * kSpreadW;
+  const double thermal = (ux2 + 2.0 * uy2 + 3.0 * w2) / 6.0;
+  constexpr double kCollectiveX = 0.3, kCollectiveZ = 0.2;
+  const double collective = kMass * (kCollectiveX * kCollectiveX + kCollectiveZ * kCollectiveZ) / 6.0;
+  for (const double width : {0.5, 1.0, 2.0}) {
+    config::Scene scene = test::linear_scene(2e5, 0.8);
+    scene.diagnostics.bulk = {3.0, 37.0};
+    const BinSpec bins{0.0, width, static_cast<std::size_t>(kHeight / width), kLx, kLz};
+    constexpr int kRanks = 4;
+    std::vector<ChuteStatistics> rank(kRanks, ChuteStatistics(scene, bins));
+    ChuteStatistics one(scene, bins);
+    dem::State s = test::state_with(std::vector<Vec3>(kCount), kLx, kLz);
+    std::vector<dem::State> part(kRanks, test::state_with(std::vector<Vec3>(kCount / kRanks), kLx, kLz));
+    std::mt19937_64 rng(13);
+    std::normal_distribution<double> offset(0.0, 1.0);
+    for (int k = 0; k < 400; ++k) {
+      fill_sample(s, rng);
+      const Vec3 a{kCollectiveX * offset(rng), 0.0, kCollectiveZ * offset(rng)};
+      for (std::size_t i = 0; i < kCount; ++i) {
+        s.particles.velocity[i] = s.particles.velocity[i] + a;
+        Particles& q = part[i % kRanks].particles;
+        q.position[i / kRanks] = s.particles.position[i];
+        q.velocity[i / kRanks] = s.particles.velocity[i];
+        q.spin[i / kRanks] = s.particles.spin[i];
+      }
+      one.begin_sample(s);
+      one.end_sample(s);
+      one.merge_sample([](std::vector<double>&) {});  // one rank
+      std::vector<double> sums;
+      for (int r = 0; r < kRanks; ++r) {
+        rank[r].begin_sample(part[r]);
+        rank[r].end_sample(part[r]);
+        ChuteStatistics copy = rank[r];
+        copy.merge_sample([&](std::vector<double>& v) {
+          if (sums.empty()) sums.assign(v.size(), 0.0);
+          for (std::size_t j = 0; j < v.size(); ++j) sums[j] += v[j];
+        });
+      }
+      for (int r = 0; r < kRanks; ++r) rank[r].merge_sample([&](std::vector<double>& v) { v = sums; });
+    }
+    const Reduced r = one.reduce([](std::vector<double>&) {});
+    const Profiles p = compute_profiles(r.total(), r.bins, r.dt);
+    const auto [first, last] = bulk_bins(r.bins, r.bulk);
+    double t = 0.0, t_own = 0.0;
+    for (std::size_t b = first; b < last; ++b) {
+      t += p.temperature[b] / static_cast<double>(last - first);
+      t_own += p.temperature_own[b] / static_cast<double>(last - first);
+    }
+    EXPECT_NEAR(t_own, thermal, 0.005 * thermal) << "width " << width;
+    EXPECT_NEAR(t, thermal + collective, 0.02 * (thermal + collective)) << "width " << width;
+    const auto v = bulk_values(r.total(), r.bins, r.dt, r.bulk);
+    EXPECT_NEAR(v[bulk_index("T_star_own")], thermal / (kGammadot * kGammadot), 0.005 * thermal / 0.25) << width;
+
+    // The same sums over 4 ranks: each own-mean entry of every bin within rounding of one rank's.
+    std::vector<double> from[kRanks];
+    for (int k = 1; k < kRanks; ++k) rank[k].reduce([&](std::vector<double>& x) { from[k] = x; });
+    const Reduced split = rank[0].reduce([&](std::vector<double>& x) {
+      for (int k = 1; k < kRanks; ++k)
+        for (std::size_t j = 0; j < x.size(); ++j) x[j] += from[k][j];
+    });
+    const BinSums whole = r.total(), parts = split.total();
+    for (std::size_t b = 0; b < bins.count; ++b)
+      for (std::size_t f = field::own_mean; f < field::count; ++f)
+        EXPECT_NEAR(parts.at(b, f), whole.at(b, f), 1e-9 * (1.0 + std::abs(whole.at(b, f)))) << b << " " << f;
+  }
+}
+
+// A checkpoint's statistics written before the own-mean sums existed continue: widened, they
+// unpack, every older sum kept and the own-mean sums NaN (so T_own reads null, not a wrong number).
+TEST(Kinematics, OlderPackedStatisticsWidenWithOwnMeanSumsNaN) {
+  config::Scene scene = test::linear_scene(2e5, 0.8);
+  const BinSpec bins{0.0, 1.0, 40, kLx, kLz};
+  ChuteStatistics stats(scene, bins);
+  dem::State s = test::state_with(std::vector<Vec3>(kCount), kLx, kLz);
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 6; ++k) {
+    fill_sample(s, rng);
+    stats.begin_sample(s);
+    stats.end_sample(s);
+    stats.merge_sample([](std::vector<double>&) {});  // one rank
+    if (k == 2) stats.close_block();
+  }
+  const std::vector<double> now = stats.pack();
+  std::vector<double> same = now;
+  EXPECT_FALSE(widen_packed_statistics(same, bins.count));
+  EXPECT_EQ(same, now);
+  // The older layout: each bin's sums without the own-mean fields.
+  const std::size_t block = BinSums(bins.count).values().size(), blocks = 1;
+  std::vector<double> old(now.begin(), now.begin() + 2 + blocks);
+  for (std::size_t k = 0; k <= blocks; ++k) {
+    const auto at = now.begin() + static_cast<std::ptrdiff_t>(2 + blocks + k * block);
+    for (std::size_t b = 0; b < bins.count; ++b)
+      old.insert(old.end(), at + static_cast<std::ptrdiff_t>(b * field::count),
+                 at + static_cast<std::ptrdiff_t>(b * field::count + field::own_mean));
+    old.insert(old.end(), at + static_cast<std::ptrdiff_t>(bins.count * field::count), at + static_cast<std::ptrdiff_t>(block));
+  }
+  old.insert(old.end(), now.begin() + static_cast<std::ptrdiff_t>(2 + blocks + (blocks + 1) * block), now.end());
+  ChuteStatistics restored(scene, bins);
+  EXPECT_FALSE(restored.unpack(old));
+  ASSERT_TRUE(widen_packed_statistics(old, bins.count));
+  ASSERT_TRUE(restored.unpack(old));
+  const std::vector<double> again = restored.pack();
+  ASSERT_EQ(again.size(), now.size());
+  std::size_t nan = 0;
+  for (std::size_t k = 0; k < now.size(); ++k) {
+    if (std::isnan(again[k])) ++nan;
+    else EXPECT_EQ(again[k], now[k]) << "entry " << k;
+  }
+  EXPECT_EQ(nan, (blocks + 1) * bins.count * field::own_mean_fields);
+  const Reduced r = restored.reduce([](std::vector<double>&) {});
+  const auto v = bulk_values(r.total(), r.bins, r.dt, r.bulk);
+  EXPECT_TRUE(std::isnan(v[bulk_index("T_star_own")]));
+  EXPECT_TRUE(std::isfinite(v[bulk_index("T_star")]));
 }
 
 }  // namespace

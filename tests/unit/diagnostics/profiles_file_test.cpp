@@ -24,6 +24,7 @@ Reduced small_reduced() {
   stats.begin_sample(s);
   test::report(stats, s, 0, 1, 2.0, {}, true, -0.3);
   stats.end_sample(s);
+  stats.merge_sample([](std::vector<double>&) {});  // one rank
   return stats.reduce([](std::vector<double>&) {});
 }
 

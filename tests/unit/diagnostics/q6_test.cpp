@@ -93,6 +93,7 @@ TEST(Q6, FccCrystalThroughTheSink) {
       stats.contact(i, j, r, g, f, false);
     }
   stats.end_sample(s);
+  stats.merge_sample([](std::vector<double>&) {});  // one rank
   const auto values = bulk_values(stats.reduce([](std::vector<double>&) {}).total(), stats.bins(),
                                   scene.resolved.dt, scene.diagnostics.bulk);
   EXPECT_NEAR(values[bulk_index("q6")], 0.57452, 5e-5);

@@ -60,6 +60,7 @@ TEST(Split, TwoRanksSumToOne) {
   one.begin_sample(all);
   for (const Pair& c : pairs) report(one, all.particles, c.i, c.j, c, 1.0);
   one.end_sample(all);
+  one.merge_sample([](std::vector<double>&) {});  // one rank
   const Reduced whole = one.reduce([](std::vector<double>&) {});
 
   // Rank r owns the particles with x < 5 (r = 0) or x >= 5 (r = 1), then foreign ghosts.
@@ -102,6 +103,17 @@ TEST(Split, TwoRanksSumToOne) {
     }
     rank[r]->end_sample(part[r]);
   }
+  // merge_sample's collective, played by hand: each rank's sample sums are taken first, then
+  // every rank merges with their sum.
+  std::vector<double> sample_sums[2];
+  for (int r = 0; r < 2; ++r) {
+    ChuteStatistics copy = *rank[r];
+    copy.merge_sample([&](std::vector<double>& v) { sample_sums[r] = v; });
+  }
+  for (int r = 0; r < 2; ++r)
+    rank[r]->merge_sample([&](std::vector<double>& v) {
+      for (std::size_t k = 0; k < v.size(); ++k) v[k] = sample_sums[0][k] + sample_sums[1][k];
+    });
   std::vector<double> from_rank1;
   rank1.reduce([&](std::vector<double>& v) { from_rank1 = v; });
   const Reduced split = rank0.reduce([&](std::vector<double>& v) {

@@ -57,6 +57,7 @@ TEST(StaticStress, HandBuiltColumnsCarryTheirWeight) {
     test::report(stats, s, i, i - 1, above * std::cos(theta), {-above * std::sin(theta), 0.0, 0.0});
   }
   stats.end_sample(s);
+  stats.merge_sample([](std::vector<double>&) {});  // one rank
   const Profiles p = compute_profiles(stats.reduce([](std::vector<double>&) {}).total(), bins, 1.0);
   const std::vector<double> w = weight_above(s.particles, bins);
   for (std::size_t b = 0; b < 11; ++b) {
@@ -83,6 +84,7 @@ TEST(StaticStress, PouredPackingCarriesItsWeight) {
     stats.begin_sample(s);
     engine.step(&stats);
     stats.end_sample(s);
+    stats.merge_sample([](std::vector<double>&) {});  // one rank
   }
   ASSERT_LT(setup::kinetic_energy_per_particle(s.particles), 1e-5);
   const Profiles p =
