@@ -4,12 +4,13 @@
 # repeated 2 x 2 onto the paper's 20 d x 10 d base (8000 spheres), relaxed for the copies to part,
 # then produced with the campaign's produce settings (samples every 0.01 sqrt(d/g), checkpoints
 # every 5). Resumable: run it again.
-#   finite_size.sh [SERIES K RELAX PRODUCE]   (default: linear_frictionless_e0.8_theta24 2e5 100 100)
-# RELAX, PRODUCE in sqrt(d/g); the run's folder is ROOT/finite_size/<SERIES without its family>_k<K>.
+#   finite_size.sh [SERIES K RELAX PRODUCE [NAME]]   (default: linear_frictionless_e0.8_theta24 2e5 100 100 produce)
+# RELAX, PRODUCE in sqrt(d/g); the run's folder is ROOT/finite_size/<SERIES without its family>_k<K>,
+# the production's NAME in it (own_mean.sh produces again under another name).
 set -euo pipefail
 checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
 B=${BAGNOLD:-$checkout/build/release/bagnold}
-series=${1:-linear_frictionless_e0.8_theta24} K=${2:-2e5} relax=${3:-100} produce=${4:-100}
+series=${1:-linear_frictionless_e0.8_theta24} K=${2:-2e5} relax=${3:-100} produce=${4:-100} name=${5:-produce}
 tag=${series#linear_frictionless_}            # e0.8_theta24
 e=${tag%%_*} theta=${tag##*theta}
 S=$checkout/input/table2/linear_frictionless/k${K}_${e}_theta${theta}.toml
@@ -28,4 +29,4 @@ go() {  # name steps initial
   else nice $B run $S --out $D/$1 "${SETS[@]}" --set run.steps=$2 --set run.initial=\"$3\" > $D/$1.log 2>&1; fi
 }
 go relax $(steps $relax) $source/checkpoint.h5
-go produce $(steps $produce) $D/relax/checkpoint.h5
+go $name $(steps $produce) $D/relax/checkpoint.h5
