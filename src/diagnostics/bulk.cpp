@@ -70,7 +70,8 @@ std::vector<double> bulk_values(const BinSums& sums, const BinSpec& bins, double
         2.0 * p.collision_frequency[b] / g,
         p.anisotropy[b][0], p.anisotropy[b][1], p.anisotropy[b][2],
         p.anisotropy[b][3], p.anisotropy[b][4], p.anisotropy[b][5],
-        p.temperature_own[b] / g2};
+        p.temperature_own[b] / g2,
+        p.dissipation[b] / std::pow(p.temperature_own[b], 1.5)};
     for (std::size_t k = 0; k < per_bin.size(); ++k) per_bin[k].push_back(values[k]);
   }
 

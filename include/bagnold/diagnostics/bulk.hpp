@@ -24,11 +24,12 @@
 namespace bagnold::diagnostics {
 
 // The order of bulk_values(); "Z0".."Z3plus" and "aniso_*" are grouped in the JSON.
-inline constexpr std::array<std::string_view, 27> kBulkNames = {
+inline constexpr std::array<std::string_view, 28> kBulkNames = {
     "phi", "phi_spread", "coordination", "Z0", "Z1", "Z2", "Z3plus", "force_ratio",
     "force_cosine", "q6", "T_star", "D_star", "B_xx", "B_yy", "B_zz", "B_xy",
     "tan_theta_measured", "omega_ratio", "nu_star", "collision_rate_star",
-    "aniso_u_x", "aniso_u_y", "aniso_u_z", "aniso_omega_x", "aniso_omega_y", "aniso_omega_z", "T_star_own"};
+    "aniso_u_x", "aniso_u_y", "aniso_u_z", "aniso_omega_x", "aniso_omega_y", "aniso_omega_z", "T_star_own",
+    "D_star_own"};
 
 // The position of a name in kBulkNames (kBulkNames.size() if absent).
 std::size_t bulk_index(std::string_view name);
@@ -38,8 +39,9 @@ std::array<std::size_t, 2> bulk_bins(const BinSpec& bins, const std::array<doubl
 
 // The bulk values of one set of samples, in the order of kBulkNames.
 //   T* = T/(m gammadot^2 d^2), D* = D d^4/(m (T/m)^{3/2})                 (Sec. IV, Fig. 12)
-//   T_star_own: T* with T about each sample's own bin mean (Profiles::temperature_own), not the
-//          production's mean profile: without the bins' motion as a whole, which grows as the box shrinks
+//   T_star_own, D_star_own: T* and D* with T about each sample's own bin mean
+//          (Profiles::temperature_own), not the production's mean profile: without the bins'
+//          motion as a whole, which grows as the box shrinks
 //   B_ij = -sigma_ij/(d gammadot^2)                                     (Eq. 12, from the
 //          pressure tensor -sigma: normal coefficients positive in compression, B_xy < 0 for
 //          gammadot > 0, the same convention as the event-driven engine: tan theta = -B_xy/B_yy)

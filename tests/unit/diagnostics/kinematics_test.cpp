@@ -281,6 +281,7 @@ TEST(Kinematics, OlderPackedStatisticsWidenWithOwnMeanSumsNaN) {
   const Reduced r = restored.reduce([](std::vector<double>&) {});
   const auto v = bulk_values(r.total(), r.bins, r.dt, r.bulk);
   EXPECT_TRUE(std::isnan(v[bulk_index("T_star_own")]));
+  EXPECT_TRUE(std::isnan(v[bulk_index("D_star_own")]));
   EXPECT_TRUE(std::isfinite(v[bulk_index("T_star")]));
 }
 

@@ -9,8 +9,8 @@ import math
 import os
 import sys
 
-OBSERVABLES = ("phi", "B_xx", "B_yy", "B_zz", "B_xy", "T_star", "T_star_own", "D_star", "coordination", "nu_star",
-               "q6", "tan_theta_measured", "omega_ratio")  # T_star_own: from binaries that have it
+OBSERVABLES = ("phi", "B_xx", "B_yy", "B_zz", "B_xy", "T_star", "T_star_own", "D_star", "D_star_own", "coordination",
+               "nu_star", "q6", "tan_theta_measured", "omega_ratio")  # *_own: from binaries that have them
 
 
 def main():

@@ -17,7 +17,8 @@ D=$root/finite_size/${tag}_k$K
 record=$here/../$series/k${K}_produce.json
 if [ ! -f $D/own2000/summary.json ]; then
   mapfile -t sets < <(/usr/bin/python3 -c "import json; [print(s) for s in json.load(open('$record'))['provenance']['set']]")
-  scene=$(/usr/bin/python3 -c "import json; print(json.load(open('$record'))['provenance']['scene'])")
+  # the record names the scene in the campaign's worktree of the day: the same file of this checkout
+  scene=$checkout/input/$(/usr/bin/python3 -c "import json; print(json.load(open('$record'))['provenance']['scene'].split('/input/', 1)[1])")
   args=(); for s in "${sets[@]}"; do args+=(--set "$s"); done
   nice $B run $scene --out $D/own2000 "${args[@]}" > $D/own2000.log 2>&1
 fi
