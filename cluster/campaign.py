@@ -423,7 +423,7 @@ class Campaign:
             return stages
         previous = develop
         for rank, k in enumerate(series.stiffness):
-            numbered = 0  # relax segments at this stiffness before this try
+            numbered, earlier = 0, 0.0  # relax segments, and sqrt(d/g) run, at this stiffness before this try
             for attempt in range(1, relax["tries"] + 1):
                 segments = []
                 while True:
@@ -453,6 +453,7 @@ class Campaign:
                                            "produce", k, rank, spec["produce"], previous.checkpoint())
                 produce.relax = {"relaxed": relaxed, "time": relax_time, "segments": len(segments),
                                  "segment_length": relax["segment"], "cap": relax["cap"], "try": attempt,
+                                 "time_at_stiffness": earlier + relax_time,
                                  "verdicts": [(s.summary or {}).get("flow_state") for s in segments],
                                  "stages": [s.name for s in segments]}
                 stages.append(produce)
@@ -472,6 +473,7 @@ class Campaign:
                 if produce.chain_verdict not in relax["again_after"]:
                     break
                 numbered += len(segments)
+                earlier += relax_time + produce.steps * produce.dt
             if spec.get("ed") and produce.chain_verdict in spec["ed_run"]["accept"]:
                 stages.append(self.ed_stage(series, k, rank, produce))
         return stages
@@ -562,6 +564,7 @@ class Campaign:
         p = record["provenance"]
         if stage.kind == "produce":
             row.update({"relaxed": produce.relax["relaxed"], "relax_time": produce.relax["time"],
+                        "time_at_stiffness": produce.relax["time_at_stiffness"], "try": produce.relax["try"],
                         "relax_segments": produce.relax["segments"], "production_time": s["steps"] * stage.dt,
                         "steps": s["steps"], "dt": stage.dt, "particles": s.get("particles")})
             for name in ("kinetic_energy", "mass_flux"):  # summary "drifts", or the older "flow_state_test"

@@ -224,6 +224,9 @@ class Campaign(unittest.TestCase):
         first, second = (read_json(records, f"{n}.json") for n in ("k2e5_produce", "k2e5_produce02"))
         self.assertEqual((first["relaxation"]["try"], first["relaxation"]["stages"]), (1, ["k2e5_relax01"]))
         self.assertEqual((second["relaxation"]["try"], second["relaxation"]["stages"]), (2, ["k2e5_relax02"]))
+        # Time at the stiffness before the second produce: both segments and the first produce (0.05 + 0.1 + 0.05).
+        self.assertAlmostEqual(second["relaxation"]["time_at_stiffness"], 0.2, delta=0.02)
+        self.assertAlmostEqual(first["relaxation"]["time_at_stiffness"], first["relaxation"]["time"], places=12)
         # The second try's chain: its own segment (it continues the produce: nothing left out) and itself.
         self.assertEqual(second["chain_drift"]["windows"], 2)
         self.assertEqual(second["provenance"]["chain"]["stages"], ["k2e5_relax02", "k2e5_produce02"])
