@@ -425,30 +425,10 @@ class Campaign:
         for rank, k in enumerate(series.stiffness):
             numbered, earlier = 0, 0.0  # relax segments, and sqrt(d/g) run, at this stiffness before this try
             for attempt in range(1, relax["tries"] + 1):
-                segments = []
-                while True:
-                    seg = self.chute_stage(series, f"k{k}_relax{numbered + len(segments) + 1:02d}", "relax", k,
-                                           rank, {"length": relax["segment"], **relax}, previous.checkpoint())
-                    stages.append(seg)
-                    if seg.state != "done":
-                        return stages
-                    segments.append(seg)
-                    previous = seg
-                    verdict = (seg.summary or {}).get("flow_state", "unknown")
-                    relax_time = sum(s.steps * s.dt for s in segments)
-                    if verdict in relax["accept"] and slow_enough(seg.summary, relax, spec["produce"]):
-                        relaxed = True
-                        break
-                    if verdict == "arrested":
-                        seg.state, seg.note = "arrested", "arrested: the series ends here"
-                        return stages
-                    if len(segments) * relax["segment"] >= relax["cap"] * (1 - 1e-9):  # nominal lengths
-                        relaxed = False
-                        seg.state = "not relaxed"
-                        seg.note = f"no {'/'.join(relax['accept'])} verdict in {relax_time:.4g} sqrt(d/g)"
-                        break
-                if not relaxed and relax["not_relaxed"] == "stop":
+                segments, relaxed = self.relaxation(series, k, rank, numbered, previous, stages)
+                if relaxed is None or (not relaxed and relax["not_relaxed"] == "stop"):
                     return stages
+                previous, relax_time = segments[-1], sum(s.steps * s.dt for s in segments)
                 produce = self.chute_stage(series, f"k{k}_produce" + (f"{attempt:02d}" if attempt > 1 else ""),
                                            "produce", k, rank, spec["produce"], previous.checkpoint())
                 produce.relax = {"relaxed": relaxed, "time": relax_time, "segments": len(segments),
@@ -477,6 +457,31 @@ class Campaign:
             if spec.get("ed") and produce.chain_verdict in spec["ed_run"]["accept"]:
                 stages.append(self.ed_stage(series, k, rank, produce))
         return stages
+
+    def relaxation(self, series, k, rank, numbered, previous, stages):
+        """One relaxation at stiffness k from `previous`: segments k<K>_relax<numbered + 1>, …
+        appended to stages until one is accepted (relaxed True) or the cap is reached (False);
+        relaxed None when the walk ends here (a segment not done, or arrested)."""
+        relax, segments = series.spec["relax"], []
+        while True:
+            seg = self.chute_stage(series, f"k{k}_relax{numbered + len(segments) + 1:02d}", "relax", k,
+                                   rank, {"length": relax["segment"], **relax}, previous.checkpoint())
+            stages.append(seg)
+            if seg.state != "done":
+                return segments, None
+            segments.append(seg)
+            previous = seg
+            verdict = (seg.summary or {}).get("flow_state", "unknown")
+            if verdict in relax["accept"] and slow_enough(seg.summary, relax, series.spec["produce"]):
+                return segments, True
+            if verdict == "arrested":
+                seg.state, seg.note = "arrested", "arrested: the series ends here"
+                return segments, None
+            if len(segments) * relax["segment"] >= relax["cap"] * (1 - 1e-9):  # nominal lengths
+                seg.state = "not relaxed"
+                seg.note = (f"no {'/'.join(relax['accept'])} verdict in "
+                            f"{sum(s.steps * s.dt for s in segments):.4g} sqrt(d/g)")
+                return segments, False
 
     def ed_stage(self, series, k, rank, produce):
         ed = series.spec["ed_run"]
