@@ -117,6 +117,7 @@ int run_shear_box(const config::Scene& scene, const RunOptions& options) {
   summary["collisions_per_s"] = r.collisions_per_s;
   summary["wall_s"] = r.wall_s;
   summary["sim_time"] = r.sim_time;
+  if (r.tc_elastic_fraction) summary["tc_elastic_fraction"] = *r.tc_elastic_fraction;
   summary["flow_state"] = r.flow_state;
   if (!r.drifts.empty()) {
     nlohmann::json drifts;

@@ -107,6 +107,7 @@ io::CheckpointData shear_box_checkpoint(const config::Scene& scene, const ed::Sh
   d.integers["stale_events"] = {e.stats.stale_events};
   d.integers["window_events"] = {e.stats.window_events};
   d.integers["time_reversals"] = {e.stats.time_reversals};
+  d.integers["tc_elastic"] = {e.stats.tc_elastic};
   d.integers["lees_edwards_interval"] = {static_cast<std::uint64_t>(e.window_interval)};  // two's complement
   d.reals["lees_edwards_interval_begin"] = {e.window_interval_begin};
   d.integers["stage"] = {static_cast<std::uint64_t>(s.stage)};
@@ -116,6 +117,7 @@ io::CheckpointData shear_box_checkpoint(const config::Scene& scene, const ed::Sh
   d.reals["watch_reference"] = {s.watch.reference};
   d.reals["watch_last"] = {s.watch.last};
   d.integers["average_start_collisions"] = {s.first};
+  if (s.tc_elastic_first) d.integers["average_start_tc_elastic"] = {*s.tc_elastic_first};
   d.reals["average_start_time"] = {s.t_average};
   d.reals["sample_interval"] = {s.dt_sample};
   d.reals["next_sample_time"] = {s.next_sample};
@@ -156,6 +158,9 @@ ed::ShearBoxState shear_box_state_from_checkpoint(const io::CheckpointData& d, c
   e.stats.stale_events = read.integer("stale_events");
   e.stats.window_events = read.integer("window_events");
   e.stats.time_reversals = read.integer("time_reversals");
+  // The TC count is written since 2026-12-24. An older file continues counting from 0: exact for
+  // an averaging that starts after the restart, unknown for one begun before it.
+  e.stats.tc_elastic = d.integers.count("tc_elastic") ? read.integer("tc_elastic") : 0;
   e.window_interval = static_cast<std::int64_t>(read.integer("lees_edwards_interval"));
   e.window_interval_begin = read.real("lees_edwards_interval_begin");
   const std::uint64_t stage = read.integer("stage");
@@ -166,6 +171,8 @@ ed::ShearBoxState shear_box_state_from_checkpoint(const io::CheckpointData& d, c
              read.real("watch_last")};
   s.reference = need_entry(d.attributes, "collapse_reference", path);
   s.first = read.integer("average_start_collisions");
+  if (d.integers.count("average_start_tc_elastic")) s.tc_elastic_first = read.integer("average_start_tc_elastic");
+  else if (s.stage != ed::ShearBoxStage::equilibrate) s.tc_elastic_first = std::nullopt;
   s.t_average = read.real("average_start_time");
   s.dt_sample = read.real("sample_interval");
   s.next_sample = read.real("next_sample_time");

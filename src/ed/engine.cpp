@@ -313,6 +313,7 @@ RunStatus Engine::collide(std::int32_t i, std::int32_t j, CollisionObserver* obs
   }
   const double tc = params_.tc_duration;
   const bool elastic = tc > 0.0 && (t_ - last_collision_[i] < tc || t_ - last_collision_[j] < tc);
+  stats_.tc_elastic += elastic;
   last_collision_[i] = last_collision_[j] = t_;
 
   const Vec3 normal = (1.0 / distance) * dr;

@@ -240,6 +240,7 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
   // Everything the run depends on from here, for ShearBoxHooks::pause.
   ShearBoxStage stage = resume ? resume->stage : ShearBoxStage::equilibrate;
   std::uint64_t first = resume ? resume->first : 0;
+  std::optional<std::uint64_t> tc_first = resume ? resume->tc_elastic_first : 0;
   double t_average = resume ? resume->t_average : 0.0;
   double dt_sample = resume ? resume->dt_sample : 0.0;
   double next_sample = resume ? resume->next_sample : 0.0;
@@ -252,6 +253,7 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
     s.watch = watch.reading();
     s.reference = reference;
     s.first = first;
+    s.tc_elastic_first = tc_first;
     s.t_average = t_average;
     s.dt_sample = dt_sample;
     s.next_sample = next_sample;
@@ -290,6 +292,7 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
     watch.rebase();
     recorder = ShearBoxRecorder(std::sqrt(instantaneous_temperature(engine)));
     first = engine.collisions();
+    tc_first = engine.stats().tc_elastic;
     t_average = next_sample = engine.time();
     stage = ShearBoxStage::average;
   }
@@ -358,6 +361,9 @@ ShearBoxResult run_shear_box(const config::ShearBoxSpec& spec, std::uint64_t see
     if (name == "q6") q6 = value.mean;
   result.order = q6 > kOrderedQ6 ? "ordered" : "random";
   result.collisions = engine.collisions() - first;
+  if (spec.tc_duration > 0.0 && tc_first && result.collisions > 0)
+    result.tc_elastic_fraction = static_cast<double>(engine.stats().tc_elastic - *tc_first) /
+                                 static_cast<double>(result.collisions);
   result.sim_time = engine.time() - t_average;
   result.wall_s = std::chrono::duration<double>(clock::now() - wall_start).count();
   result.collisions_per_s = rate();

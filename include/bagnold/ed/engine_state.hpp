@@ -22,6 +22,7 @@ namespace bagnold::ed {
 struct EngineStats {
   std::uint64_t collisions = 0, crossings = 0, stale_events = 0, window_events = 0;
   std::uint64_t time_reversals = 0;    // events found earlier than the clock: must stay 0
+  std::uint64_t tc_elastic = 0;        // collisions the TC model made elastic (tc_duration > 0)
   double largest_contact_error = 0.0;  // max |r_ij/σ − 1| over collisions
 };
 

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,9 @@ struct ShearBoxResult {
   double wall_s = 0;             // whole run, packing included
   double collisions_per_s = 0;   // equilibration + averaging collisions over their wall time
   double sim_time = 0;           // simulated duration of the averaging stage
+  // With the TC model: the share of the averaging's collisions it made elastic (unknown after a
+  // restart from a checkpoint that did not count them)
+  std::optional<double> tc_elastic_fraction;
   // Names as DESIGN.md's summary.json bulk (measurements.hpp defines each), plus alpha, T_wn, C of
   // the f(w_n) fit (wn_distribution.hpp).
   std::vector<std::pair<std::string, MeanErr>> bulk;

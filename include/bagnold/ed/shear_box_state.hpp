@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ struct ShearBoxState {
   std::string reference;        // which window the watch compares with, for the collapse message
   // Averaging (stage average and done):
   std::uint64_t first = 0;      // collision count at its start
+  // EngineStats::tc_elastic at its start; unknown in a checkpoint written before it was counted
+  std::optional<std::uint64_t> tc_elastic_first = 0;
   double t_average = 0.0;       // time at its start
   double dt_sample = 0.0, next_sample = 0.0;
   double wn_unit = 0.0;         // velocity unit of the f(w_n) bins

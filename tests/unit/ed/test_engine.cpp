@@ -15,7 +15,8 @@ namespace {
 
 constexpr double kForever = std::numeric_limits<double>::infinity();
 
-Engine make_engine(std::size_t n, double phi, double e_n, double e_t, double shear_rate, std::uint64_t seed) {
+Engine make_engine(std::size_t n, double phi, double e_n, double e_t, double shear_rate, std::uint64_t seed,
+                   double tc_duration = 0.0) {
   const Packing packing = random_packing(n, phi, seed);
   std::mt19937_64 rng(seed + 1);
   std::normal_distribution<double> g(0.0, 1.0);
@@ -35,6 +36,7 @@ Engine make_engine(std::size_t n, double phi, double e_n, double e_t, double she
   params.e_n = e_n;
   params.e_t = e_t;
   params.shear_rate = shear_rate;
+  params.tc_duration = tc_duration;
   return Engine(params, packing.positions, v, w);
 }
 
@@ -219,6 +221,39 @@ TEST(Engine, InelasticCollapseIsDetectedAndTheTcModelPreventsIt) {
 
   Engine elastic_enough = column_of_three(0.5, 0.0);  // above the threshold: finite collisions
   EXPECT_EQ(elastic_enough.run(1000000, 100.0), RunStatus::ok);
+}
+
+namespace {
+
+// Counts, from the collisions as they happen, those the TC model must make elastic: either sphere
+// collided less than tc before.
+struct TcCounter : CollisionObserver {
+  explicit TcCounter(std::size_t n, double tc) : last(n, -kForever), tc(tc) {}
+  void on_collision(const CollisionRecord& c) override {
+    elastic += c.time - last[c.i] < tc || c.time - last[c.j] < tc;
+    last[c.i] = last[c.j] = c.time;
+  }
+  std::vector<double> last;
+  double tc;
+  std::uint64_t elastic = 0;
+};
+
+}  // namespace
+
+// The engine's count of TC-elastic collisions (reported as the shear box's tc_elastic_fraction) is
+// the rule applied to the collision record. Elastic spheres at rest, where the rule changes nothing:
+// at tc a fifth of the mean free time τ the count is near the chance 1 − exp(−2 tc/τ) = 0.33 that
+// either of two spheres collided within tc, were free flights independent and exponential (each
+// sphere's first collision, 0.5 % of them, cannot be elastic).
+TEST(Engine, TheTcCountIsTheRuleAppliedToEachCollision) {
+  Engine probe = make_engine(500, 0.3, 1.0, 1.0, 0.0, 11);
+  ASSERT_EQ(probe.run(50000, kForever), RunStatus::ok);
+  const double tc = 0.2 * 500.0 * probe.time() / (2.0 * 50000.0);  // τ = N t / (2 collisions)
+  Engine e = make_engine(500, 0.3, 1.0, 1.0, 0.0, 11, tc);
+  TcCounter counter(500, tc);
+  ASSERT_EQ(e.run(50000, kForever, &counter), RunStatus::ok);
+  EXPECT_EQ(e.stats().tc_elastic, counter.elastic);
+  EXPECT_NEAR(static_cast<double>(counter.elastic) / 50000.0, 0.33, 0.03);  // measured 0.315
 }
 
 TEST(Packing, RandomPackingAtPhiSixtyHasNoOverlap) {

@@ -38,6 +38,21 @@ ShearBoxResult run(double phi, double e_n, double e_t, double shear_rate, double
 
 }  // namespace
 
+// tc_elastic_fraction: absent without the TC model; 1 when tc outlasts the run, for then every
+// sphere has collided before any collision of the averaging (the count itself: test_engine.cpp).
+TEST(ShearBox, TheTcFractionIsOneWhenTcOutlastsTheRunAndAbsentWithoutIt) {
+  config::ShearBoxSpec spec;
+  spec.count = 500;
+  spec.phi = 0.5;
+  spec.equilibrate_collisions_per_particle = 20.0;
+  spec.collisions_per_particle = 20.0;
+  EXPECT_FALSE(run_shear_box(spec, 3, {}).tc_elastic_fraction.has_value());
+  spec.tc_duration = 1e9;
+  const ShearBoxResult r = run_shear_box(spec, 3, {});
+  ASSERT_TRUE(r.tc_elastic_fraction.has_value()) << r.failure_message;
+  EXPECT_EQ(*r.tc_elastic_fraction, 1.0);
+}
+
 // Elastic rough spheres at rest (γ̇ = 0): the fluid branch, φ = 0.30 and 0.45.
 TEST(ShearBox, ElasticEquilibriumMatchesCarnahanStarlingAndEnskog) {
   for (const double phi : {0.30, 0.45}) {

@@ -32,6 +32,7 @@ void expect_same(const EngineState& a, const EngineState& b) {
   EXPECT_EQ(a.stats.crossings, b.stats.crossings);
   EXPECT_EQ(a.stats.stale_events, b.stats.stale_events);
   EXPECT_EQ(a.stats.window_events, b.stats.window_events);
+  EXPECT_EQ(a.stats.tc_elastic, b.stats.tc_elastic);
   EXPECT_EQ(a.window_interval, b.window_interval);
   EXPECT_TRUE(same_bits(a.id, b.id));
   EXPECT_TRUE(same_bits(a.position, b.position));
