@@ -88,7 +88,10 @@ tolerance relax.drift_per_production per production: steady, slow drift, acceler
 decelerating or unknown; one window's flow_state overstates its significance, see
 tests/regression/table2/verdict_noise.csv)
 and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed), replacing the row of the
-same series and stiffness (a later try's produce replaces the earlier one's row; its json stays); see
+same series and stiffness (a later try's produce replaces the earlier one's row; its json stays).
+Two failures are results too, with a json and a row: a segment that arrested (the <family>.csv row
+of its stiffness: flow_state arrested, time_at_stiffness, the bulk values with Q6) and an ED stage
+that failed numerically (ed_matched.csv: flow_state inelastic_collapse or overlap, failure); see
 tests/regression/table2/README.md for the columns. Raw snapshots and checkpoints are never
 copied there.
 
@@ -547,18 +550,25 @@ class Campaign:
         chain = (produce.relax["stages"] if produce.relax else []) + [produce.name]
         if stage.kind == "ed":
             chain = [stage.name]
+        arrested = stage.state == "arrested"
+        if arrested:  # what ran at this stiffness up to the segment that arrested (as time_at_stiffness)
+            chain = [x.name for x in stages[: stages.index(stage) + 1] if x.k == stage.k and x.kind in ("relax", "produce")]
         record = {"series": stage.series.name, "stage": stage.name, "family": stage.series.family,
                   "e_n": stage.series.e, "theta_deg": stage.series.theta, "k_n": float(stage.k),
                   "summary": {key: s[key] for key in ("engine", "steps", "particles", "collisions", "sim_time",
                                                       "flow_state", "flow_state_test", "drifts", "energy_balance",
                                                       "force_variants", "error_convention", "diagnostics", "bulk", "start",
-                                                      "integration", "wall_s") if key in s},
+                                                      "integration", "wall_s", "order", "failure",
+                                                      "tc_elastic_fraction") if key in s},
                   "resolved": (s.get("scene") or {}).get("resolved"),
                   "relaxation": produce.relax,
                   "provenance": self.provenance(stage, chain, names)}
         if stage.kind == "ed":
             record["chute"] = {"stage": produce.name, "bulk": produce.summary["bulk"],
                                "flow_state": produce.summary["flow_state"], "chain_verdict": produce.chain_verdict}
+        elif arrested:
+            record["arrested"] = {"stages": chain, "time_at_stiffness": sum(x.steps * x.dt for x in stages
+                                                                            if x.name in chain)}
         else:
             record["chain_drift"] = {**(stage.chain or {}), "verdict": stage.chain_verdict}
         write_atomic(os.path.join(self.results, stage.series.name, stage.name + ".json"),
@@ -567,7 +577,10 @@ class Campaign:
                "e_n": stage.series.e, "theta_deg": stage.series.theta, "k_n": float(stage.k),
                "flow_state": s.get("flow_state")}
         p = record["provenance"]
-        if stage.kind == "produce":
+        if arrested:  # a result too (issue 19): where, after how long, and its Q6 among the bulk values
+            row.update({"time_at_stiffness": record["arrested"]["time_at_stiffness"], "steps": s["steps"],
+                        "dt": stage.dt, "particles": s.get("particles")})
+        elif stage.kind == "produce":
             row.update({"relaxed": produce.relax["relaxed"], "relax_time": produce.relax["time"],
                         "time_at_stiffness": produce.relax["time_at_stiffness"], "try": produce.relax["try"],
                         "relax_segments": produce.relax["segments"], "production_time": s["steps"] * stage.dt,
@@ -582,7 +595,8 @@ class Campaign:
                 row[f"chain.{key}"] = c.get(key)
         else:
             row.update({"phi": produce.summary["bulk"]["phi"]["mean"], "collisions": s.get("collisions"),
-                        "particles": s.get("particles")})
+                        "particles": s.get("particles"), "tc_elastic_fraction": s.get("tc_elastic_fraction"),
+                        "failure": s.get("failure")})
             for name in ("phi", "T_star", "nu_star", "coordination"):
                 collect.flatten(produce.summary["bulk"].get(name), f"chute.{name}", row)
         row.update({"wall_s": p["wall_s"], "cpu_s": p["cpu_s"], "chain_cpu_s": p["chain"]["cpu_s"],
@@ -597,8 +611,13 @@ class Campaign:
         replace_row(os.path.join(self.results, table), row)
 
     def ensure_results(self, stages):
+        """Writes what is new: done produce and ED stages, a segment that arrested, and an ED stage
+        that failed numerically (inelastic collapse, overlap): a hard-sphere box that has no sheared
+        state at the chute's phi is that row's result."""
         for stage in stages:
-            if stage.kind in ("produce", "ed") and stage.state == "done" and self.results:
+            landed = (stage.kind in ("produce", "ed") and stage.state == "done") or stage.state == "arrested" or \
+                (stage.kind == "ed" and stage.state == "failed" and (stage.summary or {}).get("failure"))
+            if landed and self.results:
                 path = os.path.join(self.results, stage.series.name, stage.name + ".json")
                 old = read_json(path)
                 if not old or (old.get("summary") or {}).get("wall_s") != stage.summary.get("wall_s") or \

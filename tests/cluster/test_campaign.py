@@ -235,6 +235,45 @@ class Campaign(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         self.assertNotIn(" start ", r.stdout)  # tries = 2: no third
 
+    def test_a_collapsed_shear_box_and_an_arrested_bed_are_results(self):
+        # phi = 0.60 (the last --set wins over the chute's) is beyond arrested dynamics at e_n = 0.8:
+        # 500 spheres collapse within 2 s (test_shear_box.cpp, ADenseInelasticBoxCollapses...).
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"),
+                            ed_run=dict(ED, set=["shear_box.count=500", "shear_box.collisions_per_particle=20000",
+                                                 "shear_box.equilibrate_collisions_per_particle=20000",
+                                                 "shear_box.phi=0.60"]))
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)  # a stage failed
+        name = "linear_frictionless_e0.8_theta23"
+        record = read_json(self.results, name, "k2e5_ed.json")
+        self.assertEqual(record["summary"]["flow_state"], "inelastic_collapse")
+        self.assertIn("inelastic collapse", record["summary"]["failure"])
+        with open(os.path.join(self.results, "ed_matched.csv")) as f:
+            (row,) = list(csv.DictReader(f))
+        self.assertEqual((row["stage"], row["flow_state"]), ("k2e5_ed", "inelastic_collapse"))
+        self.assertIn("inelastic collapse", row["failure"])
+        self.assertEqual(float(row["phi"]), read_json(self.root, "table2", name, "k2e5_produce", "summary.json")
+                         ["bulk"]["phi"]["mean"])
+
+        # A bed that stopped in its first segment (its verdict rewritten, as bagnold would write it)
+        # ends the series there, and the stiffness's row says so, with the bulk values and Q6.
+        segment = os.path.join(self.root, "table2", name, "k2e5_relax01", "summary.json")
+        summary = read_json(segment)
+        write = dict(summary, flow_state="arrested")
+        with open(segment, "w") as f:
+            json.dump(write, f)
+        r = self.campaign("run", lst)
+        self.assertIn(f"results: {name} k2e5_relax01", r.stdout)
+        r = self.campaign("status", lst)
+        self.assertRegex(r.stdout, r"k2e5_relax01\s+arrested")
+        self.assertNotRegex(r.stdout, r"k2e5_produce")
+        with open(os.path.join(self.results, "linear_frictionless.csv")) as f:
+            (row,) = list(csv.DictReader(f))  # it replaced the produce's row at 2e5
+        self.assertEqual((row["stage"], row["flow_state"]), ("k2e5_relax01", "arrested"))
+        self.assertEqual(float(row["bulk.q6.mean"]), summary["bulk"]["q6"]["mean"])
+        self.assertAlmostEqual(float(row["time_at_stiffness"]), summary["steps"] * float(row["dt"]))
+        self.assertEqual(read_json(self.results, name, "k2e5_relax01.json")["arrested"]["stages"], ["k2e5_relax01"])
+
     def test_the_committed_lists_start_every_series_from_an_existing_scene(self):
         folder = os.path.join(SOURCE, "cluster", "campaign")
         for name in sorted(os.listdir(folder)):
