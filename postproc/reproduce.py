@@ -74,6 +74,13 @@ def stands(row):
     return row.get("chain.verdict") in STANDS
 
 
+def flows_and_arrested(rows):
+    """The campaign's rows of flows, and of beds that stopped (a result, but no flow: no flow's
+    claim, limit or figure takes them)."""
+    arrested = [r for r in rows if r.get("flow_state") == "arrested"]
+    return [r for r in rows if r not in arrested], arrested
+
+
 def same_row(a, b):
     """The same series and stiffness: the campaign keeps one produce row per stiffness (the last
     try's) and runs at most one shear box there."""
@@ -173,11 +180,19 @@ def scan_curves(scan, key="mu", log=False):
     return {e: sorted(points) for e, points in curves.items()}
 
 
-def claims(de, ed, scan=(), flatness=(), accelerating=()):
+def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=()):
     """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
     the phi scan (mu = -B_xy/B_yy against phi); flatness: the profiles' changes across the bulk
-    (RESULTS/profile_flatness.csv); accelerating: the segments of the e_n = 0.9 chute (RESULTS/en09.csv)."""
+    (RESULTS/profile_flatness.csv); accelerating: the segments of the e_n = 0.9 chute (RESULTS/en09.csv);
+    arrested: the campaign's rows of beds that stopped (flow_state arrested), kept out of de;
+    matched: RESULTS/matched.csv, for the chute's T*_own (a rerun's where the produce predates it)."""
     out = []
+    # Table II's frictionless rows flow at 21-24 deg (PARAMETERS.md); a bed that stopped is no flow.
+    for r in arrested:
+        out.append((f"steady flow ({series_label(r)}, k = {float(r['k_n']):g})", "flows (Table II, 21°–24°)",
+                    f"arrested after {number(r, 'time_at_stiffness'):.0f} √(d/g) at this k ({r['stage']}): φ "
+                    f"{number(r, 'bulk.phi.mean'):.4f}, coordination {number(r, 'bulk.coordination.mean'):.2f}, "
+                    f"Q6 {number(r, 'bulk.q6.mean'):.4f}", "disagrees"))
     by_series = {}
     for r in de:
         by_series.setdefault(r["series"], []).append(r)
@@ -283,14 +298,24 @@ def claims(de, ed, scan=(), flatness=(), accelerating=()):
         chute = next((r for r in de if same_row(r, e)), None)
         if not chute:
             continue
-        parts = []
-        for key in ("T_star", "B_yy", "B_xy", "nu_star"):
-            d, d_err = get(chute, key)
-            v, v_err = get(e, key)
-            parts.append(f"{key} {d / v:.2f}")
+        if e.get("failure"):  # the hard-sphere box has no sheared state at the chute's phi
+            out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
+                        "quantitative agreement", f"the shear box: {e['flow_state']} (no sheared hard-sphere state); "
+                        f"the chute: coordination {fmt(get(chute, 'coordination')[0], None, 3)}", "ED fails"))
+            continue
+        ratios = {key: get(chute, key)[0] / get(e, key)[0] for key in ("T_star", "B_yy", "B_xy", "nu_star")}
+        # The box's T is about its imposed flow; the chute's T* also holds the motion of each bin as
+        # a whole, which the box's conserved momentum forbids. T*_own leaves it out (and is the
+        # one that does not change with the chute's size: finite_size/README.md), so it is judged
+        # where there is one; T* is shown beside it.
+        m = next((m for m in matched if same_row(m, e)), {})
+        own = number(m, "de.T_star_own")
+        if math.isfinite(own):
+            ratios = {"T_star_own": own / get(e, "T_star")[0], **ratios}
+        judged = [v for k, v in ratios.items() if k != "T_star" or not math.isfinite(own)]
         out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
-                    "quantitative agreement", "DE/ED: " + ", ".join(parts),
-                    "agrees" if all(abs(float(p.split()[-1]) - 1) < 0.1 for p in parts) else "disagrees"))
+                    "quantitative agreement", "DE/ED: " + ", ".join(f"{k} {v:.2f}" for k, v in ratios.items()),
+                    "agrees" if all(abs(v - 1) < 0.1 for v in judged) else "disagrees"))
     # The paper's question: do the soft chutes tend to the hard-particle flow as k grows? The
     # k-series' x_inf against the hard-particle chute (the shear box where mu = tan(theta)).
     limits = limit_table(de, ed, scan)
@@ -383,17 +408,18 @@ def claims_markdown(rows):
 
 def matched_markdown(rows):
     """RESULTS/matched.csv (tests/regression/table2/matched.py) as a table: each observable as
-    "DE / ED" at the chute's phi."""
+    "DE / ED" at the chute's phi, and the chute's T*_own (DE only) beside T*."""
     names = [("B_xx", "B_xx"), ("B_yy", "B_yy"), ("B_zz", "B_zz"), ("B_xy", "B_xy"), ("T_star", "T*"),
              ("nu_star", "ν/γ̇"), ("alpha", "α"), ("T_wn", "T_wn"), ("C", "C")]
-    lines = ["| series | k_n | φ | verdict: chute chain / box | " + " | ".join(label for _, label in names) + " |",
-             "|" + "---|" * (4 + len(names))]
+    lines = ["| series | k_n | φ | verdict: chute chain / box | " + " | ".join(label for _, label in names) +
+             " | T*_own (DE) |", "|" + "---|" * (5 + len(names))]
     for r in rows:
         cells = []
         for key, _ in names:
             de, ed = number(r, f"de.{key}"), number(r, f"ed.{key}")
             de_err, ed_err = number(r, f"de.{key}.err"), number(r, f"ed.{key}.err")
             cells.append(f"{fmt(de, de_err, 3)} / {fmt(ed, ed_err, 3)}")
+        cells.append(fmt(number(r, "de.T_star_own"), number(r, "de.T_star_own.err"), 3))
         lines.append(f"| {series_label(r)} | {float(r['k_n']):g} | {r['phi']} | {r['chain_verdict']} / {r['ed_flow_state']} | " +
                      " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
@@ -426,7 +452,7 @@ def main(argv=None):
     p.add_argument("--doc", default=os.path.join(REPO, "docs", "reproduction.md"),
                    help="the document whose claims table (between its markers) is rewritten")
     a = p.parse_args(argv)
-    de = read_rows(os.path.join(a.results, "linear_frictionless.csv"))
+    de, arrested = flows_and_arrested(read_rows(os.path.join(a.results, "linear_frictionless.csv")))
     ed = read_rows(os.path.join(a.results, "ed_matched.csv"))
     scan = [r for path in sorted(glob.glob(os.path.join(a.results, "ed_mu_scan*.csv"))) for r in read_rows(path)]
     flatness = read_rows(os.path.join(a.results, "profile_flatness.csv"))
@@ -440,8 +466,11 @@ def main(argv=None):
     write_csv(os.path.join(a.results, "limit.csv"), limits)
     print(f"reproduce: {len(de)} DE and {len(ed)} ED rows -> {table}; {len(limits)} limits -> limit.csv")
     matched = read_rows(os.path.join(a.results, "matched.csv"))
+    for m in matched:
+        m["k_n"] = str(float(m["k_n"]))  # "2e5" as the campaign rows' 200000.0, for same_row
     if os.path.isfile(a.doc):
-        splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->", claims_markdown(claims(de, ed, scan, flatness, accelerating)))
+        splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->",
+               claims_markdown(claims(de, ed, scan, flatness, accelerating, arrested, matched)))
         if matched:
             splice(a.doc, "<!-- matched:begin -->", "<!-- matched:end -->", matched_markdown(matched))
         print(f"reproduce: claims table -> {a.doc}")

@@ -103,6 +103,43 @@ class Reproduce(unittest.TestCase):
         b_yy = next(r for r in reproduce.limit_table(rows, [other]) if r["observable"] == "B_yy")
         self.assertTrue(math.isnan(b_yy["ed"]))
 
+    def test_de_against_ed_judged_on_t_star_own_where_the_chute_has_one(self):
+        de = [row(2e8, T_star=(0.85, 0.02), B_yy=(300.0, 5.0), B_xy=(-120.0, 2.0), nu_star=(500.0, 10.0))]
+        box = {"series": de[0]["series"], "stage": "k2e8_ed", "k_n": "200000000.0", "phi": "0.5676",
+               "bulk.T_star.mean": "0.84", "bulk.T_star.err": "0.01", "bulk.B_yy.mean": "290.0",
+               "bulk.B_yy.err": "3.0", "bulk.B_xy.mean": "-118.0", "bulk.B_xy.err": "2.0",
+               "bulk.nu_star.mean": "490.0", "bulk.nu_star.err": "9.0"}
+        claim = lambda matched: next(c for c in reproduce.claims(de, [box], matched=matched)  # noqa: E731
+                                     if c[0].startswith("DE = ED"))
+        self.assertEqual(claim([])[3], "agrees")
+        own = {"series": de[0]["series"], "k_n": "200000000.0", "de.T_star_own": "0.74", "de.T_star_own.err": "0.01"}
+        judged = claim([own])
+        self.assertIn("T_star_own 0.88, T_star 1.01", judged[2])
+        self.assertEqual(judged[3], "disagrees")  # T*_own 12 % below the box's T*; T* 1 % above it
+        # A box with no sheared state at that phi is no comparison: it says so.
+        collapsed = {"series": de[0]["series"], "stage": "k2e8_ed", "k_n": "200000000.0", "phi": "0.5781",
+                     "flow_state": "inelastic_collapse", "failure": "inelastic collapse: the clock advanced ..."}
+        failed = next(c for c in reproduce.claims(de, [collapsed]) if c[0].startswith("DE = ED"))
+        self.assertEqual(failed[3], "ED fails")
+        self.assertIn("inelastic_collapse", failed[2])
+
+    def test_an_arrested_bed_is_a_claim_of_its_own_and_no_flow(self):
+        rows = self.rows()
+        stopped = row(2e5, phi=(0.59, 2e-4), coordination=(4.09, 0.2), q6=(0.0387, 5e-4), omega_ratio=(25.2, 2.1))
+        stopped.update(series="linear_frictionless_e0.6_theta21", theta_deg="21", e_n="0.6", stage="k2e5_relax16",
+                       flow_state="arrested", time_at_stiffness="800.37")
+        for key in ("chain.verdict", "chain.drift_per_100", "chain.drift_per_100_err", "relaxed"):
+            del stopped[key]
+        de, arrested = reproduce.flows_and_arrested(rows + [stopped])
+        self.assertEqual((de, arrested), (rows, [stopped]))
+        claims = {c[0]: c for c in reproduce.claims(de, [], arrested=arrested)}
+        stop = claims["steady flow (e_n 0.6, 21°, k = 200000)"]
+        self.assertEqual(stop[3], "disagrees")
+        self.assertIn("arrested after 800 √(d/g) at this k (k2e5_relax16)", stop[2])
+        self.assertIn("Q6 0.0387", stop[2])
+        self.assertEqual(claims["Ω_z/γ̇ = −1/2"][3], "agrees")  # the stopped bed's 25 is no flow's
+        self.assertIn("over 4 runs", claims["Q6 < 0.025 (random state)"][2])
+
     def test_claims_table_goes_between_the_markers(self):
         with tempfile.TemporaryDirectory() as tmp:
             doc = os.path.join(tmp, "doc.md")

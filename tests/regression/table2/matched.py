@@ -7,7 +7,12 @@ counted once) and the w_n distribution's alpha (Eq. 8), T_wn (Eq. 9) and C (Eq. 
 reports alpha, T_wn and C from its collisions; the chute's come from its bulk histogram of
 f(w_n / sqrt(T)) (profiles.h5 collisions/wn_histogram) by postproc/theory.py, which on the shear
 box's own histogram returns its alpha within 0.03 %. Errors: 4 blocks (the chute's alpha, T_wn, C
-from the whole production have none). One CSV row per box, on stdout.
+from the whole production have none). de.T_star_own is the chute's temperature about each
+sample's own bin mean (docs/outputs.md), from the produce's summary or, for a produce made
+before it existed, from its rerun with rerun_own.sh (ROOT/own_mean/<series>/<stage>, the same
+trajectory bit for bit); the box has no such value (its mean flow is imposed). A box with no
+sheared state at that phi (inelastic collapse) has its ed_flow_state and no ED values. One CSV
+row per box, on stdout.
   matched.py [ROOT] > matched.csv   (ROOT: /work/campaign)"""
 import csv
 import glob
@@ -43,7 +48,8 @@ def main():
     root = sys.argv[1] if len(sys.argv) > 1 else "/work/campaign"
     w = csv.writer(sys.stdout)
     w.writerow(["series", "e_n", "theta_deg", "k_n", "phi", "chain_verdict", "ed_flow_state"] +
-               [f"{engine}.{n}{part}" for n in BULK + WN for engine in ("de", "ed") for part in ("", ".err")])
+               [f"{engine}.{n}{part}" for n in BULK + WN for engine in ("de", "ed") for part in ("", ".err")] +
+               ["de.T_star_own", "de.T_star_own.err"])
     for ed_dir in sorted(glob.glob(os.path.join(root, "table2", "*", "k*_ed"))):
         series = os.path.basename(os.path.dirname(ed_dir))
         k = os.path.basename(ed_dir)[1:-3]
@@ -62,12 +68,17 @@ def main():
         de_wn = dict(zip(WN, wn_fit(chute_dir)))
         for n in BULK + WN:
             for summary, fitted in ((de, de_wn), (ed, None)):
-                v = summary["bulk"].get(n) or {}
+                v = (summary["bulk"] or {}).get(n) or {}
                 if fitted is not None and n in WN:
                     row += [f"{fitted[n]:.4g}", ""]
                 else:
                     row += [f"{v['mean']:.4g}" if v.get("mean") is not None else "",
                             f"{v['err']:.2g}" if v.get("err") is not None else ""]
+        rerun = os.path.join(root, "own_mean", series, os.path.basename(chute_dir), "summary.json")
+        own = de["bulk"].get("T_star_own") or {}
+        if own.get("mean") is None and os.path.isfile(rerun):  # none, or null: resumed from an older checkpoint
+            own = read(rerun)["bulk"].get("T_star_own") or {}
+        row += [f"{own['mean']:.4g}", f"{own['err']:.2g}"] if own.get("mean") is not None else ["", ""]
         w.writerow(row)
 
 

@@ -63,7 +63,7 @@ def rows(w, series, series_dir, stages):
                                        dis["total"]["err"] / dis["total"]["mean"])
         b = s["bulk"]
         ed = shear_box(series, d)
-        ed_b = ed["bulk"]["B_yy"] if ed else None
+        ed_b = (ed["bulk"] or {}).get("B_yy") if ed else None  # none after an inelastic collapse
         w.writerow([series, os.path.basename(d), f"{float(s['scene']['contact']['k_n']):.0e}".replace("e+0", "e"),
                     f"{b['phi']['mean']:.4f}", f"{b['phi']['err']:.4f}", f"{b['coordination']['mean']:.3f}",
                     f"{share:.3f}", f"{share_err:.3f}", f"{b['B_yy']['mean']:.1f}", f"{b['B_yy']['err']:.1f}"] +
