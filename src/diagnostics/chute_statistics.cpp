@@ -4,9 +4,32 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace bagnold::diagnostics {
+
+namespace {
+
+struct PackedCounts {
+  std::size_t blocks, series;
+};
+
+// The counts that open pack()'s layout, if `in` is that layout with blocks of per_block values.
+// They are checked as doubles first: casting a NaN or a huge value to an integer is undefined.
+std::optional<PackedCounts> packed_counts(const std::vector<double>& in, std::size_t per_block) {
+  const auto count = [&](double v) { return v >= 0.0 && v <= static_cast<double>(in.size()) && v == std::floor(v); };
+  if (in.size() < 2 || !count(in[0]) || !count(in[1])) return std::nullopt;
+  const PackedCounts n{static_cast<std::size_t>(in[0]), static_cast<std::size_t>(in[1])};
+  if (in.size() != 2 + n.blocks + per_block * (n.blocks + 1) + 4 * n.series) return std::nullopt;
+  for (std::size_t b = 0; b < n.blocks; ++b) {
+    const double end = in[2 + b], previous = b == 0 ? 0.0 : in[1 + b];
+    if (!count(end) || end < previous || end > in[1]) return std::nullopt;
+  }
+  return n;
+}
+
+}  // namespace
 
 ChuteStatistics::ChuteStatistics(const config::Scene& scene, const BinSpec& bins)
     : bins_(bins), dt_(scene.resolved.dt), bulk_(scene.diagnostics.bulk), open_(bins.count) {
@@ -232,12 +255,9 @@ std::vector<double> ChuteStatistics::pack() const {
 bool widen_packed_statistics(std::vector<double>& packed, std::size_t bins) {
   const std::size_t old_fields = field::count - field::own_mean_fields;
   const std::size_t old_block = bins * old_fields + bed::count + 1, block = BinSums(bins).values().size();
-  if (packed.size() < 2 || !(packed[0] >= 0.0 && packed[1] >= 0.0) || packed[0] > packed.size() ||
-      packed[1] > packed.size())
-    return false;
-  const auto n_blocks = static_cast<std::size_t>(packed[0]);
-  const auto n_series = static_cast<std::size_t>(packed[1]);
-  if (packed.size() != 2 + n_blocks + old_block * (n_blocks + 1) + 4 * n_series) return false;
+  const std::optional<PackedCounts> counts = packed_counts(packed, old_block);
+  if (!counts) return false;
+  const std::size_t n_blocks = counts->blocks;
   std::vector<double> out(packed.begin(), packed.begin() + static_cast<std::ptrdiff_t>(2 + n_blocks));
   auto it = packed.begin() + static_cast<std::ptrdiff_t>(2 + n_blocks);
   for (std::size_t k = 0; k <= n_blocks; ++k) {
@@ -255,16 +275,9 @@ bool widen_packed_statistics(std::vector<double>& packed, std::size_t bins) {
 
 bool ChuteStatistics::unpack(const std::vector<double>& in) {
   const std::size_t per_block = open_.values().size();
-  // Counts are checked as doubles first: casting a NaN or a huge value to an integer is undefined.
-  const auto count = [&](double v) { return v >= 0.0 && v <= static_cast<double>(in.size()) && v == std::floor(v); };
-  if (in.size() < 2 || !count(in[0]) || !count(in[1])) return false;
-  const auto n_blocks = static_cast<std::size_t>(in[0]);
-  const auto n_series = static_cast<std::size_t>(in[1]);
-  if (in.size() != 2 + n_blocks + per_block * (n_blocks + 1) + 4 * n_series) return false;
-  for (std::size_t b = 0; b < n_blocks; ++b) {
-    const double end = in[2 + b], previous = b == 0 ? 0.0 : in[1 + b];
-    if (!count(end) || end < previous || end > in[1]) return false;
-  }
+  const std::optional<PackedCounts> counts = packed_counts(in, per_block);
+  if (!counts) return false;
+  const std::size_t n_blocks = counts->blocks, n_series = counts->series;
   auto it = in.begin() + 2;
   block_ends_.assign(it, it + static_cast<std::ptrdiff_t>(n_blocks));
   it += static_cast<std::ptrdiff_t>(n_blocks);
