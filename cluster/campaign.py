@@ -42,6 +42,11 @@ A series is (family, e_n, theta), named <family>_e<e_n>_theta<theta>. Its stages
                      most relax.tries (default 2) times in all: relax again from that produce's
                      state, the segments numbered on, to the same rule and cap, and produce
                      again; the last try is what the stiffness's row and its ED stage stand on
+  k<K>_extend        after a last try whose chain verdict is one of relax.extend_after (default
+                     "unknown": neither significant nor bounded, the chain too short to say), a
+                     second production from its end, judged over the chain and both; a branch,
+                     as ED is: the next stiffness still starts from the produce. Once done, the
+                     stiffness's row and its ED stage stand on it
   k<K>_ed            (ed = true) the event-driven shear box at the produce's bulk phi
                      (bulk.phi.mean), the series' e_n, e_t = 1: only after a produce whose
                      chain verdict (below) is one of ed_run.accept (default "steady",
@@ -224,6 +229,7 @@ def load_list(path):
     relax.setdefault("not_relaxed", "produce")
     relax.setdefault("again_after", ["accelerating", "decelerating"])
     relax.setdefault("tries", 2)
+    relax.setdefault("extend_after", ["unknown"])
     if not isinstance(relax["tries"], int) or relax["tries"] < 1:
         raise ValueError(f"{path}: relax.tries is a whole number >= 1")
     if relax["not_relaxed"] not in ("produce", "stop"):
@@ -448,18 +454,39 @@ class Campaign:
                 # first segment its previous produce; after a switch the first holds the
                 # relaxation and is left out.
                 judged = segments if rank == 0 or attempt > 1 else segments[1:]
-                produce.chain = chain_drift.chain_stats([chain_drift.window(x.out) for x in judged + [produce]],
-                                                        relax["chain_chunk"])
-                produce.chain_verdict = chain_drift.verdict(produce.chain, chain_tolerance(relax, spec["produce"]))
+                self.judge(produce, judged + [produce])
                 # A lucky steady window in a flow still on its way (the chain's drift significant and
                 # beyond the tolerance) relaxes again from the produce's state and produces anew.
                 if produce.chain_verdict not in relax["again_after"]:
                     break
                 numbered += len(segments)
                 earlier += relax_time + produce.steps * produce.dt
-            if spec.get("ed") and produce.chain_verdict in spec["ed_run"]["accept"]:
-                stages.append(self.ed_stage(series, k, rank, produce))
+            stands = produce
+            if produce.chain_verdict in relax["extend_after"]:
+                stands = self.extension(series, k, rank, produce, judged + [produce])
+                stages.append(stands)
+            if spec.get("ed") and stands.chain_verdict in spec["ed_run"]["accept"]:
+                stages.append(self.ed_stage(series, k, rank, stands))
         return stages
+
+    def judge(self, produce, chain):
+        """The produce's chain statistics and verdict over the windows of `chain` (chain_drift.py)."""
+        relax = produce.series.spec["relax"]
+        produce.chain = chain_drift.chain_stats([chain_drift.window(x.out) for x in chain], relax["chain_chunk"])
+        produce.chain_verdict = chain_drift.verdict(produce.chain, chain_tolerance(relax, produce.series.spec["produce"]))
+
+    def extension(self, series, k, rank, produce, chain):
+        """k<K>_extend: a second production from the produce's end, after a chain whose verdict is
+        one of relax.extend_after (default "unknown": its drift neither significant nor bounded,
+        the chain too short to say), judged over the chain and both productions. It is a branch,
+        as the ED stage is: the next stiffness still starts from the produce, so nothing made
+        downstream changes. When done, the stiffness's row and its ED stage stand on it."""
+        ext = self.chute_stage(series, f"k{k}_extend", "produce", k, rank, series.spec["produce"], produce.checkpoint())
+        ext.relax = dict(produce.relax, extends=produce.name,
+                         time_at_stiffness=produce.relax["time_at_stiffness"] + produce.steps * produce.dt)
+        if ext.state == "done":
+            self.judge(ext, chain + [ext])
+        return ext
 
     def relaxation(self, series, k, rank, numbered, previous, stages):
         """One relaxation at stiffness k from `previous`: segments k<K>_relax<numbered + 1>, …
@@ -547,7 +574,8 @@ class Campaign:
         s = stage.summary
         names = [x.name for x in stages[: stages.index(stage) + 1]]
         produce = stage.source if stage.kind == "ed" else stage
-        chain = (produce.relax["stages"] if produce.relax else []) + [produce.name]
+        chain = (produce.relax["stages"] if produce.relax else []) + \
+            ([produce.relax["extends"]] if (produce.relax or {}).get("extends") else []) + [produce.name]
         if stage.kind == "ed":
             chain = [stage.name]
         arrested = stage.state == "arrested"

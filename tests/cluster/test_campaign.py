@@ -36,10 +36,10 @@ ED = {"set": ["shear_box.count=100", "shear_box.collisions_per_particle=20",
 def campaign_list(path, **changes):
     spec = {"family": "linear_frictionless", "scene": SCENE, "e_n": [0.8], "theta": [23], "stiffness": ["2e5"],
             "set": SMALL, "ed": True, "develop": {"steps": 2000, "set": DEVELOP_SETS},
-            # again_after = []: these runs are far too short for their chain verdict to be known
-            # in advance, so no try after the first unless a test asks for it.
+            # again_after = extend_after = []: these runs are far too short for their chain verdict
+            # to be known in advance, so no try after the first and no extension unless a test asks.
             "relax": {"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.05, "chain_chunk": 0.01,
-                      "again_after": []},
+                      "again_after": [], "extend_after": []},
             "produce": {"length": 0.1, "sample": 0.005, "checkpoint": 0.05}, "ed_run": ED}
     spec.update(changes)
     with open(path, "w") as f:
@@ -192,7 +192,7 @@ class Campaign(unittest.TestCase):
         # A longer cap puts a third segment before the produce: the produce made from the second
         # is stale, not taken as done and not overwritten.
         lst = campaign_list(lst, relax={"segment": 0.05, "cap": 0.15, "sample": 0.005, "checkpoint": 0.05,
-                                        "again_after": []})
+                                        "again_after": [], "extend_after": []})
         produce = files_of(os.path.join(series, "k2e5_produce"))
         r = self.campaign("run", lst)
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
@@ -206,7 +206,7 @@ class Campaign(unittest.TestCase):
         # runs' verdicts: one segment (the cap), the produce, then the second and last try.
         lst = campaign_list(os.path.join(self.tmp.name, "list.json"),
                             relax={"segment": 0.05, "cap": 0.05, "sample": 0.005, "checkpoint": 0.05,
-                                   "chain_chunk": 0.005, "tries": 2,
+                                   "chain_chunk": 0.005, "tries": 2, "extend_after": [],
                                    "again_after": ["steady", "slow drift", "accelerating", "decelerating", "unknown"]})
         r = self.campaign("run", lst, "--jobs", "2")
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
@@ -234,6 +234,35 @@ class Campaign(unittest.TestCase):
         r = self.campaign("run", lst)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         self.assertNotIn(" start ", r.stdout)  # tries = 2: no third
+
+    def test_a_chain_too_short_to_judge_is_extended_on_a_branch(self):
+        # Every verdict counts as too short to judge here: the produce at 2e5 is extended, the
+        # extension judged over the chain and both productions, and 2e6 starts from the produce.
+        every = ["steady", "slow drift", "accelerating", "decelerating", "unknown"]
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"), stiffness=["2e5", "2e6"],
+                            relax={"segment": 0.05, "cap": 0.05, "sample": 0.005, "checkpoint": 0.05,
+                                   "chain_chunk": 0.005, "again_after": [], "extend_after": every},
+                            ed_run=dict(ED, accept=every))
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        series = os.path.join(self.root, "table2", "linear_frictionless_e0.8_theta23")
+        started = [e["stage"] for e in journal(series) if e["event"] == "start"]
+        self.assertEqual(started, ["develop", "k2e5_relax01", "k2e5_produce", "k2e5_extend", "k2e5_ed", "k2e6_relax01",
+                                   "k2e6_produce", "k2e6_extend", "k2e6_ed"])
+        self.assertTrue(read_json(series, "k2e5_extend", "summary.json")["start"].endswith("k2e5_produce/checkpoint.h5"))
+        self.assertTrue(read_json(series, "k2e6_relax01", "summary.json")["start"].endswith("k2e5_produce/checkpoint.h5"))
+        self.assertAlmostEqual(read_json(series, "k2e5_ed", "summary.json")["bulk"]["phi"]["mean"],
+                               read_json(series, "k2e5_extend", "summary.json")["bulk"]["phi"]["mean"], places=9)
+        records = os.path.join(self.results, "linear_frictionless_e0.8_theta23")
+        produce, extend = (read_json(records, f"{n}.json") for n in ("k2e5_produce", "k2e5_extend"))
+        self.assertEqual(extend["chain_drift"]["windows"], produce["chain_drift"]["windows"] + 1)
+        self.assertEqual(extend["relaxation"]["extends"], "k2e5_produce")
+        self.assertAlmostEqual(extend["relaxation"]["time_at_stiffness"],
+                               produce["relaxation"]["time_at_stiffness"] + 0.1, delta=0.01)
+        self.assertEqual(extend["provenance"]["chain"]["stages"], ["k2e5_relax01", "k2e5_produce", "k2e5_extend"])
+        self.assertEqual(read_json(records, "k2e5_ed.json")["chute"]["stage"], "k2e5_extend")
+        with open(os.path.join(self.results, "linear_frictionless.csv")) as f:
+            self.assertEqual([r["stage"] for r in csv.DictReader(f)], ["k2e5_extend", "k2e6_extend"])
 
     def test_a_collapsed_shear_box_and_an_arrested_bed_are_results(self):
         # phi = 0.60 (the last --set wins over the chute's) is beyond arrested dynamics at e_n = 0.8:
@@ -309,7 +338,8 @@ class Campaign(unittest.TestCase):
         accept = ["steady", "unknown", "accelerating", "decelerating", "arrested"]
         lst = campaign_list(os.path.join(self.tmp.name, "list.json"),
                             develop={"steps": 200000, "set": DEVELOP_SETS},
-                            relax={"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.05, "accept": accept},
+                            relax={"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.05, "accept": accept,
+                                   "extend_after": []},
                             produce={"length": 20.0, "sample": 0.05, "checkpoint": 0.5}, ed=False)
         series = os.path.join(self.root, "table2", "linear_frictionless_e0.8_theta23")
         develop = os.path.join(series, "develop")

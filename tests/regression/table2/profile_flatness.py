@@ -37,8 +37,8 @@ def main():
     w = csv.writer(sys.stdout)
     w.writerow(["series", "stage", "bins", "T_star.mean", "T_star.change", "T_star.change_err",
                 "D_star.mean", "D_star.change", "D_star.change_err", "phi.mean", "phi.change", "phi.change_err"])
-    for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_produce*", "profiles.h5"))):
-        if not re.search(r"_produce([0-9][0-9])?$", os.path.dirname(path)):  # not a folder moved aside
+    for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_*", "profiles.h5"))):
+        if not re.search(r"_(produce([0-9][0-9])?|extend)$", os.path.dirname(path)):  # not a folder moved aside
             continue
         with h5py.File(path, "r") as f:
             y, t, d, g, phi = (f[n][:] for n in ("y", "T", "D", "gammadot", "phi"))

@@ -31,7 +31,7 @@ def read(path):
 def shear_box(series, stage_dir):
     """The summary of the shear box run at this produce's phi, if any: the campaign's record of
     k<K>_ed names the produce (the last try's) it took phi from."""
-    k = re.match(r"k(.+?)_produce", os.path.basename(stage_dir))
+    k = re.match(r"k(.+?)_(produce|extend)", os.path.basename(stage_dir))
     record = read(os.path.join(HERE, series, f"k{k[1]}_ed.json")) if k else None
     if not record or record["chute"]["stage"] != os.path.basename(stage_dir):
         return None
@@ -44,8 +44,8 @@ def main():
     w.writerow(["series", "stage", "k_n", "phi", "phi.err", "coordination", "released_share", "released_share.err",
                 "B_yy", "B_yy.err", "ed.B_yy", "ed.B_yy.err", "B_yy.de_over_ed"])
     for series_dir in sorted(glob.glob(os.path.join(root, "table2", "*"))):
-        stages = sorted(d for d in glob.glob(os.path.join(series_dir, "k*_produce*"))
-                        if re.search(r"_produce([0-9][0-9])?$", d)) + \
+        stages = sorted(d for d in glob.glob(os.path.join(series_dir, "k*_*"))
+                        if re.search(r"_(produce([0-9][0-9])?|extend)$", d)) + \
             sorted(glob.glob(os.path.join(series_dir, "k2e8_relax[0-9][0-9]")))
         rows(w, os.path.basename(series_dir), series_dir, stages)
     for folder in sorted(glob.glob(os.path.join(root, "long_relax", "*_k2e8"))):
