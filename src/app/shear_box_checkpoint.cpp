@@ -125,6 +125,7 @@ io::CheckpointData shear_box_checkpoint(const config::Scene& scene, const ed::Sh
   const ed::PackedBlocks blocks = ed::pack_blocks(s.blocks);
   d.reals["blocks"] = blocks.reals;
   d.integers["block_integers"] = blocks.integers;
+  d.reals["blocks_own"] = blocks.own;
   return d;
 }
 
@@ -178,7 +179,9 @@ ed::ShearBoxState shear_box_state_from_checkpoint(const io::CheckpointData& d, c
   s.next_sample = read.real("next_sample_time");
   s.wn_unit = read.real("wn_unit");
   try {
-    s.blocks = ed::unpack_blocks({need_entry(d.reals, "blocks", path), need_entry(d.integers, "block_integers", path)});
+    const auto own = d.reals.find("blocks_own");  // since 2026-12-24
+    s.blocks = ed::unpack_blocks({need_entry(d.reals, "blocks", path), need_entry(d.integers, "block_integers", path),
+                                  own == d.reals.end() ? std::vector<double>{} : own->second});
   } catch (const std::invalid_argument& error) {
     read.damaged(error.what());
   }

@@ -1,14 +1,58 @@
 // SPDX-License-Identifier: MIT
 #include "bagnold/ed/measurements.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "bagnold/core/particles.hpp"
 
 namespace bagnold::ed {
+
+std::size_t own_mean_layers(double length) { return std::max<std::size_t>(1, static_cast<std::size_t>(length / kDiameter)); }
+
+namespace {
+
+// About each layer's own mean, as the chute's T_own: Σ (u − ū)⊗(u − ū) = Σ u⊗u − N ū⊗ū, and each
+// layer's mean takes one degree of freedom, so that thermal motion alone gives T_own = T.
+void sample_own(const Engine& engine, Block& b) {
+  const double length = engine.length();
+  const std::size_t layers = own_mean_layers(length);
+  std::vector<double> count(layers), uu(9 * layers), ww(3 * layers);
+  std::vector<Vec3> u_sum(layers), w_sum(layers);
+  for (std::size_t i = 0; i < engine.size(); ++i) {
+    const double y = engine.position(i).y;
+    const double wrapped = y - length * std::floor(y / length);
+    const std::size_t l = std::min(layers - 1, static_cast<std::size_t>(wrapped / length * static_cast<double>(layers)));
+    const Vec3 u = engine.peculiar_velocity(i), w = engine.spin(i);
+    count[l] += 1.0;
+    u_sum[l] += u;
+    w_sum[l] += w;
+    for (int a = 0; a < 3; ++a) {
+      for (int c = 0; c < 3; ++c) uu[9 * l + 3 * a + c] += u[a] * u[c];
+      ww[3 * l + a] += w[a] * w[a];
+    }
+  }
+  std::array<double, 9> own{};
+  std::array<double, 3> spin_own{};
+  double dof = 0.0;
+  for (std::size_t l = 0; l < layers; ++l) {
+    if (count[l] == 0.0) continue;
+    dof += count[l] - 1.0;
+    const Vec3 um = (1.0 / count[l]) * u_sum[l], wm = (1.0 / count[l]) * w_sum[l];
+    for (int a = 0; a < 3; ++a) {
+      for (int c = 0; c < 3; ++c) own[3 * a + c] += kMass * (uu[9 * l + 3 * a + c] - count[l] * um[a] * um[c]);
+      spin_own[a] += ww[3 * l + a] - count[l] * wm[a] * wm[a];
+    }
+  }
+  for (int k = 0; k < 9; ++k) b.kinetic_own[k] += own[k] / dof;
+  b.spin_variance_own += (1.0 / dof) * Vec3{spin_own[0], spin_own[1], spin_own[2]};
+}
+
+}  // namespace
 
 void ShearBoxRecorder::begin_block(double time) {
   blocks_.emplace_back(wn_unit_);
@@ -51,8 +95,10 @@ void ShearBoxRecorder::sample(const Engine& engine) {
   b.spin_mean += omega;
   b.spin_variance += Vec3{w2_sum.x * inv - omega.x * omega.x, w2_sum.y * inv - omega.y * omega.y,
                           w2_sum.z * inv - omega.z * omega.z};
+  sample_own(engine, b);
   ++b.samples;
 }
+
 
 void Block::merge(const Block& later) {
   t_end = later.t_end;
@@ -64,6 +110,8 @@ void Block::merge(const Block& later) {
   samples += later.samples;
   spin_mean += later.spin_mean;
   spin_variance += later.spin_variance;
+  for (int k = 0; k < 9; ++k) kinetic_own[k] += later.kinetic_own[k];
+  spin_variance_own += later.spin_variance_own;
 }
 
 SeriesPoint series_point(const Block& b, const BoxDescription& box) {
@@ -93,6 +141,13 @@ double block_temperature(const Block& b) {
   return (translational + rotational) / 6.0;  // Eq. 5
 }
 
+double block_temperature_own(const Block& b) {
+  const double s = 1.0 / static_cast<double>(b.samples);
+  const double translational = (b.kinetic_own[0] + b.kinetic_own[4] + b.kinetic_own[8]) * s;
+  const double rotational = kInertia * (b.spin_variance_own.x + b.spin_variance_own.y + b.spin_variance_own.z) * s;
+  return (translational + rotational) / 6.0;
+}
+
 std::vector<std::pair<std::string, double>> block_values(const Block& b, const BoxDescription& box) {
   if (b.samples == 0 || b.t_end <= b.t_begin)
     throw std::logic_error("ed block without snapshots or duration");
@@ -119,6 +174,7 @@ std::vector<std::pair<std::string, double>> block_values(const Block& b, const B
   v.emplace_back("phi", n * std::numbers::pi / 6.0 * std::pow(kDiameter, 3) / volume);
   if (sheared) {
     v.emplace_back("T_star", t_eq5 / (kMass * gamma * gamma * kDiameter * kDiameter));
+    v.emplace_back("T_star_own", block_temperature_own(b) / (kMass * gamma * gamma * kDiameter * kDiameter));
     v.emplace_back("B_xx", sigma[0] * bagnold);
     v.emplace_back("B_yy", sigma[4] * bagnold);
     v.emplace_back("B_zz", sigma[8] * bagnold);

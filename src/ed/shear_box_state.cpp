@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "bagnold/ed/shear_box_state.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 namespace bagnold::ed {
@@ -27,12 +28,16 @@ PackedBlocks pack_blocks(const std::vector<Block>& blocks) {
     auto& n = p.integers;
     n.insert(n.end(), {b.collisions, b.bonds.bonds(), b.wn.count(), b.samples, b.wn.counts().size()});
     n.insert(n.end(), b.wn.counts().begin(), b.wn.counts().end());
+    p.own.insert(p.own.end(), b.kinetic_own.begin(), b.kinetic_own.end());
+    p.own.insert(p.own.end(), {b.spin_variance_own.x, b.spin_variance_own.y, b.spin_variance_own.z});
   }
   return p;
 }
 
 std::vector<Block> unpack_blocks(const PackedBlocks& p) {
   if (p.reals.size() % kBlockReals != 0) throw std::invalid_argument("saved blocks: reals do not make whole blocks");
+  if (!p.own.empty() && p.own.size() != p.reals.size() / kBlockReals * kBlockOwnReals)
+    throw std::invalid_argument("saved blocks: the own-mean sums do not match the blocks");
   std::vector<Block> blocks;
   std::size_t at = 0;
   for (std::size_t k = 0; k < p.reals.size() / kBlockReals; ++k) {
@@ -53,6 +58,14 @@ std::vector<Block> unpack_blocks(const PackedBlocks& p) {
     std::copy(r + 29, r + 38, b.kinetic.begin());
     b.spin_mean = {r[38], r[39], r[40]};
     b.spin_variance = {r[41], r[42], r[43]};
+    if (p.own.empty()) {
+      b.kinetic_own.fill(std::numeric_limits<double>::quiet_NaN());
+      b.spin_variance_own = std::numeric_limits<double>::quiet_NaN() * Vec3{1.0, 1.0, 1.0};
+    } else {
+      const double* o = p.own.data() + k * kBlockOwnReals;
+      std::copy(o, o + 9, b.kinetic_own.begin());
+      b.spin_variance_own = {o[9], o[10], o[11]};
+    }
     b.collisions = n[0];
     b.samples = n[3];
     blocks.push_back(std::move(b));

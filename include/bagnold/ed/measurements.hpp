@@ -39,6 +39,11 @@ struct Block {
   std::uint64_t samples = 0;
   std::array<double, 9> kinetic{};  // Σ over samples of (1/N) Σ_i m u' ⊗ u'
   Vec3 spin_mean, spin_variance;    // Σ over samples of Ω and of ⟨(ω − Ω)²⟩ by component
+  // As the chute's T_own (docs/outputs.md): about each sample's own mean in each layer of about
+  // 1 d in y, the chute's bins, Σ over samples of Σ_layers Σ_i m (u' − ū)⊗(u' − ū) / Σ_layers
+  // (N_layer − 1), and the same of (ω − ω̄)² by component. NaN: a block saved before it was kept.
+  std::array<double, 9> kinetic_own{};
+  Vec3 spin_variance_own;
 
   // Appends the block that followed this one: the sums add, the span runs to its end.
   void merge(const Block& later);
@@ -74,6 +79,10 @@ std::vector<std::pair<std::string, double>> block_values(const Block& block, con
 
 // Temperature of Eq. 5 over a block.
 double block_temperature(const Block& block);
+// Eq. 5 from kinetic_own and spin_variance_own.
+double block_temperature_own(const Block& block);
+// The layers of kinetic_own: as many as whole diameters fit in the box's side.
+std::size_t own_mean_layers(double length);
 
 // The block's point of the steady-state series (box_state.hpp): translational T, pressure and
 // collision rate as block_values names them, and the simulated time per collision. A block without

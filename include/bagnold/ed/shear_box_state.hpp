@@ -39,10 +39,14 @@ struct ShearBoxState {
 //   reals    t_begin, t_end, virial (9), dissipated, Σ Y_6m (14), w_n unit, w_n bin width, Σ w_n²,
 //            kinetic (9), spin mean (3), spin variance (3)    (kBlockReals)
 //   integers collisions, bonds, w_n count, samples, w_n bins b, then the b bin counts
+//   own      kinetic_own (9), spin_variance_own (3)    (kBlockOwnReals; kept since 2026-12-24:
+//            empty in an older file, and its blocks' own-mean sums are NaN)
 inline constexpr std::size_t kBlockReals = 44;
+inline constexpr std::size_t kBlockOwnReals = 12;
 struct PackedBlocks {
   std::vector<double> reals;
   std::vector<std::uint64_t> integers;
+  std::vector<double> own;
 };
 PackedBlocks pack_blocks(const std::vector<Block>& blocks);
 // Throws std::invalid_argument when the arrays do not make whole blocks.

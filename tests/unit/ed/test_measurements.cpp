@@ -4,6 +4,7 @@
 // part of the fluctuations (10 bins of 50 particles remove about 2% of T), nor about a stale height.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -82,4 +83,54 @@ TEST(Measurements, TemperatureIsAboutTheExactStreamingProfile) {
   EXPECT_NEAR(value(values, "temperature") / (uu / 3.0), 1.0, 1e-9);
   EXPECT_NEAR(block_temperature(recorder.blocks().back()) / ((uu + ww) / 6.0), 1.0, 1e-9);  // Eq. 5
   EXPECT_NEAR(value(values, "T_star") * gamma * gamma / ((uu + ww) / 6.0), 1.0, 1e-9);
+}
+
+namespace {
+
+// A sheared box on the fcc lattice (4000 spheres, φ = 0.3) whose fluctuations are drawn at
+// T = 10^-2 about the streaming profile, each layer of own_mean_layers() given, on request, a
+// motion of its own: U_x, U_z and a spin offset, of the size of the fluctuations.
+Block layered_sample(bool layer_motion) {
+  constexpr std::size_t n = 4000;
+  constexpr double gamma = 1.0, temperature = 1e-2;
+  const Packing lattice = fcc_lattice(n, 0.3);
+  const double length = lattice.length;
+  const std::size_t layers = own_mean_layers(length);
+  std::mt19937_64 rng(5), offsets(6);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Vec3> u_layer(layers), w_layer(layers);
+  for (std::size_t l = 0; l < layers; ++l) {
+    u_layer[l] = std::sqrt(temperature) * Vec3{g(offsets), 0.0, g(offsets)};
+    w_layer[l] = std::sqrt(temperature / kInertia) * Vec3{0.0, 0.0, g(offsets)};
+  }
+  std::vector<Vec3> velocities(n), spins(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double y = lattice.positions[i].y;
+    const auto l = std::min(layers - 1, static_cast<std::size_t>(y / length * static_cast<double>(layers)));
+    velocities[i] = std::sqrt(temperature / kMass) * Vec3{g(rng), g(rng), g(rng)} +
+                    Vec3{gamma * (y - 0.5 * length), 0.0, 0.0} + (layer_motion ? u_layer[l] : Vec3{});
+    spins[i] = std::sqrt(temperature / kInertia) * Vec3{g(rng), g(rng), g(rng)} + (layer_motion ? w_layer[l] : Vec3{});
+  }
+  EngineParams params;
+  params.length = length;
+  params.shear_rate = gamma;
+  const Engine engine(params, lattice.positions, velocities, spins);
+  ShearBoxRecorder recorder(1.0);
+  recorder.begin_block(0.0);
+  recorder.sample(engine);
+  recorder.end_block(1.0);
+  return recorder.blocks().back();
+}
+
+}  // namespace
+
+// T_own (the chute's T_star_own, in the box) leaves out each layer's motion as a whole, exactly,
+// and without such motion it is T: each layer's mean takes one degree of freedom, so thermal
+// motion gives the same temperature (measured 0.09 % apart on this sample; 1 % allowed), where
+// Eq. 5's T counts the layers' motion (here +57 %).
+TEST(Measurements, TheOwnMeanTemperatureLeavesOutEachLayersMotion) {
+  const Block calm = layered_sample(false), moving = layered_sample(true);
+  EXPECT_NEAR(block_temperature_own(moving) / block_temperature_own(calm), 1.0, 1e-9);
+  EXPECT_NEAR(block_temperature_own(calm) / block_temperature(calm), 1.0, 0.01);
+  EXPECT_GT(block_temperature(moving) / block_temperature(calm), 1.3);
 }

@@ -2,6 +2,7 @@
 // Continuing from a saved state is the same as never stopping, to the last bit: the engine from its
 // EngineState, and a whole shear-box run stopped at many pauses in a chain (equilibration, every
 // averaging sub-block, the boundary between them) against the same run without a stop.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -207,12 +208,23 @@ TEST(ShearBoxState, BlocksSurviveTheFlatArrays) {
   b.kinetic[8] = 4.0;
   b.spin_mean = {1.0, -2.0, 3.0};
   b.spin_variance = {0.5, 0.25, 0.125};
+  b.kinetic_own[4] = 3.5;
+  b.spin_variance_own = {0.25, 0.125, 0.0625};
   const std::vector<Block> back = unpack_blocks(pack_blocks({b, b}));
   ASSERT_EQ(back.size(), 2u);
   EXPECT_TRUE(same_bits(pack_blocks(back).reals, pack_blocks({b, b}).reals));
   EXPECT_TRUE(same_bits(pack_blocks(back).integers, pack_blocks({b, b}).integers));
+  EXPECT_TRUE(same_bits(pack_blocks(back).own, pack_blocks({b, b}).own));
   EXPECT_EQ(back[1].bonds.q6(), b.bonds.q6());
   PackedBlocks cut = pack_blocks({b});
   cut.integers.pop_back();
   EXPECT_THROW(unpack_blocks(cut), std::invalid_argument);
+  // A file from before the own-mean sums: the blocks come back, those sums unknown.
+  PackedBlocks old = pack_blocks({b});
+  old.own.clear();
+  const std::vector<Block> older = unpack_blocks(old);
+  EXPECT_EQ(older[0].kinetic[8], 4.0);
+  EXPECT_TRUE(std::isnan(older[0].kinetic_own[4]) && std::isnan(older[0].spin_variance_own.z));
+  old.own.assign(5, 0.0);
+  EXPECT_THROW(unpack_blocks(old), std::invalid_argument);
 }
