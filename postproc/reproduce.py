@@ -304,14 +304,14 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                         f"the chute: coordination {fmt(get(chute, 'coordination')[0], None, 3)}", "ED fails"))
             continue
         ratios = {key: get(chute, key)[0] / get(e, key)[0] for key in ("T_star", "B_yy", "B_xy", "nu_star")}
-        # The box's T is about its imposed flow; the chute's T* also holds the motion of each bin as
-        # a whole, which the box's conserved momentum forbids. T*_own leaves it out (and is the
-        # one that does not change with the chute's size: finite_size/README.md), so it is judged
-        # where there is one; T* is shown beside it.
+        # The chute's T* holds the motion of each bin as a whole from sample to sample, which
+        # grows as the chute shrinks (finite_size/README.md); T*_own leaves it out, and the box's
+        # T*_own the same motion of its layers. Judged on T*_own where the chute has it: against
+        # the box's own where the box has it too, else against the box's T*; T* shown beside it.
         m = next((m for m in matched if same_row(m, e)), {})
-        own = number(m, "de.T_star_own")
+        own, box_own = number(m, "de.T_star_own"), number(m, "ed.T_star_own")
         if math.isfinite(own):
-            ratios = {"T_star_own": own / get(e, "T_star")[0], **ratios}
+            ratios = {"T_star_own": own / (box_own if math.isfinite(box_own) else get(e, "T_star")[0]), **ratios}
         judged = [v for k, v in ratios.items() if k != "T_star" or not math.isfinite(own)]
         out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
                     "quantitative agreement", "DE/ED: " + ", ".join(f"{k} {v:.2f}" for k, v in ratios.items()),
@@ -408,18 +408,19 @@ def claims_markdown(rows):
 
 def matched_markdown(rows):
     """RESULTS/matched.csv (tests/regression/table2/matched.py) as a table: each observable as
-    "DE / ED" at the chute's phi, and the chute's T*_own (DE only) beside T*."""
+    "DE / ED" at the chute's phi, T*_own (about each sample's own bin or layer mean) beside T*."""
     names = [("B_xx", "B_xx"), ("B_yy", "B_yy"), ("B_zz", "B_zz"), ("B_xy", "B_xy"), ("T_star", "T*"),
              ("nu_star", "ν/γ̇"), ("alpha", "α"), ("T_wn", "T_wn"), ("C", "C")]
     lines = ["| series | k_n | φ | verdict: chute chain / box | " + " | ".join(label for _, label in names) +
-             " | T*_own (DE) |", "|" + "---|" * (5 + len(names))]
+             " | T*_own |", "|" + "---|" * (5 + len(names))]
     for r in rows:
         cells = []
         for key, _ in names:
             de, ed = number(r, f"de.{key}"), number(r, f"ed.{key}")
             de_err, ed_err = number(r, f"de.{key}.err"), number(r, f"ed.{key}.err")
             cells.append(f"{fmt(de, de_err, 3)} / {fmt(ed, ed_err, 3)}")
-        cells.append(fmt(number(r, "de.T_star_own"), number(r, "de.T_star_own.err"), 3))
+        cells.append(f"{fmt(number(r, 'de.T_star_own'), number(r, 'de.T_star_own.err'), 3)} / "
+                     f"{fmt(number(r, 'ed.T_star_own'), number(r, 'ed.T_star_own.err'), 3)}")
         lines.append(f"| {series_label(r)} | {float(r['k_n']):g} | {r['phi']} | {r['chain_verdict']} / {r['ed_flow_state']} | " +
                      " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"

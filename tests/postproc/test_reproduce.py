@@ -116,6 +116,8 @@ class Reproduce(unittest.TestCase):
         judged = claim([own])
         self.assertIn("T_star_own 0.88, T_star 1.01", judged[2])
         self.assertEqual(judged[3], "disagrees")  # T*_own 12 % below the box's T*; T* 1 % above it
+        # Where the box has its own T*_own too, like is compared with like.
+        self.assertIn("T_star_own 0.90,", claim([dict(own, **{"ed.T_star_own": "0.82"})])[2])
         # A box with no sheared state at that phi is no comparison: it says so.
         collapsed = {"series": de[0]["series"], "stage": "k2e8_ed", "k_n": "200000000.0", "phi": "0.5781",
                      "flow_state": "inelastic_collapse", "failure": "inelastic collapse: the clock advanced ..."}

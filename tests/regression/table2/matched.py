@@ -8,9 +8,9 @@ reports alpha, T_wn and C from its collisions; the chute's come from its bulk hi
 f(w_n / sqrt(T)) (profiles.h5 collisions/wn_histogram) by postproc/theory.py, which on the shear
 box's own histogram returns its alpha within 0.03 %. Errors: 4 blocks (the chute's alpha, T_wn, C
 from the whole production have none). de.T_star_own is the chute's temperature about each
-sample's own bin mean (docs/outputs.md), from the produce's summary or, for a produce made
-before it existed, from its rerun with rerun_own.sh (ROOT/own_mean/<series>/<stage>, the same
-trajectory bit for bit); the box has no such value (its mean flow is imposed). A box with no
+sample's own bin mean, ed.T_star_own the box's about each sample's own mean in layers of 1 d
+(docs/outputs.md): from the run's summary or, for a run made before it existed, from its rerun
+with rerun_own.sh (ROOT/own_mean/<series>/<stage>, the same trajectory bit for bit). A box with no
 sheared state at that phi (inelastic collapse) has its ed_flow_state and no ED values. One CSV
 row per box, on stdout.
   matched.py [ROOT] > matched.csv   (ROOT: /work/campaign)"""
@@ -49,7 +49,7 @@ def main():
     w = csv.writer(sys.stdout)
     w.writerow(["series", "e_n", "theta_deg", "k_n", "phi", "chain_verdict", "ed_flow_state"] +
                [f"{engine}.{n}{part}" for n in BULK + WN for engine in ("de", "ed") for part in ("", ".err")] +
-               ["de.T_star_own", "de.T_star_own.err"])
+               ["de.T_star_own", "de.T_star_own.err", "ed.T_star_own", "ed.T_star_own.err"])
     for ed_dir in sorted(glob.glob(os.path.join(root, "table2", "*", "k*_ed"))):
         series = os.path.basename(os.path.dirname(ed_dir))
         k = os.path.basename(ed_dir)[1:-3]
@@ -74,11 +74,12 @@ def main():
                 else:
                     row += [f"{v['mean']:.4g}" if v.get("mean") is not None else "",
                             f"{v['err']:.2g}" if v.get("err") is not None else ""]
-        rerun = os.path.join(root, "own_mean", series, os.path.basename(chute_dir), "summary.json")
-        own = de["bulk"].get("T_star_own") or {}
-        if own.get("mean") is None and os.path.isfile(rerun):  # none, or null: resumed from an older checkpoint
-            own = read(rerun)["bulk"].get("T_star_own") or {}
-        row += [f"{own['mean']:.4g}", f"{own['err']:.2g}"] if own.get("mean") is not None else ["", ""]
+        for summary, run_dir in ((de, chute_dir), (ed, ed_dir)):
+            rerun = os.path.join(root, "own_mean", series, os.path.basename(run_dir), "summary.json")
+            own = (summary["bulk"] or {}).get("T_star_own") or {}
+            if own.get("mean") is None and os.path.isfile(rerun):  # none, or null: resumed from an older checkpoint
+                own = read(rerun)["bulk"].get("T_star_own") or {}
+            row += [f"{own['mean']:.4g}", f"{own['err']:.2g}"] if own.get("mean") is not None else ["", ""]
         w.writerow(row)
 
 
