@@ -190,7 +190,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
     # Table II's frictionless rows flow at 21-24 deg (PARAMETERS.md); a bed that stopped is no flow.
     for r in arrested:
         out.append((f"steady flow ({series_label(r)}, k = {float(r['k_n']):g})", "flows (Table II, 21°–24°)",
-                    f"arrested after {number(r, 'time_at_stiffness'):.0f} √(d/g) at this k ({r['stage']}): φ "
+                    f"arrested after {number(r, 'time_at_stiffness'):.0f} √(d/g) of relaxation at this k ({r['stage']}): φ "
                     f"{number(r, 'bulk.phi.mean'):.4f}, coordination {number(r, 'bulk.coordination.mean'):.2f}, "
                     f"Q6 {number(r, 'bulk.q6.mean'):.4f}", "disagrees"))
     by_series = {}

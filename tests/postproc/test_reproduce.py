@@ -137,7 +137,7 @@ class Reproduce(unittest.TestCase):
         claims = {c[0]: c for c in reproduce.claims(de, [], arrested=arrested)}
         stop = claims["steady flow (e_n 0.6, 21°, k = 200000)"]
         self.assertEqual(stop[3], "disagrees")
-        self.assertIn("arrested after 800 √(d/g) at this k (k2e5_relax16)", stop[2])
+        self.assertIn("arrested after 800 √(d/g) of relaxation at this k (k2e5_relax16)", stop[2])
         self.assertIn("Q6 0.0387", stop[2])
         self.assertEqual(claims["Ω_z/γ̇ = −1/2"][3], "agrees")  # the stopped bed's 25 is no flow's
         self.assertIn("over 4 runs", claims["Q6 < 0.025 (random state)"][2])
