@@ -10,7 +10,8 @@ box's own histogram returns its alpha within 0.03 %. Errors: 4 blocks (the chute
 from the whole production have none). de.T_star_own is the chute's temperature about each
 sample's own bin mean, ed.T_star_own the box's about each sample's own mean in layers of 1 d
 (docs/outputs.md): from the run's summary or, for a run made before it existed, from its rerun
-with rerun_own.sh (ROOT/own_mean/<series>/<stage>, the same trajectory bit for bit). A box with no
+with rerun_own.sh (ROOT/own_mean/<series>/<stage>) where that is the same trajectory bit for bit
+(T* equal), else none. A box with no
 sheared state at that phi (inelastic collapse) has its ed_flow_state and no ED values. One CSV
 row per box, on stdout.
   matched.py [ROOT] > matched.csv   (ROOT: /work/campaign)"""
@@ -78,7 +79,10 @@ def main():
             rerun = os.path.join(root, "own_mean", series, os.path.basename(run_dir), "summary.json")
             own = (summary["bulk"] or {}).get("T_star_own") or {}
             if own.get("mean") is None and os.path.isfile(rerun):  # none, or null: resumed from an older checkpoint
-                own = read(rerun)["bulk"].get("T_star_own") or {}
+                again = read(rerun)["bulk"]
+                # Only a rerun of the same trajectory (rerun_own.sh checks it; boxes made before
+                # 342976a's event calendar do not come back bit for bit)
+                own = (again.get("T_star_own") or {}) if again.get("T_star") == summary["bulk"].get("T_star") else {}
             row += [f"{own['mean']:.4g}", f"{own['err']:.2g}"] if own.get("mean") is not None else ["", ""]
         w.writerow(row)
 
