@@ -574,13 +574,13 @@ class Campaign:
         s = stage.summary
         names = [x.name for x in stages[: stages.index(stage) + 1]]
         produce = stage.source if stage.kind == "ed" else stage
-        chain = (produce.relax["stages"] if produce.relax else []) + \
-            ([produce.relax["extends"]] if (produce.relax or {}).get("extends") else []) + [produce.name]
+        arrested = stage.state == "arrested"
         if stage.kind == "ed":
             chain = [stage.name]
-        arrested = stage.state == "arrested"
-        if arrested:  # what ran at this stiffness up to the segment that arrested (as time_at_stiffness)
+        elif arrested:  # what ran at this stiffness up to the segment that arrested (as time_at_stiffness)
             chain = [x.name for x in stages[: stages.index(stage) + 1] if x.k == stage.k and x.kind in ("relax", "produce")]
+        else:  # the relaxation, the production extended (if any), the production
+            chain = produce.relax["stages"] + [produce.relax[key] for key in ("extends",) if key in produce.relax] + [stage.name]
         record = {"series": stage.series.name, "stage": stage.name, "family": stage.series.family,
                   "e_n": stage.series.e, "theta_deg": stage.series.theta, "k_n": float(stage.k),
                   "summary": {key: s[key] for key in ("engine", "steps", "particles", "collisions", "sim_time",

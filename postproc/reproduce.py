@@ -467,8 +467,6 @@ def main(argv=None):
     write_csv(os.path.join(a.results, "limit.csv"), limits)
     print(f"reproduce: {len(de)} DE and {len(ed)} ED rows -> {table}; {len(limits)} limits -> limit.csv")
     matched = read_rows(os.path.join(a.results, "matched.csv"))
-    for m in matched:
-        m["k_n"] = str(float(m["k_n"]))  # "2e5" as the campaign rows' 200000.0, for same_row
     if os.path.isfile(a.doc):
         splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->",
                claims_markdown(claims(de, ed, scan, flatness, accelerating, arrested, matched)))

@@ -16,40 +16,58 @@ std::size_t own_mean_layers(double length) { return std::max<std::size_t>(1, sta
 
 namespace {
 
-// About each layer's own mean, as the chute's T_own: Σ (u − ū)⊗(u − ū) = Σ u⊗u − N ū⊗ū, and each
-// layer's mean takes one degree of freedom, so that thermal motion alone gives T_own = T.
-void sample_own(const Engine& engine, Block& b) {
-  const double length = engine.length();
-  const std::size_t layers = own_mean_layers(length);
-  std::vector<double> count(layers), uu(9 * layers), ww(3 * layers);
-  std::vector<Vec3> u_sum(layers), w_sum(layers);
-  for (std::size_t i = 0; i < engine.size(); ++i) {
-    const double y = engine.position(i).y;
-    const double wrapped = y - length * std::floor(y / length);
-    const std::size_t l = std::min(layers - 1, static_cast<std::size_t>(wrapped / length * static_cast<double>(layers)));
-    const Vec3 u = engine.peculiar_velocity(i), w = engine.spin(i);
-    count[l] += 1.0;
-    u_sum[l] += u;
-    w_sum[l] += w;
+// Sums by layer of about 1 d in y, for the temperature about each sample's own layer mean, as the
+// chute's T_own: Σ (u − ū)⊗(u − ū) = Σ u⊗u − N ū⊗ū, each layer's mean taking one degree of
+// freedom, so that thermal motion alone gives T_own = T.
+class LayerSums {
+ public:
+  explicit LayerSums(double length)
+      : length_(length), layers_(own_mean_layers(length)), count_(layers_), uu_(9 * layers_), ww_(3 * layers_),
+        u_(layers_), w_(layers_) {}
+
+  void add(double y, const Vec3& u, const Vec3& w) {
+    const double wrapped = y - length_ * std::floor(y / length_);
+    const std::size_t l = std::min(layers_ - 1, static_cast<std::size_t>(wrapped / length_ * static_cast<double>(layers_)));
+    count_[l] += 1.0;
+    u_[l] += u;
+    w_[l] += w;
     for (int a = 0; a < 3; ++a) {
-      for (int c = 0; c < 3; ++c) uu[9 * l + 3 * a + c] += u[a] * u[c];
-      ww[3 * l + a] += w[a] * w[a];
+      for (int c = 0; c < 3; ++c) uu_[9 * l + 3 * a + c] += u[a] * u[c];
+      ww_[3 * l + a] += w[a] * w[a];
     }
   }
-  std::array<double, 9> own{};
-  std::array<double, 3> spin_own{};
-  double dof = 0.0;
-  for (std::size_t l = 0; l < layers; ++l) {
-    if (count[l] == 0.0) continue;
-    dof += count[l] - 1.0;
-    const Vec3 um = (1.0 / count[l]) * u_sum[l], wm = (1.0 / count[l]) * w_sum[l];
-    for (int a = 0; a < 3; ++a) {
-      for (int c = 0; c < 3; ++c) own[3 * a + c] += kMass * (uu[9 * l + 3 * a + c] - count[l] * um[a] * um[c]);
-      spin_own[a] += ww[3 * l + a] - count[l] * wm[a] * wm[a];
+
+  // Adds this sample's kinetic_own and spin_variance_own to the block.
+  void into(Block& b) const {
+    std::array<double, 9> own{};
+    std::array<double, 3> spin_own{};
+    double dof = 0.0;
+    for (std::size_t l = 0; l < layers_; ++l) {
+      if (count_[l] == 0.0) continue;
+      dof += count_[l] - 1.0;
+      const Vec3 um = (1.0 / count_[l]) * u_[l], wm = (1.0 / count_[l]) * w_[l];
+      for (int a = 0; a < 3; ++a) {
+        for (int c = 0; c < 3; ++c) own[3 * a + c] += kMass * (uu_[9 * l + 3 * a + c] - count_[l] * um[a] * um[c]);
+        spin_own[a] += ww_[3 * l + a] - count_[l] * wm[a] * wm[a];
+      }
     }
+    for (int k = 0; k < 9; ++k) b.kinetic_own[k] += own[k] / dof;
+    b.spin_variance_own += (1.0 / dof) * Vec3{spin_own[0], spin_own[1], spin_own[2]};
   }
-  for (int k = 0; k < 9; ++k) b.kinetic_own[k] += own[k] / dof;
-  b.spin_variance_own += (1.0 / dof) * Vec3{spin_own[0], spin_own[1], spin_own[2]};
+
+ private:
+  double length_;
+  std::size_t layers_;
+  std::vector<double> count_, uu_, ww_;
+  std::vector<Vec3> u_, w_;
+};
+
+// Eq. 5 from a block's sums of m u'⊗u' and (ω − ω̄)² over its samples.
+double eq5_temperature(const std::array<double, 9>& kinetic, const Vec3& spin_variance, std::uint64_t samples) {
+  const double s = 1.0 / static_cast<double>(samples);
+  const double translational = (kinetic[0] + kinetic[4] + kinetic[8]) * s;  // m⟨u'²⟩
+  const double rotational = kInertia * (spin_variance.x + spin_variance.y + spin_variance.z) * s;
+  return (translational + rotational) / 6.0;
 }
 
 }  // namespace
@@ -81,6 +99,7 @@ void ShearBoxRecorder::sample(const Engine& engine) {
   const std::size_t n = engine.size();
   std::array<double, 9> uu{};
   Vec3 w_sum, w2_sum;
+  LayerSums layers(engine.length());
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 u = engine.peculiar_velocity(i);
     for (int a = 0; a < 3; ++a)
@@ -88,6 +107,7 @@ void ShearBoxRecorder::sample(const Engine& engine) {
     const Vec3 w = engine.spin(i);
     w_sum += w;
     w2_sum += Vec3{w.x * w.x, w.y * w.y, w.z * w.z};
+    layers.add(engine.position(i).y, u, w);
   }
   const double inv = 1.0 / static_cast<double>(n);
   for (int k = 0; k < 9; ++k) b.kinetic[k] += uu[k] * inv;
@@ -95,10 +115,9 @@ void ShearBoxRecorder::sample(const Engine& engine) {
   b.spin_mean += omega;
   b.spin_variance += Vec3{w2_sum.x * inv - omega.x * omega.x, w2_sum.y * inv - omega.y * omega.y,
                           w2_sum.z * inv - omega.z * omega.z};
-  sample_own(engine, b);
+  layers.into(b);
   ++b.samples;
 }
-
 
 void Block::merge(const Block& later) {
   t_end = later.t_end;
@@ -134,19 +153,9 @@ SeriesPoint series_point(const Block& b, const BoxDescription& box) {
   return p;
 }
 
-double block_temperature(const Block& b) {
-  const double s = 1.0 / static_cast<double>(b.samples);
-  const double translational = (b.kinetic[0] + b.kinetic[4] + b.kinetic[8]) * s;  // m⟨u'²⟩
-  const double rotational = kInertia * (b.spin_variance.x + b.spin_variance.y + b.spin_variance.z) * s;
-  return (translational + rotational) / 6.0;  // Eq. 5
-}
+double block_temperature(const Block& b) { return eq5_temperature(b.kinetic, b.spin_variance, b.samples); }
 
-double block_temperature_own(const Block& b) {
-  const double s = 1.0 / static_cast<double>(b.samples);
-  const double translational = (b.kinetic_own[0] + b.kinetic_own[4] + b.kinetic_own[8]) * s;
-  const double rotational = kInertia * (b.spin_variance_own.x + b.spin_variance_own.y + b.spin_variance_own.z) * s;
-  return (translational + rotational) / 6.0;
-}
+double block_temperature_own(const Block& b) { return eq5_temperature(b.kinetic_own, b.spin_variance_own, b.samples); }
 
 std::vector<std::pair<std::string, double>> block_values(const Block& b, const BoxDescription& box) {
   if (b.samples == 0 || b.t_end <= b.t_begin)

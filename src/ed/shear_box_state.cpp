@@ -60,7 +60,8 @@ std::vector<Block> unpack_blocks(const PackedBlocks& p) {
     b.spin_variance = {r[41], r[42], r[43]};
     if (p.own.empty()) {
       b.kinetic_own.fill(std::numeric_limits<double>::quiet_NaN());
-      b.spin_variance_own = std::numeric_limits<double>::quiet_NaN() * Vec3{1.0, 1.0, 1.0};
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      b.spin_variance_own = {nan, nan, nan};
     } else {
       const double* o = p.own.data() + k * kBlockOwnReals;
       std::copy(o, o + 9, b.kinetic_own.begin());
