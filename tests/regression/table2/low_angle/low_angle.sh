@@ -6,6 +6,8 @@
 #   hot21      from the pour with chute.initial_temperature = 2 g d (Sec. II: random velocities)
 #   tilt21/22  from the campaign's steady 24 deg flow (k2e5_produce) tilted down, 300 sqrt(d/g)
 #   big21      hot21 at the paper's size, 8000 spheres on 20 d x 10 d
+#   wide21e06  e_n = 0.6: the campaign's 21 deg develop (1000 sqrt(d/g), creeping; at 2000 spheres it
+#              stopped 800 sqrt(d/g) later) repeated 2 x 2 onto 20 d x 10 d, 800 sqrt(d/g)
 #   [STEPS=N] low_angle.sh CASE...   (runs in ${CAMPAIGN_ROOT:-/work/campaign}/low_angle/CASE;
 #   resumable; STEPS extends a case past its length by --restart)
 set -euo pipefail
@@ -13,20 +15,23 @@ bagnold=${BAGNOLD:-$(cd "$(dirname "$0")/../../../.." && pwd)/build/release/bagn
 checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
 root=${CAMPAIGN_ROOT:-/work/campaign}
 steady24=$root/table2/linear_frictionless_e0.8_theta24/k2e5_produce/checkpoint.h5
+creep21e06=$root/table2/linear_frictionless_e0.6_theta21/develop/checkpoint.h5
 small=(--set particles.count=2000 --set box.base_x=10.0 --set box.base_z=5.0)
 common=(--set run.equilibrate_steps=0 --set "diagnostics.bulk=[5.0,31.0]" --set run.sample_every=1000
         --set output.checkpoint_every=500000)
 for case in "$@"; do
+  e=0.8
   case $case in
     rest21 | rest22) theta=${case#rest} sets=("${small[@]}" --set run.steps=${STEPS:-2000000}) ;;
     hot21) theta=21 sets=("${small[@]}" --set run.steps=${STEPS:-2000000} --set chute.initial_temperature=2.0) ;;
     tilt21 | tilt22) theta=${case#tilt} sets=("${small[@]}" --set run.steps=${STEPS:-3000000} --set "run.initial=\"$steady24\"") ;;
     big21) theta=21 sets=(--set run.steps=${STEPS:-2000000} --set chute.initial_temperature=2.0) ;;
+    wide21e06) theta=21 e=0.6 sets=(--set run.steps=${STEPS:-7950000} --set "run.initial=\"$creep21e06\"") ;;
     *) echo "low_angle.sh: unknown case $case" >&2; exit 2 ;;
   esac
   out=$root/low_angle/$case
   restart=()
   [ -f "$out/checkpoint.h5" ] && restart=(--restart "$out/checkpoint.h5")
-  nice "$bagnold" run "$checkout/input/table2/linear_frictionless/k2e5_e0.8_theta$theta.toml" --out "$out" \
+  nice "$bagnold" run "$checkout/input/table2/linear_frictionless/k2e5_e${e}_theta$theta.toml" --out "$out" \
     "${sets[@]}" "${common[@]}" "${restart[@]}" > "$out.log" 2>&1 || echo "low_angle.sh: $case exit $?" >&2
 done
