@@ -5,7 +5,7 @@ local cores, chained by checkpoint, resumes after an interruption without redoin
 and writes each result with its provenance as it finishes.
 
   cluster/campaign.py run LIST... [--jobs J] [--background] [--root ROOT] [--results DIR]
-                                  [--bagnold BIN] [--series GLOB] [--dry-run] [--slurm]
+                                  [--bagnold BIN] [--series GLOB] [--stiffness K] [--dry-run] [--slurm]
   cluster/campaign.py status LIST... [--root ROOT] [--bagnold BIN] [--series GLOB]
   cluster/campaign.py stop [--root ROOT] [--no-wait]
 
@@ -18,6 +18,10 @@ and writes each result with its provenance as it finishes.
   --bagnold  the binary (default $BAGNOLD, else build/release/bagnold of this checkout)
   --series   only the series whose name matches GLOB (fnmatch); repeated: any of them, run in
              the order the lists give the series
+  --stiffness  only the stages at stiffness K (a series' develop counts as its first K's);
+             repeated: any of them. The cheap end of a list first: a queue that would otherwise
+             spend hours on one series' 2e8 gives every series its 2e5 row, and a later run
+             without it continues each series from where it stopped
   --dry-run  print what would be launched now, launch nothing
   --slurm    not yet (exit 2): a relax stage's next segment depends on the verdict of the last
              one, so a series cannot be one dependency chain of fixed jobs; run the queue on a node
@@ -134,6 +138,14 @@ def now():
 def fmt(value):
     """0.8 -> '0.8', 23 or 23.0 -> '23', '2e5' stays."""
     return value if isinstance(value, str) else "%g" % value
+
+
+def as_float(text):
+    """float(text), or None where it is not a number."""
+    try:
+        return float(text)
+    except ValueError:
+        return None
 
 
 def sha256(path):
@@ -298,6 +310,7 @@ class Campaign:
         self.results = os.path.abspath(args.results) if getattr(args, "results", None) else None
         self.lists, self.writable = lists, writable
         self.series = all_series(lists, args.series)
+        self.only_k = {float(k) for k in getattr(args, "stiffness", None) or []}
         self.running = {}      # pid -> (stage, start time, steps before)
         self.failed_here = {}  # stage key -> exit code, in this queue's lifetime
         self.cache_path = os.path.join(self.root, ".campaign-check-cache.json")
@@ -663,7 +676,8 @@ class Campaign:
             stages = self.walk(series)
             walked[series.name] = stages
             failed |= any(s.state in ("failed", "stale") for s in stages)
-            ready += [(s.kind == "develop", order, s) for s in stages if s.state in RUN_STATES]
+            ready += [(s.kind == "develop", order, s) for s in stages
+                      if s.state in RUN_STATES and (not self.only_k or float(s.k) in self.only_k)]
         self.save_cache()
         return [s for _, _, s in sorted(ready, key=lambda t: t[:2])], walked, failed
 
@@ -1000,6 +1014,7 @@ def main(argv=None):
         p.add_argument("--series", action="append")
         if name == "run":
             p.add_argument("--jobs", type=int, default=1)
+            p.add_argument("--stiffness", action="append")
             p.add_argument("--results", default=os.path.join(CHECKOUT, "tests", "regression", "table2"))
             p.add_argument("--background", action="store_true")
             p.add_argument("--dry-run", action="store_true")
@@ -1013,6 +1028,10 @@ def main(argv=None):
             raise ValueError(f"no bagnold binary at {args.bagnold} (build it, or give --bagnold)")
         if args.command == "run" and args.jobs < 1:
             raise ValueError("--jobs is at least 1")
+        listed = sorted({fmt(k) for spec in lists for k in spec["stiffness"]}, key=float)
+        for k in (args.stiffness or []) if args.command == "run" else []:
+            if as_float(k) not in {float(x) for x in listed}:
+                raise ValueError(f"--stiffness {k}: expected one of the lists' stiffnesses ({', '.join(listed)})")
         return cmd_run(args, lists) if args.command == "run" else cmd_status(args, lists)
     except (OSError, ValueError, KeyError) as e:
         print(f"campaign.py: {e}", file=sys.stderr)

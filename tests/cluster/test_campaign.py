@@ -4,6 +4,7 @@
 few ten thousand steps per stage, a 100-sphere shear box): one series run to completion (develop,
 relax capped and "not relaxed", produce, ED at the measured phi) and run again without work;
 a series relaxed and produced a second time after its first produce's chain (as if) not bounded;
+a series run at its first stiffness only (--stiffness), then on;
 a larger shear box then makes the ED stage stale, and a longer relax cap the produce; then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
 and interrupted, taken over by a background queue, stopped mid-produce with `campaign.py stop`
 and resumed: finished stages untouched, the interrupted ones continued from their checkpoints,
@@ -263,6 +264,25 @@ class Campaign(unittest.TestCase):
         self.assertEqual(read_json(records, "k2e5_ed.json")["chute"]["stage"], "k2e5_extend")
         with open(os.path.join(self.results, "linear_frictionless.csv")) as f:
             self.assertEqual([r["stage"] for r in csv.DictReader(f)], ["k2e5_extend", "k2e6_extend"])
+
+    def test_the_cheap_end_first_then_the_rest(self):
+        # --stiffness 2e5: every stage at 2e5 (the develop with them) and none at 2e6; a run
+        # without it then goes on at 2e6 from the 2e5 produce and redoes nothing.
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"), stiffness=["2e5", "2e6"])
+        r = self.campaign("run", lst, "--stiffness", "2e5")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        series = os.path.join(self.root, "table2", "linear_frictionless_e0.8_theta23")
+        first = ["develop", "k2e5_relax01", "k2e5_relax02", "k2e5_produce", "k2e5_ed"]
+        self.assertEqual([e["stage"] for e in journal(series) if e["event"] == "start"], first)
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual([e["stage"] for e in journal(series) if e["event"] == "start"],
+                         first + ["k2e6_relax01", "k2e6_relax02", "k2e6_produce", "k2e6_ed"])
+        self.assertTrue(read_json(series, "k2e6_relax01", "summary.json")["start"].endswith("k2e5_produce/checkpoint.h5"))
+        for bad in ("3e5", "soft"):
+            r = self.campaign("run", lst, "--stiffness", bad)
+            self.assertEqual((r.returncode, r.stderr.strip()),
+                             (2, f"campaign.py: --stiffness {bad}: expected one of the lists' stiffnesses (2e5, 2e6)"))
 
     def test_a_collapsed_shear_box_and_an_arrested_bed_are_results(self):
         # phi = 0.60 (the last --set wins over the chute's) is beyond arrested dynamics at e_n = 0.8:
