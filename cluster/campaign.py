@@ -617,6 +617,8 @@ class Campaign:
         row = {"series": stage.series.name, "stage": stage.name, "family": stage.series.family,
                "e_n": stage.series.e, "theta_deg": stage.series.theta, "k_n": float(stage.k),
                "flow_state": s.get("flow_state")}
+        if stage.kind != "ed":  # the Coulomb cap, if the scene has one (the figures' model: table.model)
+            row["mu"] = ((s.get("scene") or {}).get("contact") or {}).get("mu")
         p = record["provenance"]
         if arrested:  # a result too (issue 19): where, after how long, and its Q6 among the bulk values
             row.update({"time_at_stiffness": record["arrested"]["time_at_stiffness"], "steps": s["steps"],

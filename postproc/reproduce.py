@@ -5,10 +5,11 @@
   /usr/bin/python3 postproc/reproduce.py [--results tests/regression/table2] [--figures docs/figures/table2]
 
 1. The Table II campaign's rows (RESULTS/linear_frictionless.csv, RESULTS/ed_matched.csv, written
-   by cluster/campaign.py) and the shear boxes of the phi scans (RESULTS/ed_mu_scan*.csv, written by
+   by cluster/campaign.py; RESULTS/linear_friction.csv, the frictional rows, for Figs. 3, 6, 9
+   only) and the shear boxes of the phi scans (RESULTS/ed_mu_scan*.csv, written by
    RESULTS/ed_mu_scan_table.py) become one table in the collector's format, RESULTS/table.csv: the
    scene columns that postproc/figures.py selects on are filled in from each row's identity
-   (k_n, e_n, angle; the shear box's e_n and phi).
+   (k_n, e_n, angle, mu; the shear box's e_n and phi).
 2. The paper's figures from that table (postproc/figures.py): DE filled, ED open, into FIGURES.
 3. The paper's quantitative claims against the campaign, as a table written into
    docs/reproduction.md between its <!-- claims:begin --> and <!-- claims:end --> markers.
@@ -94,7 +95,8 @@ def as_collected(row, engine):
     out["engine"] = engine
     if engine == "dem":
         out.update({"scene.scene.kind": "chute", "scene.contact.law": "linear", "scene.contact.k_n": row["k_n"],
-                    "scene.contact.e_n": row["e_n"], "scene.chute.angle_deg": row["theta_deg"]})
+                    "scene.contact.e_n": row["e_n"], "scene.chute.angle_deg": row["theta_deg"],
+                    "scene.contact.mu": row.get("mu", "")})
     else:
         out.update({"scene.scene.kind": "shear_box", "scene.shear_box.e_n": row["e_n"],
                     "scene.shear_box.phi": row["phi"], "scene.shear_box.shear_rate": "1.0"})
@@ -461,11 +463,16 @@ def main(argv=None):
     if not de:
         print(f"reproduce: no campaign rows in {a.results}", file=sys.stderr)
         return 1
+    # The frictional rows (Figs. 3, 6, 9) enter the figures only: every claim and limit here is the
+    # frictionless model's, matched with the frictionless shear box.
+    frictional, _ = flows_and_arrested(read_rows(os.path.join(a.results, "linear_friction.csv")))
     table = os.path.join(a.results, "table.csv")
-    write_csv(table, [as_collected(r, "dem") for r in de] + [as_collected(r, "event_driven") for r in ed + scan])
+    write_csv(table, [as_collected(r, "dem") for r in de + frictional] +
+              [as_collected(r, "event_driven") for r in ed + scan])
     limits = limit_table(de, ed, scan)
     write_csv(os.path.join(a.results, "limit.csv"), limits)
-    print(f"reproduce: {len(de)} DE and {len(ed)} ED rows -> {table}; {len(limits)} limits -> limit.csv")
+    print(f"reproduce: {len(de)} frictionless and {len(frictional)} frictional DE rows, {len(ed)} ED rows -> {table}; "
+          f"{len(limits)} limits -> limit.csv")
     matched = read_rows(os.path.join(a.results, "matched.csv"))
     if os.path.isfile(a.doc):
         splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->",

@@ -266,19 +266,23 @@ class Campaign(unittest.TestCase):
             self.assertEqual([r["stage"] for r in csv.DictReader(f)], ["k2e5_extend", "k2e6_extend"])
 
     def test_the_cheap_end_first_then_the_rest(self):
-        # --stiffness 2e5: every stage at 2e5 (the develop with them) and none at 2e6; a run
-        # without it then goes on at 2e6 from the 2e5 produce and redoes nothing.
-        lst = campaign_list(os.path.join(self.tmp.name, "list.json"), stiffness=["2e5", "2e6"])
+        # The frictional list's way (mu = 0.5, no shear box): --stiffness 2e5 runs every stage at
+        # 2e5 (the develop with them) and none at 2e6; a run without it then goes on at 2e6 from
+        # the 2e5 produce and redoes nothing. The rows carry the scene's mu (the figures' model).
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"), stiffness=["2e5", "2e6"], family="linear_friction",
+                            scene=SCENE.replace("linear_frictionless", "linear_friction"), e_n=[0.9], ed=False)
         r = self.campaign("run", lst, "--stiffness", "2e5")
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        series = os.path.join(self.root, "table2", "linear_frictionless_e0.8_theta23")
-        first = ["develop", "k2e5_relax01", "k2e5_relax02", "k2e5_produce", "k2e5_ed"]
+        series = os.path.join(self.root, "table2", "linear_friction_e0.9_theta23")
+        first = ["develop", "k2e5_relax01", "k2e5_relax02", "k2e5_produce"]
         self.assertEqual([e["stage"] for e in journal(series) if e["event"] == "start"], first)
         r = self.campaign("run", lst)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         self.assertEqual([e["stage"] for e in journal(series) if e["event"] == "start"],
-                         first + ["k2e6_relax01", "k2e6_relax02", "k2e6_produce", "k2e6_ed"])
+                         first + ["k2e6_relax01", "k2e6_relax02", "k2e6_produce"])
         self.assertTrue(read_json(series, "k2e6_relax01", "summary.json")["start"].endswith("k2e5_produce/checkpoint.h5"))
+        with open(os.path.join(self.results, "linear_friction.csv")) as f:
+            self.assertEqual([(r["k_n"], r["mu"]) for r in csv.DictReader(f)], [("200000.0", "0.5"), ("2000000.0", "0.5")])
         for bad in ("3e5", "soft"):
             r = self.campaign("run", lst, "--stiffness", bad)
             self.assertEqual((r.returncode, r.stderr.strip()),

@@ -13,6 +13,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "postproc"))
 import reproduce  # noqa: E402
+from table import model  # noqa: E402
 
 KS = [2e5, 2e6, 2e7, 2e8]
 
@@ -167,6 +168,8 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(r["scene.contact.k_n"], repr(2e5))
         self.assertEqual(r["scene.chute.angle_deg"], "23")
         self.assertTrue(math.isfinite(float(r["bulk.phi.mean"])))
+        self.assertEqual(model(r), "linear_frictionless")
+        self.assertEqual(model(reproduce.as_collected(dict(self.rows()[0], mu="0.5"), "dem")), "linear_mu")
 
     def test_contact_fractions_judged_monotonic_within_their_errors(self):
         z = lambda k, z0, z1, err: {"Z.0": (z0, err), "Z.1": (z1, err), "Z.2": (0.1, 0.0), "Z.3": (0.05, 0.0)}  # noqa: E731
