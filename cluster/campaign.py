@@ -319,8 +319,11 @@ class Campaign:
         self.binary_sha = sha256(self.bagnold)
         self._version = None
 
-    # bagnold check, remembered across sessions (each call costs an MPI start)
+    # bagnold check, remembered across sessions (each call costs an MPI start). run.initial is
+    # left out: nothing resolved depends on the start (check only echoes it), so a stiffness's
+    # segments share one call (a walk made one a stage), and the run itself reads its start.
     def check(self, scene, sets):
+        sets = [s for s in sets if not s.startswith("run.initial=")]
         with open(scene, "rb") as f:
             scene_sha = hashlib.sha256(f.read()).hexdigest()
         key = hashlib.sha256(json.dumps([self.binary_sha, scene, scene_sha, sets]).encode()).hexdigest()

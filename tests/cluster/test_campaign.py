@@ -115,6 +115,10 @@ class Campaign(unittest.TestCase):
         events = journal(series)
         self.assertEqual([e["stage"] for e in events if e["event"] == "start"], stages)
         self.assertTrue(all(e["rc"] == 0 and e["cpu_s"] > 0 for e in events if e["event"] == "end"))
+        # One `bagnold check` (an MPI start) per distinct settings: the two segments, which differ
+        # only in their start, share one; the list's own settings (for dt), develop, produce and
+        # the box have one each.
+        self.assertEqual(len(read_json(self.root, ".campaign-check-cache.json")), 5)
         with open(os.path.join(series, "k2e5_produce", "summary.json")) as f:
             produce = json.load(f)
         self.assertTrue(produce["start"].endswith("k2e5_relax02/checkpoint.h5"))  # chained by run.initial
