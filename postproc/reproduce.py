@@ -93,6 +93,11 @@ def as_collected(row, engine):
     out = dict(row)
     out["run"] = f"{row['series']}/{row['stage']}"
     out["engine"] = engine
+    if row.get("chain.verdict"):
+        # A campaign row is judged over its chain of windows, not by its own window's flow_state
+        # (verdict_noise.csv); the figures take the rows whose chain stands, or cannot say.
+        out["window_flow_state"] = row["flow_state"]
+        out["flow_state"] = "steady" if stands(row) else row["chain.verdict"]
     if engine == "dem":
         out.update({"scene.scene.kind": "chute", "scene.contact.law": "linear", "scene.contact.k_n": row["k_n"],
                     "scene.contact.e_n": row["e_n"], "scene.chute.angle_deg": row["theta_deg"],
@@ -148,7 +153,8 @@ def fmt(x, err=None, digits=4):
 
 
 def series_label(r):
-    return f"e_n {float(r['e_n']):g}, {float(r['theta_deg']):g}°"
+    friction = f"μ {float(r['mu']):g}, " if number(r, "mu") > 0 else ""
+    return f"{friction}e_n {float(r['e_n']):g}, {float(r['theta_deg']):g}°"
 
 
 def interpolate(points, x):
@@ -182,13 +188,51 @@ def scan_curves(scan, key="mu", log=False):
     return {e: sorted(points) for e, points in curves.items()}
 
 
-def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=()):
+def friction_claims(frictional, de):
+    """The paper's two statements on the coordination of the frictional linear rows (Sec. III.A,
+    Fig. 3), at the soft end where both models have rows: it is larger with friction, and it rises
+    as e_n falls. With friction against without at the same angle and k, pairing e_n 0.9 with the
+    frictionless 0.8 (the frictional side the more elastic: its coordination should be the lower
+    for that alone) and 0.5 with 0.6."""
+    out = []
+
+    def coordination(r):
+        return number(r, "bulk.coordination.mean"), number(r, "bulk.coordination.err")
+
+    def larger(a, b):
+        (ca, ea), (cb, eb) = coordination(a), coordination(b)
+        return ca - cb > 2 * math.hypot(ea, eb)
+
+    def key(r, e_n=None):
+        return (round(float(r["k_n"])), round(float(r["theta_deg"])), e_n if e_n is not None else float(r["e_n"]))
+
+    without = {key(r): r for r in de}
+    with_mu = {key(r): r for r in frictional}
+    for r in frictional:
+        other = without.get(key(r, {0.9: 0.8, 0.5: 0.6}.get(float(r["e_n"]))))
+        if other:
+            out.append((f"coordination larger with friction ({series_label(r)} against e_n {float(other['e_n']):g} "
+                        f"without, k = {float(r['k_n']):g})", "larger with friction",
+                        f"{fmt(*coordination(r), 3)} against {fmt(*coordination(other), 3)}",
+                        "agrees" if larger(r, other) else "disagrees"))
+        lower = with_mu.get(key(r, 0.5)) if float(r["e_n"]) == 0.9 else None
+        if lower:
+            out.append((f"coordination rises as e_n falls (μ {float(r['mu']):g}, {float(r['theta_deg']):g}°, "
+                        f"k = {float(r['k_n']):g})", "e_n 0.5 above 0.9",
+                        f"{fmt(*coordination(lower), 3)} against {fmt(*coordination(r), 3)}",
+                        "agrees" if larger(lower, r) else "disagrees"))
+    return out
+
+
+def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(), frictional=()):
     """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
     the phi scan (mu = -B_xy/B_yy against phi); flatness: the profiles' changes across the bulk
     (RESULTS/profile_flatness.csv); accelerating: the segments of the e_n = 0.9 chute (RESULTS/en09.csv);
     arrested: the campaign's rows of beds that stopped (flow_state arrested), kept out of de;
-    matched: RESULTS/matched.csv, for the chute's T*_own (a rerun's where the produce predates it)."""
-    out = []
+    matched: RESULTS/matched.csv, for the chute's T*_own (a rerun's where the produce predates it);
+    frictional: the rows of the linear model with friction (RESULTS/linear_friction.csv), for the
+    contact statistics the paper reports for every model."""
+    out = friction_claims(frictional, de)
     # Table II's frictionless rows flow at 21-24 deg (PARAMETERS.md); a bed that stopped is no flow.
     for r in arrested:
         out.append((f"steady flow ({series_label(r)}, k = {float(r['k_n']):g})", "flows (Table II, 21°–24°)",
@@ -238,8 +282,8 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                     "monotonic for θ ≥ 22°; Z_1, Z_2 flat at 21°",
                     "; ".join(f"Z_{n}{'+' if n == '3' else ''} {a:.3f} → {b:.3f}" for n, _, a, b in trends),
                     ("agrees" if all(m for _, m, _, _ in trends) else "disagrees") if expect else "–"))
-    # Force ratio and cosine, as defined and as the paper's magnitudes read.
-    for r in de:
+    # Force ratio and cosine, as defined and as the paper's magnitudes read (Figs. 5-10: every model).
+    for r in list(de) + list(frictional):
         fr, fr_err = get(r, "force_ratio")
         multi = get(r, "Z.2")[0] + get(r, "Z.3")[0]
         cos = get(r, "force_cosine")[0]
@@ -476,7 +520,7 @@ def main(argv=None):
     matched = read_rows(os.path.join(a.results, "matched.csv"))
     if os.path.isfile(a.doc):
         splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->",
-               claims_markdown(claims(de, ed, scan, flatness, accelerating, arrested, matched)))
+               claims_markdown(claims(de, ed, scan, flatness, accelerating, arrested, matched, frictional)))
         if matched:
             splice(a.doc, "<!-- matched:begin -->", "<!-- matched:end -->", matched_markdown(matched))
         print(f"reproduce: claims table -> {a.doc}")

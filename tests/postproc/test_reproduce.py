@@ -163,6 +163,20 @@ class Reproduce(unittest.TestCase):
         slope = [line for line in text.splitlines() if line.startswith("| coordination ∝")][0]
         self.assertIn("-0.50, -0.50, -0.50", slope)
 
+    def test_coordination_with_friction_and_lower_restitution_judged_beyond_two_sigma(self):
+        without = row(2e5, coordination=(1.46, 0.02))
+        mu = lambda e, c: dict(row(2e5, coordination=(c, 0.02)), series=f"linear_friction_e{e}_theta23",  # noqa: E731
+                               e_n=str(e), mu="0.5")
+        text = reproduce.claims_markdown(reproduce.friction_claims([mu(0.9, 1.77), mu(0.5, 2.10)], [without]))
+        self.assertIn("| coordination larger with friction (μ 0.5, e_n 0.9, 23° against e_n 0.8 without, k = 200000) "
+                      "| larger with friction | 1.77 ± 0.02 against 1.46 ± 0.02 | agrees |", text)
+        self.assertIn("| coordination rises as e_n falls (μ 0.5, 23°, k = 200000) | e_n 0.5 above 0.9 "
+                      "| 2.1 ± 0.02 against 1.77 ± 0.02 | agrees |", text)
+        self.assertEqual(text.count("| agrees |"), 2)  # e_n 0.5 has no frictionless 0.6 row to pair with
+        # 0.05 apart is within 2 sigma (0.057): not larger.
+        text = reproduce.claims_markdown(reproduce.friction_claims([mu(0.9, 1.51), mu(0.5, 1.56)], [without]))
+        self.assertEqual((text.count("| disagrees |"), text.count("| agrees |")), (2, 0))
+
     def test_campaign_rows_become_collector_rows(self):
         r = reproduce.as_collected(self.rows()[0], "dem")
         self.assertEqual(r["scene.contact.k_n"], repr(2e5))
@@ -170,6 +184,11 @@ class Reproduce(unittest.TestCase):
         self.assertTrue(math.isfinite(float(r["bulk.phi.mean"])))
         self.assertEqual(model(r), "linear_frictionless")
         self.assertEqual(model(reproduce.as_collected(dict(self.rows()[0], mu="0.5"), "dem")), "linear_mu")
+        # The figures take a row by its chain's verdict, not by its own window's.
+        for window, chain, flow in (("accelerating", "slow drift", "steady"), ("steady", "accelerating", "accelerating"),
+                                    ("decelerating", "unknown", "unknown")):
+            r = reproduce.as_collected(dict(self.rows()[0], flow_state=window, **{"chain.verdict": chain}), "dem")
+            self.assertEqual((r["flow_state"], r["window_flow_state"]), (flow, window))
 
     def test_contact_fractions_judged_monotonic_within_their_errors(self):
         z = lambda k, z0, z1, err: {"Z.0": (z0, err), "Z.1": (z1, err), "Z.2": (0.1, 0.0), "Z.3": (0.05, 0.0)}  # noqa: E731
