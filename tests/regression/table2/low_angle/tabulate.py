@@ -27,7 +27,7 @@ def num(v, spec):
 
 def main():
     w = csv.writer(sys.stdout)
-    w.writerow(["case", "theta_deg", "particles", "start", "initial_temperature", "time", "flow_state",
+    w.writerow(["case", "theta_deg", "e_n", "particles", "start", "initial_temperature", "time", "flow_state",
                 "drift.kinetic_energy.slope", "drift.kinetic_energy.err", "KE_first", "KE_last", "U_mean_last",
                 "phi", "phi.err", "coordination", "B_yy", "q6"])
     for d in sys.argv[1:]:
@@ -37,7 +37,8 @@ def main():
         b, scene = s["bulk"], s["scene"]
         drift = s["drifts"]["kinetic_energy"]
         start = s["start"] if s["start"] == "pour" else "initial " + "/".join(s["start"].split("/")[-3:-1])
-        w.writerow([os.path.basename(d.rstrip("/")), scene["chute"]["angle_deg"], scene["particles"]["count"], start,
+        w.writerow([os.path.basename(d.rstrip("/")), scene["chute"]["angle_deg"],
+                    f"{s['integration']['restitution_reference']:.2f}", scene["particles"]["count"], start,
                     scene["chute"].get("initial_temperature", 0.0), f"{lines[-1][0]:.1f}", s["flow_state"],
                     num(drift["slope"], ".3f"), num(drift["err"], ".3f"), f"{lines[0][1]:.4g}", f"{lines[-1][1]:.4g}",
                     f"{lines[-1][2]:.4g}", num(b["phi"]["mean"], ".4f"), num(b["phi"]["err"], ".4f"),
