@@ -25,7 +25,7 @@ SETS=(--set particles.count=8000 --set box.base_x=20.0 --set box.base_z=10.0 --s
       --set "diagnostics.bulk=[5.0,31.0]" --set run.sample_every=$(steps 0.01) --set output.checkpoint_every=$(steps 5))
 go() {  # name steps initial
   if [ -f $D/$1/summary.json ] && grep -q '"steps": '$2 $D/$1/summary.json; then return; fi
-  if [ -f $D/$1/checkpoint.h5 ]; then nice $B run $S --out $D/$1 "${SETS[@]}" --set run.steps=$2 --set run.initial=\"$3\" --restart $D/$1/checkpoint.h5 > $D/$1.log 2>&1
+  if [ -f $D/$1/checkpoint.h5 ]; then nice $B run $S --out $D/$1 "${SETS[@]}" --set run.steps=$2 --set run.initial=\"$3\" --restart $D/$1/checkpoint.h5 >> $D/$1.log 2>&1
   else nice $B run $S --out $D/$1 "${SETS[@]}" --set run.steps=$2 --set run.initial=\"$3\" > $D/$1.log 2>&1; fi
 }
 go relax $(steps $relax) $source/checkpoint.h5

@@ -8,8 +8,8 @@
 #   big21      hot21 at the paper's size, 8000 spheres on 20 d x 10 d
 #   wide21e06  e_n = 0.6: the campaign's 21 deg develop (1000 sqrt(d/g), creeping; at 2000 spheres it
 #              stopped 800 sqrt(d/g) later) repeated 2 x 2 onto 20 d x 10 d, 800 sqrt(d/g)
-#   [STEPS=N] low_angle.sh CASE...   (runs in ${CAMPAIGN_ROOT:-/work/campaign}/low_angle/CASE;
-#   resumable; STEPS extends a case past its length by --restart)
+#   [STEPS=N] low_angle.sh CASE...   (runs in ${CAMPAIGN_ROOT:-/work/campaign}/low_angle/CASE, its log appended to CASE.log;
+#   resumable; STEPS, a multiple of the case's length so that its 4 blocks stay whole, extends it by --restart)
 set -euo pipefail
 bagnold=${BAGNOLD:-$(cd "$(dirname "$0")/../../../.." && pwd)/build/release/bagnold}
 checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
@@ -33,5 +33,5 @@ for case in "$@"; do
   restart=()
   [ -f "$out/checkpoint.h5" ] && restart=(--restart "$out/checkpoint.h5")
   nice "$bagnold" run "$checkout/input/table2/linear_frictionless/k2e5_e${e}_theta$theta.toml" --out "$out" \
-    "${sets[@]}" "${common[@]}" "${restart[@]}" > "$out.log" 2>&1 || echo "low_angle.sh: $case exit $?" >&2
+    "${sets[@]}" "${common[@]}" "${restart[@]}" >> "$out.log" 2>&1 || echo "low_angle.sh: $case exit $?" >&2
 done
