@@ -6,7 +6,7 @@
 
 1. The Table II campaign's rows (RESULTS/linear_frictionless.csv, RESULTS/ed_matched.csv, written
    by cluster/campaign.py; RESULTS/linear_friction.csv, the frictional rows, for Figs. 3, 6, 9
-   only) and the shear boxes of the phi scans (RESULTS/ed_mu_scan*.csv, written by
+   and the contact claims) and the shear boxes of the phi scans (RESULTS/ed_mu_scan*.csv, written by
    RESULTS/ed_mu_scan_table.py) become one table in the collector's format, RESULTS/table.csv: the
    scene columns that postproc/figures.py selects on are filled in from each row's identity
    (k_n, e_n, angle, mu; the shear box's e_n and phi).
@@ -507,8 +507,8 @@ def main(argv=None):
     if not de:
         print(f"reproduce: no campaign rows in {a.results}", file=sys.stderr)
         return 1
-    # The frictional rows (Figs. 3, 6, 9) enter the figures only: every claim and limit here is the
-    # frictionless model's, matched with the frictionless shear box.
+    # The frictional rows enter the figures (Figs. 3, 6, 9) and the contact-statistics claims; the
+    # limits and DE = ED stay the frictionless model's (the shear box is frictionless-rough).
     frictional, _ = flows_and_arrested(read_rows(os.path.join(a.results, "linear_friction.csv")))
     table = os.path.join(a.results, "table.csv")
     write_csv(table, [as_collected(r, "dem") for r in de + frictional] +
