@@ -203,13 +203,14 @@ def friction_claims(frictional, de):
         (ca, ea), (cb, eb) = coordination(a), coordination(b)
         return ca - cb > 2 * math.hypot(ea, eb)
 
-    def key(r, e_n=None):
-        return (round(float(r["k_n"])), round(float(r["theta_deg"])), e_n if e_n is not None else float(r["e_n"]))
+    def key(r, e_n):
+        return round(float(r["k_n"])), round(float(r["theta_deg"])), e_n
 
-    without = {key(r): r for r in de}
-    with_mu = {key(r): r for r in frictional}
+    without = {key(r, float(r["e_n"])): r for r in de}
+    with_mu = {key(r, float(r["e_n"])): r for r in frictional}
     for r in frictional:
-        other = without.get(key(r, {0.9: 0.8, 0.5: 0.6}.get(float(r["e_n"]))))
+        pair = {0.9: 0.8, 0.5: 0.6}.get(float(r["e_n"]))  # none for an e_n outside Table II's pairs
+        other = without.get(key(r, pair)) if pair else None
         if other:
             out.append((f"coordination larger with friction ({series_label(r)} against e_n {float(other['e_n']):g} "
                         f"without, k = {float(r['k_n']):g})", "larger with friction",

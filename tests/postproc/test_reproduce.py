@@ -176,6 +176,9 @@ class Reproduce(unittest.TestCase):
         # 0.05 apart is within 2 sigma (0.057): not larger.
         text = reproduce.claims_markdown(reproduce.friction_claims([mu(0.9, 1.51), mu(0.5, 1.56)], [without]))
         self.assertEqual((text.count("| disagrees |"), text.count("| agrees |")), (2, 0))
+        # An e_n outside Table II's pairs is compared with nothing, not with its own e_n.
+        same = dict(without, e_n="0.7", series="linear_frictionless_e0.7_theta23")
+        self.assertEqual(reproduce.friction_claims([mu(0.7, 1.77)], [same]), [])
 
     def test_campaign_rows_become_collector_rows(self):
         r = reproduce.as_collected(self.rows()[0], "dem")
