@@ -27,7 +27,11 @@ and writes each result with its provenance as it finishes.
              one, so a series cannot be one dependency chain of fixed jobs; run the queue on a node
 
 A series is (family, e_n, theta), named <family>_e<e_n>_theta<theta>. Its stages, in order:
-  develop            the first stiffness of the list from the pour
+  develop            the first stiffness of the list from the pour, or, with develop.from =
+                     "PATH" (relative to ROOT; {e} and {theta} the series'), from that run's
+                     final state once it is finished ("waiting" until then): another list's
+                     develop on a base n_x x n_z times smaller is repeated n_x x n_z times
+                     (run.initial), so an 8000-sphere series starts from a developed 2000-sphere flow
   k<K>_relax01, 02…  K in the list's order: from the previous stage's final state (run.initial =
                      its checkpoint.h5: develop for the first K, the previous K's produce after),
                      one segment at a time, each a new run, until a segment's flow_state is one
@@ -250,6 +254,8 @@ def load_list(path):
         stage = spec[name]
         if ("length" in stage) == ("steps" in stage) and name != "relax":
             raise ValueError(f"{path}: [{name}] needs exactly one of length, steps")
+    if not isinstance(spec["develop"].get("from", ""), str):
+        raise ValueError(f"{path}: develop.from is a path (relative to --root)")
     if "segment" not in relax or "cap" not in relax:
         raise ValueError(f"{path}: [relax] needs segment and cap")
     spec["path"] = os.path.abspath(path)
@@ -265,6 +271,11 @@ class Series:
 
     def scene(self, k):
         return self.spec["scene"].format(k=k, e=fmt(self.e), theta=fmt(self.theta))
+
+    def develop_source(self, root):
+        """The run folder develop.from names for this series, or None (develop from the pour)."""
+        source = self.spec["develop"].get("from")
+        return source and os.path.join(root, source.format(e=fmt(self.e), theta=fmt(self.theta)))
 
 
 def all_series(lists, patterns):
@@ -442,7 +453,11 @@ class Campaign:
         hold the walk up)."""
         spec = series.spec
         relax = spec["relax"]
-        develop = self.chute_stage(series, "develop", "develop", series.stiffness[0], -1, spec["develop"], None)
+        source = series.develop_source(self.root)
+        develop = self.chute_stage(series, "develop", "develop", series.stiffness[0], -1, spec["develop"],
+                                   source and os.path.join(source, "checkpoint.h5"))
+        if source and develop.state in RUN_STATES and not finished(source):
+            develop.state, develop.note = "waiting", f"for {source} to finish"
         stages = [develop]
         if develop.state != "done":
             return stages
@@ -752,6 +767,15 @@ def slow_enough(summary, relax, produce):
     return True
 
 
+def finished(out):
+    """Whether the chute run in OUT has reached its own run.steps without a failure."""
+    summary = read_json(os.path.join(out, "summary.json"))
+    if not summary or "failure" in summary:
+        return False
+    run = summary.get("scene", {}).get("run", {})
+    return summary.get("steps", 0) >= run.get("steps", 0) + run.get("equilibrate_steps", 0)
+
+
 def failed_launch(end):
     return end["rc"] != 0 and not end.get("stopped")
 
@@ -927,6 +951,8 @@ def cmd_run(args, lists):
                         continue  # one main-chain stage of a series at a time
                     campaign.launch(stage)
                 if not campaign.running and not elsewhere:
+                    for stage in [st for stages in walked.values() for st in stages if st.state == "waiting"]:
+                        print(f"{now()} not started: {stage.series.name} {stage.name}, waiting {stage.note}", flush=True)
                     break
             if stopping and not campaign.running:
                 break

@@ -4,7 +4,8 @@
 few ten thousand steps per stage, a 100-sphere shear box): one series run to completion (develop,
 relax capped and "not relaxed", produce, ED at the measured phi) and run again without work;
 a series relaxed and produced a second time after its first produce's chain (as if) not bounded;
-a series run at its first stiffness only (--stiffness), then on;
+a series run at its first stiffness only (--stiffness), then on; a series on a base 2 x 2 larger
+that develops from the small series' develop (develop.from), waiting for it;
 a larger shear box then makes the ED stage stale, and a longer relax cap the produce; then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
 and interrupted, taken over by a background queue, stopped mid-produce with `campaign.py stop`
 and resumed: finished stages untouched, the interrupted ones continued from their checkpoints,
@@ -14,6 +15,7 @@ import csv
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -292,6 +294,32 @@ class Campaign(unittest.TestCase):
             self.assertEqual((r.returncode, r.stderr.strip()),
                              (2, f"campaign.py: --stiffness {bad}: expected one of the lists' stiffnesses (2e5, 2e6)"))
 
+    def test_a_larger_base_develops_from_the_smaller_series(self):
+        # develop.from (the 8000-sphere list's way): the wide series' develop starts from the small
+        # series' finished develop, repeated 2 x 2 by run.initial, and waits for it until then.
+        small = campaign_list(os.path.join(self.tmp.name, "small.json"), ed=False)
+        wide = campaign_list(os.path.join(self.tmp.name, "wide.json"), ed=False, family="linear_frictionless_wide",
+                             set=["particles.count=800", "box.base_x=10.0", "box.base_z=10.0"] + SMALL[3:],
+                             develop={"steps": 1000, "set": DEVELOP_SETS,
+                                      "from": "table2/linear_frictionless_e{e}_theta{theta}/develop"})
+        source = os.path.join(self.root, "table2", "linear_frictionless_e0.8_theta23", "develop")
+        r = self.campaign("status", wide)
+        self.assertRegex(r.stdout, r"linear_frictionless_wide_e0.8_theta23\s+develop\s+waiting\s.*for " + source)
+        r = self.campaign("run", wide)  # nothing in this queue finishes the source: it says so, runs nothing
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("not started: linear_frictionless_wide_e0.8_theta23 develop, waiting for " + source, r.stdout)
+        self.assertFalse(os.path.exists(os.path.join(self.root, "table2", "linear_frictionless_wide_e0.8_theta23")))
+        r = self.campaign("run", small, wide, "--jobs", "2")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        series = os.path.join(self.root, "table2", "linear_frictionless_wide_e0.8_theta23")
+        develop = read_json(series, "develop", "summary.json")
+        self.assertEqual((develop["start"], develop["particles"]), (f"initial {source}/checkpoint.h5", 800))
+        (source_end,) = [e for e in journal(os.path.dirname(source)) if e["event"] == "end" and e["stage"] == "develop"]
+        (wide_start,) = [e for e in journal(series) if e["event"] == "start" and e["stage"] == "develop"]
+        self.assertGreaterEqual(wide_start["time"], source_end["time"])
+        self.assertEqual([e["stage"] for e in journal(series) if e["event"] == "start"],
+                         ["develop", "k2e5_relax01", "k2e5_relax02", "k2e5_produce"])
+
     def test_a_collapsed_shear_box_and_an_arrested_bed_are_results(self):
         # phi = 0.60 (the last --set wins over the chute's) is beyond arrested dynamics at e_n = 0.8:
         # 500 spheres collapse within 2 s (test_shear_box.cpp, ADenseInelasticBoxCollapses...).
@@ -340,7 +368,13 @@ class Campaign(unittest.TestCase):
                 starts = [line for line in r.stdout.splitlines() if line.startswith("would start")]
                 with open(os.path.join(folder, name), "rb") as f:
                     spec = tomllib.load(f)
-                self.assertEqual(len(starts), len(spec["e_n"]) * len(spec["theta"]), r.stdout)
+                count = len(spec["e_n"]) * len(spec["theta"])
+                if "from" in spec["develop"]:  # each develop waits for another list's, absent here
+                    self.assertEqual(starts, [], r.stdout)
+                    r = self.campaign("status", os.path.join(folder, name))
+                    self.assertEqual(len(re.findall(r" develop +waiting +0/\d+ .* for /", r.stdout)), count, r.stdout)
+                    continue
+                self.assertEqual(len(starts), count, r.stdout)
                 self.assertTrue(all(" develop (new" in line for line in starts), r.stdout)
 
     def test_series_chosen_by_any_of_several_globs(self):
