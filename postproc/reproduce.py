@@ -274,15 +274,21 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
             if not all(math.isfinite(v) for v, _ in z):
                 break
             steps = [(b[0] - a[0]) * (1 if rising else -1) for a, b in zip(z, z[1:])]
-            monotonic = all(st >= -2 * math.hypot(a[1], b[1]) for st, a, b in zip(steps, z, z[1:]))
-            trends.append((n, monotonic, z[0][0], z[-1][0]))
+            wrong = [i for i, (st, a, b) in enumerate(zip(steps, z, z[1:])) if st < -2 * math.hypot(a[1], b[1])]
+            text = f"Z_{n}{'+' if n == '3' else ''} {z[0][0]:.3f} → {z[-1][0]:.3f}"
+            # Each step the wrong way, with the coordination across it: multibody contacts break up
+            # through fewer ones, so Z_1 can rise while the coordination falls.
+            text += "".join(f" ({'down' if rising else 'up'} {z[i][0]:.3f} → {z[i + 1][0]:.3f} from k = "
+                            f"{float(rows[i]['k_n']):g} to {float(rows[i + 1]['k_n']):g}, coordination "
+                            f"{get(rows[i], 'coordination')[0]:.2f} → {get(rows[i + 1], 'coordination')[0]:.2f})"
+                            for i in wrong)
+            trends.append((not wrong, text))
         if len(trends) < 4:
             continue
         expect = float(rows[0]["theta_deg"]) >= 22
         out.append((f"Z_0 rises, Z_n≥1 fall with k ({series_label(rows[0])}; Figs. 25–27)",
-                    "monotonic for θ ≥ 22°; Z_1, Z_2 flat at 21°",
-                    "; ".join(f"Z_{n}{'+' if n == '3' else ''} {a:.3f} → {b:.3f}" for n, _, a, b in trends),
-                    ("agrees" if all(m for _, m, _, _ in trends) else "disagrees") if expect else "–"))
+                    "monotonic for θ ≥ 22°; Z_1, Z_2 flat at 21°", "; ".join(text for _, text in trends),
+                    ("agrees" if all(m for m, _ in trends) else "disagrees") if expect else "–"))
     # Force ratio and cosine, as defined and as the paper's magnitudes read (Figs. 5-10: every model).
     for r in list(de) + list(frictional):
         fr, fr_err = get(r, "force_ratio")

@@ -202,6 +202,7 @@ class Reproduce(unittest.TestCase):
         self.assertIn("Z_0 0.400 → 0.800", line(rows)[2])
         rows[2] = row(2e7, **z(2e7, 0.55, 0.1, 0.001))  # Z_0 falls by 0.05, 35 sigma
         self.assertEqual(line(rows)[3], "disagrees")
+        self.assertIn("Z_0 0.400 → 0.550 (down 0.600 → 0.550 from k = 2e+06 to 2e+07, coordination", line(rows)[2])
         rows[2] = row(2e7, **z(2e7, 0.599, 0.1, 0.001))  # falls by 0.001: within 2 sigma
         self.assertEqual(line(rows)[3], "agrees")
 
