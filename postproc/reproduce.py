@@ -307,7 +307,12 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
     # Q6, spin, normal stresses.
     q6 = [get(r, "q6")[0] for r in de]
     if q6:
-        out.append(("Q6 < 0.025 (random state)", "< 0.025", f"{min(q6):.4f} – {max(q6):.4f} over {len(q6)} runs",
+        # Beside it, the shear boxes at the chutes' phi: random sheared hard spheres, the paper's
+        # reference for a random state, read by the same Eq. 3 (over collision normals).
+        boxes = [q for q in (number(r, "bulk.q6.mean") for r in ed) if math.isfinite(q)]
+        beside = f"; the shear box at the chutes' φ: {min(boxes):.4f} – {max(boxes):.4f} over {len(boxes)}" if boxes else ""
+        out.append(("Q6 < 0.025 (random state)", "< 0.025",
+                    f"{min(q6):.4f} – {max(q6):.4f} over {len(q6)} runs" + beside,
                     "agrees" if max(q6) < 0.025 else f"disagrees in {sum(q > 0.025 for q in q6)} runs"))
     om = [(get(r, "omega_ratio")) for r in de]
     if om:

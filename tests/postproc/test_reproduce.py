@@ -142,6 +142,9 @@ class Reproduce(unittest.TestCase):
         self.assertIn("Q6 0.0387", stop[2])
         self.assertEqual(claims["Ω_z/γ̇ = −1/2"][3], "agrees")  # the stopped bed's 25 is no flow's
         self.assertIn("over 4 runs", claims["Q6 < 0.025 (random state)"][2])
+        boxes = [{"series": "elsewhere", "k_n": "1.0", "bulk.q6.mean": q} for q in ("0.031", "", "0.040")]  # "": collapsed
+        q6 = {c[0]: c for c in reproduce.claims(de, boxes, arrested=arrested)}["Q6 < 0.025 (random state)"]
+        self.assertIn("; the shear box at the chutes' φ: 0.0310 – 0.0400 over 2", q6[2])
 
     def test_claims_table_goes_between_the_markers(self):
         with tempfile.TemporaryDirectory() as tmp:
