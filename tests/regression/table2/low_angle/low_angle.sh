@@ -9,7 +9,8 @@
 #   wide21e06  e_n = 0.6: the campaign's 21 deg develop (1000 sqrt(d/g), creeping; at 2000 spheres it
 #              stopped 800 sqrt(d/g) later) repeated 2 x 2 onto 20 d x 10 d, 800 sqrt(d/g)
 #   [STEPS=N] low_angle.sh CASE...   (runs in ${CAMPAIGN_ROOT:-/work/campaign}/low_angle/CASE, its log appended to CASE.log;
-#   resumable; STEPS, a multiple of the case's length so that its 4 blocks stay whole, extends it by --restart)
+#   resumable; STEPS extends it by --restart, a multiple of the run.steps its checkpoint was written with, so
+#   that each of its 4 blocks is whole blocks of the old run: wide21e06 is at 15900000, next 31800000)
 set -euo pipefail
 bagnold=${BAGNOLD:-$(cd "$(dirname "$0")/../../../.." && pwd)/build/release/bagnold}
 checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
