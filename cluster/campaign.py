@@ -5,7 +5,7 @@ local cores, chained by checkpoint, resumes after an interruption without redoin
 and writes each result with its provenance as it finishes.
 
   cluster/campaign.py run LIST... [--jobs J] [--background] [--root ROOT] [--results DIR]
-                                  [--bagnold BIN] [--series GLOB] [--stiffness K] [--dry-run] [--slurm]
+                                  [--bagnold BIN] [--series GLOB] [--stiffness K] [--dry-run]
   cluster/campaign.py status LIST... [--root ROOT] [--bagnold BIN] [--series GLOB]
   cluster/campaign.py stop [--root ROOT] [--no-wait]
 
@@ -23,8 +23,9 @@ and writes each result with its provenance as it finishes.
              spend hours on one series' 2e8 gives every series its 2e5 row, and a later run
              without it continues each series from where it stopped
   --dry-run  print what would be launched now, launch nothing
-  --slurm    not yet (exit 2): a relax stage's next segment depends on the verdict of the last
-             one, so a series cannot be one dependency chain of fixed jobs; run the queue on a node
+On a cluster, the queue runs as a chain of one-node jobs: cluster/slurm/campaign.sbatch (a relax
+stage's next segment depends on the verdict of the last one, so a series cannot be a fixed
+dependency chain of jobs; the queue is what the job chain continues).
 
 A series is (family, e_n, theta), named <family>_e<e_n>_theta<theta>. Its stages, in order:
   develop            the first stiffness of the list from the pour, or, with develop.from =
@@ -880,10 +881,6 @@ def queue_pid(root):
 
 
 def cmd_run(args, lists):
-    if args.slurm:
-        print("campaign.py: --slurm: not yet (a relax segment's successor depends on its verdict; run "
-              "`campaign.py run --background` on a node instead)", file=sys.stderr)
-        return 2
     if not args.dry_run:
         os.makedirs(args.root, exist_ok=True)
     if args.background:
@@ -1049,7 +1046,6 @@ def main(argv=None):
             p.add_argument("--results", default=os.path.join(CHECKOUT, "tests", "regression", "table2"))
             p.add_argument("--background", action="store_true")
             p.add_argument("--dry-run", action="store_true")
-            p.add_argument("--slurm", action="store_true")
     args = parser.parse_args(argv)
     if args.command == "stop":
         return cmd_stop(args)

@@ -182,7 +182,6 @@ class Campaign(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertRegex(r.stdout, r"k2e5_relax02\s+not relaxed")
         self.assertRegex(r.stdout, r"k2e5_ed\s+done")
-        self.assertEqual(self.campaign("run", lst, "--slurm").returncode, 2)
 
         # A larger shear box in the list makes the ED stage made with the smaller one stale: not
         # taken as done, not run over, and the queue exits 1 until it is moved aside.

@@ -7,6 +7,8 @@ configuration (own munge socket and key, free ports, state under a temporary fol
   2. one chained run on 2 tasks (mpirun) whose wall limit is a few times shorter than its stepping time, so it
      checkpoints, submits its successor and continues until run.steps; and a chained shear box on 1 task,
      whose summary.json must equal that of the same box run in one go;
+  2c. a tiny campaign (cluster/campaign.py) as a chain of cluster/slurm/campaign.sbatch jobs, each
+     stopped at a short wall and continued by its successor until every stage is done;
   3. the same sweep again, which finds every run done and only says so;
 then cluster/collect.py, and checks: every run has a summary.json, the chained run reached its
 step count over >= 2 jobs, the CSV and the HDF5 have one row per run with the values set.
@@ -35,6 +37,21 @@ SWEEP_SETS = ["run.seed=2"]
 SHEAR_BOX_LENGTH = {"count": 100, "collisions_per_particle": 200, "equilibrate_collisions_per_particle": 200}
 CHAIN_WALL_S = 2  # run.wall_limit of each chained job; bagnold stops 5 % before it
 CHAIN_WALLS = 10  # the chain's steps, in wall limits at the sweep's speed
+# A tiny campaign (test_campaign.py's: 200 spheres, develop 20000 steps, two 0.05 sqrt(d/g) relax
+# segments, a 0.1 produce, a 100-sphere box), about 15 s of runs: stopped every CAMPAIGN_WALL_S.
+CAMPAIGN_WALL_S = 6
+CAMPAIGN_LIST = {
+    "family": "linear_frictionless", "e_n": [0.8], "theta": [23], "stiffness": ["2e5"], "ed": True,
+    "scene": os.path.join(SOURCE, "input", "table2", "linear_frictionless", "k{k}_e{e}_theta{theta}.toml"),
+    "set": ["particles.count=200", "box.base_x=5.0", "box.base_z=5.0", "run.equilibrate_steps=0",
+            "diagnostics.bulk=[2.0,6.0]", "run.thermo_every=1000000"],
+    "develop": {"steps": 20000, "set": ["run.sample_every=50", "output.checkpoint_every=2000"]},
+    "relax": {"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.01, "chain_chunk": 0.01,
+              "again_after": [], "extend_after": []},
+    "produce": {"length": 0.1, "sample": 0.005, "checkpoint": 0.01},
+    "ed_run": {"set": ["shear_box.count=100", "shear_box.collisions_per_particle=20",
+                       "shear_box.equilibrate_collisions_per_particle=20"],
+               "accept": ["steady", "slow drift", "unknown", "accelerating", "decelerating"]}}
 
 
 class CannotStart(Exception):
@@ -333,6 +350,40 @@ def main():
             return s
         check(r.returncode == 0 and box_summary(whole) and box_summary(whole) == box_summary(box_run),
               "shear-box chain: summary.json as the uninterrupted run's")
+
+        # 2c. a campaign queue as a chain of jobs (cluster/slurm/campaign.sbatch): each job's queue is
+        # stopped at a short wall (its runs checkpoint), the job submits its successor, and the
+        # successors resume every stage until the campaign is done, with its rows written.
+        campaign_root = os.path.join(tmp, "campaign")
+        campaign_list = os.path.join(tmp, "campaign_list.json")
+        with open(campaign_list, "w") as f:
+            json.dump(CAMPAIGN_LIST, f)
+        r = subprocess.run(["sbatch", "--parsable", "-N1", "-c", "1", "--time=5:00", f"--output={tmp}/campaign-%j.out",
+                            os.path.join(SOURCE, "cluster", "slurm", "campaign.sbatch"), campaign_list,
+                            "--root", campaign_root, "--results", os.path.join(campaign_root, "results")],
+                           env=dict(env, BAGNOLD_WALL_LIMIT=f"00:00:{CAMPAIGN_WALL_S:02d}", BAGNOLD_MAX_CHAIN="20"),
+                           capture_output=True, text=True, timeout=60)
+        check(r.returncode == 0, f"campaign chain submitted ({r.stderr.strip()})")
+        check(wait_until_idle(slurm, 300), f"campaign chain done within 300 s ({slurm.jobs()})")
+        chain_path = os.path.join(campaign_root, "campaign-chain.log")
+        jobs = [dict(w.split("=", 1) for w in line.split() if "=" in w) for line in open(chain_path)] \
+            if os.path.exists(chain_path) else []
+        print("campaign chain: " + ", ".join(f"{j.get('job')}:{j.get('state')}" for j in jobs))
+        check(len(jobs) >= 2 and jobs[-1].get("state") == "done"
+              and all(j.get("state") == "interrupted" and j.get("next") for j in jobs[:-1]),
+              f"campaign chain: {len(jobs)} >= 2 jobs, each but the last stopped at its wall and submitted a successor")
+        series = os.path.join(campaign_root, "table2", "linear_frictionless_e0.8_theta23")
+        events = [json.loads(line) for line in open(os.path.join(series, "campaign.jsonl"))] \
+            if os.path.exists(os.path.join(series, "campaign.jsonl")) else []
+        ends = [e for e in events if e["event"] == "end"]
+        check([e["stage"] for e in ends if e["state"] == "done"] ==
+              ["develop", "k2e5_relax01", "k2e5_relax02", "k2e5_produce", "k2e5_ed"],
+              f"campaign chain: every stage done once, in order ({[(e['stage'], e['state']) for e in ends]})")
+        check(any(e["stopped"] and e["state"] == "resumable" for e in ends),
+              "campaign chain: a stage stopped at a wall and resumed by a successor")
+        rows = list(csv.DictReader(open(os.path.join(campaign_root, "results", "linear_frictionless.csv")))) \
+            if os.path.exists(os.path.join(campaign_root, "results", "linear_frictionless.csv")) else []
+        check([r["stage"] for r in rows] == ["k2e5_produce"], "campaign chain: the produce's row landed")
 
         # 3. the same sweep again: nothing left to do
         r = subprocess.run(sweep_cmd, env=env, capture_output=True, text=True, timeout=60)
