@@ -6,7 +6,8 @@
 
 1. The Table II campaign's rows (RESULTS/linear_frictionless.csv, RESULTS/ed_matched.csv, written
    by cluster/campaign.py; RESULTS/linear_friction.csv, the frictional rows, for Figs. 3, 6, 9
-   and the contact claims) and the shear boxes of the phi scans (RESULTS/ed_mu_scan*.csv, written by
+   and the contact claims; RESULTS/linear_frictionless_8000.csv, 22 and 21 deg at the paper's
+   8000 spheres, for the claims and limits) and the shear boxes of the phi scans (RESULTS/ed_mu_scan*.csv, written by
    RESULTS/ed_mu_scan_table.py) become one table in the collector's format, RESULTS/table.csv: the
    scene columns that postproc/figures.py selects on are filled in from each row's identity
    (k_n, e_n, angle, mu; the shear box's e_n and phi).
@@ -152,9 +153,14 @@ def fmt(x, err=None, digits=4):
     return text if err is None or not math.isfinite(err) else f"{text} ± {err:.2g}"
 
 
+CAMPAIGN_PARTICLES = 2000  # the Table II lists' size; a row of another size (the paper's 8000) says its own
+
+
 def series_label(r):
     friction = f"μ {float(r['mu']):g}, " if number(r, "mu") > 0 else ""
-    return f"{friction}e_n {float(r['e_n']):g}, {float(r['theta_deg']):g}°"
+    size = number(r, "particles")
+    spheres = f"{size:.0f} spheres, " if math.isfinite(size) and size != CAMPAIGN_PARTICLES else ""
+    return f"{spheres}{friction}e_n {float(r['e_n']):g}, {float(r['theta_deg']):g}°"
 
 
 def interpolate(points, x):
@@ -522,17 +528,22 @@ def main(argv=None):
     # The frictional rows enter the figures (Figs. 3, 6, 9) and the contact-statistics claims; the
     # limits and DE = ED stay the frictionless model's (the shear box is frictionless-rough).
     frictional, _ = flows_and_arrested(read_rows(os.path.join(a.results, "linear_friction.csv")))
+    # The 8000-sphere series (22 and 21 deg at the paper's size) are series of their own in the
+    # claims and limits; the figures keep to one size, the 2000-sphere list's.
+    paper_size, paper_arrested = flows_and_arrested(read_rows(os.path.join(a.results, "linear_frictionless_8000.csv")))
     table = os.path.join(a.results, "table.csv")
     write_csv(table, [as_collected(r, "dem") for r in de + frictional] +
               [as_collected(r, "event_driven") for r in ed + scan])
-    limits = limit_table(de, ed, scan)
+    limits = limit_table(de + paper_size, ed, scan)
     write_csv(os.path.join(a.results, "limit.csv"), limits)
-    print(f"reproduce: {len(de)} frictionless and {len(frictional)} frictional DE rows, {len(ed)} ED rows -> {table}; "
+    print(f"reproduce: {len(de)} frictionless (and {len(paper_size)} at 8000 spheres) and {len(frictional)} frictional "
+          f"DE rows, {len(ed)} ED rows -> {table}; "
           f"{len(limits)} limits -> limit.csv")
     matched = read_rows(os.path.join(a.results, "matched.csv"))
     if os.path.isfile(a.doc):
         splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->",
-               claims_markdown(claims(de, ed, scan, flatness, accelerating, arrested, matched, frictional)))
+               claims_markdown(claims(de + paper_size, ed, scan, flatness, accelerating, arrested + paper_arrested,
+                                      matched, frictional)))
         if matched:
             splice(a.doc, "<!-- matched:begin -->", "<!-- matched:end -->", matched_markdown(matched))
         print(f"reproduce: claims table -> {a.doc}")

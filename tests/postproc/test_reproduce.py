@@ -196,6 +196,12 @@ class Reproduce(unittest.TestCase):
             r = reproduce.as_collected(dict(self.rows()[0], flow_state=window, **{"chain.verdict": chain}), "dem")
             self.assertEqual((r["flow_state"], r["window_flow_state"]), (flow, window))
 
+    def test_a_row_of_another_size_says_its_own(self):
+        r = row(2e5)
+        self.assertEqual(reproduce.series_label(dict(r, particles="2000")), "e_n 0.8, 23°")
+        self.assertEqual(reproduce.series_label(dict(r, particles="8000")), "8000 spheres, e_n 0.8, 23°")
+        self.assertEqual(reproduce.series_label(dict(r, particles="8000", mu="0.5")), "8000 spheres, μ 0.5, e_n 0.8, 23°")
+
     def test_contact_fractions_judged_monotonic_within_their_errors(self):
         z = lambda k, z0, z1, err: {"Z.0": (z0, err), "Z.1": (z1, err), "Z.2": (0.1, 0.0), "Z.3": (0.05, 0.0)}  # noqa: E731
         rows = [row(2e5, **z(2e5, 0.4, 0.3, 0.001)), row(2e6, **z(2e6, 0.6, 0.2, 0.001)),
