@@ -48,7 +48,7 @@ def wn_fit(run_dir):
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else "/work/campaign"
     w = csv.writer(sys.stdout)
-    w.writerow(["series", "e_n", "theta_deg", "k_n", "phi", "chain_verdict", "ed_flow_state"] +
+    w.writerow(["series", "e_n", "theta_deg", "particles", "k_n", "phi", "chain_verdict", "ed_flow_state"] +
                [f"{engine}.{n}{part}" for n in BULK + WN for engine in ("de", "ed") for part in ("", ".err")] +
                ["de.T_star_own", "de.T_star_own.err", "ed.T_star_own", "ed.T_star_own.err"])
     for ed_dir in sorted(glob.glob(os.path.join(root, "table2", "*", "k*_ed"))):
@@ -65,7 +65,7 @@ def main():
         produced = read(os.path.join(HERE, series, os.path.basename(chute_dir) + ".json"))
         verdict = (produced.get("chain_drift") or {}).get("verdict", "")
         e_n, theta = re.search(r"_e([0-9.]+)_theta([0-9.]+)$", series).groups()
-        row = [series, e_n, theta, k, f"{de['bulk']['phi']['mean']:.4f}", verdict, ed.get("flow_state", "")]
+        row = [series, e_n, theta, de["particles"], k, f"{de['bulk']['phi']['mean']:.4f}", verdict, ed.get("flow_state", "")]
         de_wn = dict(zip(WN, wn_fit(chute_dir)))
         for n in BULK + WN:
             for summary, fitted in ((de, de_wn), (ed, None)):
