@@ -34,7 +34,8 @@ for ((i = 0; i < ${#args[@]}; i++)); do
   case "${args[i]}" in
     --root) root=${args[i + 1]:-} ;;
     --root=*) root=${args[i]#--root=} ;;
-    --jobs | --jobs=* | --background | --dry-run) code=2 die "${args[i]%%=*} is this script's to set, not an option of it" ;;
+    --jobs | --jobs=* | --background | --dry-run) code=2 die "${args[i]%%=*} is this script's to set (--jobs: sbatch -c)" ;;
+    --bagnold | --bagnold=*) code=2 die "--bagnold: set BAGNOLD instead (the successors inherit it)" ;;
   esac
 done
 (($# >= 1)) || code=2 die "usage: sbatch -N1 -c J cluster/slurm/campaign.sbatch LIST... --root ROOT [campaign.py run options]"

@@ -210,5 +210,21 @@ class SweepDryRun(unittest.TestCase):
             self.assertIn("given twice", r.stderr)
 
 
+class CampaignJob(unittest.TestCase):
+    def test_options_the_job_sets_itself_are_refused(self):
+        # campaign.sbatch takes --jobs from the job's CPUs and gives the successors BAGNOLD: one
+        # line and exit 2, before anything runs or any folder is made.
+        with tempfile.TemporaryDirectory() as tmp:
+            root = os.path.join(tmp, "root")
+            for option, words in (("--jobs=3", "sbatch -c"), ("--bagnold", "set BAGNOLD"), ("--background", "")):
+                r = subprocess.run([os.path.join(CLUSTER, "slurm", "campaign.sbatch"), "list.toml", "--root", root,
+                                    option, "x"], env={**os.environ, "BAGNOLD": "/bin/true"},
+                                   capture_output=True, text=True, timeout=60)
+                self.assertEqual((r.returncode, len(r.stderr.splitlines())), (2, 1), r.stderr)
+                self.assertIn(option.split("=")[0], r.stderr)
+                self.assertIn(words, r.stderr)
+                self.assertFalse(os.path.exists(root))
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
