@@ -231,6 +231,27 @@ def friction_claims(frictional, de):
     return out
 
 
+def softest_coordination(de, arrested, frictional):
+    """Sec. III A: "the coordination number has a maximum value between 2 and 4 for the lowest
+    angles of inclination and the lowest scaled spring stiffness of 2x10^5", for each linear model:
+    its flowing rows at 2e5 and Table II's lowest angle, 21 deg. A bed that stopped there is no
+    flow to compare (its coordination, of a packing at rest, is said beside)."""
+    out = []
+    for model, flows, stopped in (("frictionless", de, arrested), ("μ 0.5", frictional, ())):
+        at = lambda rows: [r for r in rows if math.isclose(float(r["k_n"]), 2e5) and float(r["theta_deg"]) == 21]  # noqa: E731
+        rows, still = at(flows), at(stopped)
+        if not rows and not still:
+            continue
+        values = ", ".join(f"e_n {float(r['e_n']):g}: {number(r, 'bulk.coordination.mean'):.2f}" for r in rows)
+        rest = ", ".join(f"e_n {float(r['e_n']):g} arrested, at rest {number(r, 'bulk.coordination.mean'):.2f}"
+                         for r in still)
+        top = max((number(r, "bulk.coordination.mean") for r in rows), default=math.nan)
+        out.append((f"coordination 2–4 at 21°, k = 200000 ({model})", "maximum between 2 and 4",
+                    "; ".join(t for t in (values, rest) if t),
+                    ("agrees" if 2 <= top <= 4 else "disagrees") if rows else "no flow to compare"))
+    return out
+
+
 def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(), frictional=()):
     """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
     the phi scan (mu = -B_xy/B_yy against phi); flatness: the profiles' changes across the bulk
@@ -246,6 +267,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                     f"arrested after {number(r, 'time_at_stiffness'):.0f} √(d/g) of relaxation at this k ({r['stage']}): φ "
                     f"{number(r, 'bulk.phi.mean'):.4f}, coordination {number(r, 'bulk.coordination.mean'):.2f}, "
                     f"Q6 {number(r, 'bulk.q6.mean'):.4f}", "disagrees"))
+    out += softest_coordination(de, arrested, frictional)
     by_series = {}
     for r in de:
         by_series.setdefault(r["series"], []).append(r)

@@ -196,6 +196,17 @@ class Reproduce(unittest.TestCase):
             r = reproduce.as_collected(dict(self.rows()[0], flow_state=window, **{"chain.verdict": chain}), "dem")
             self.assertEqual((r["flow_state"], r["window_flow_state"]), (flow, window))
 
+    def test_softest_coordination_at_the_lowest_angle(self):
+        at21 = lambda c, **kw: dict(row(2e5, coordination=(c, 0.02)), theta_deg="21", **kw)  # noqa: E731
+        line = lambda *a: reproduce.softest_coordination(*a)  # noqa: E731
+        (c,) = line([], [], [at21(2.69, mu="0.5", e_n="0.9")])
+        self.assertEqual((c[0], c[2], c[3]), ("coordination 2–4 at 21°, k = 200000 (μ 0.5)", "e_n 0.9: 2.69", "agrees"))
+        (c,) = line([at21(1.8)], [], [])
+        self.assertEqual(c[3], "disagrees")
+        (c,) = line([], [at21(4.09, flow_state="arrested")], [])
+        self.assertEqual((c[2], c[3]), ("e_n 0.8 arrested, at rest 4.09", "no flow to compare"))
+        self.assertEqual(line([dict(at21(2.5), theta_deg="22")], [], []), [])  # 21 deg only
+
     def test_a_row_of_another_size_says_its_own(self):
         r = row(2e5)
         self.assertEqual(reproduce.series_label(dict(r, particles="2000")), "e_n 0.8, 23°")
