@@ -194,12 +194,12 @@ def scan_curves(scan, key="mu", log=False):
     return {e: sorted(points) for e, points in curves.items()}
 
 
-def friction_claims(frictional, de):
-    """The paper's two statements on the coordination of the frictional linear rows (Sec. III.A,
-    Fig. 3), at the soft end where both models have rows: it is larger with friction, and it rises
-    as e_n falls. With friction against without at the same angle and k, pairing e_n 0.9 with the
-    frictionless 0.8 (the frictional side the more elastic: its coordination should be the lower
-    for that alone) and 0.5 with 0.6."""
+def coordination_claims(frictional, de):
+    """The paper's two statements on the coordination across models (Sec. III.A, Figs. 2-3): it is
+    larger with friction, and it rises as e_n falls. With friction against without at the same
+    angle and k, pairing e_n 0.9 with the frictionless 0.8 (the frictional side the more elastic:
+    its coordination should be the lower for that alone) and 0.5 with 0.6; and each model's two
+    e_n at the same chute (size, angle, k)."""
     out = []
 
     def coordination(r):
@@ -209,11 +209,10 @@ def friction_claims(frictional, de):
         (ca, ea), (cb, eb) = coordination(a), coordination(b)
         return ca - cb > 2 * math.hypot(ea, eb)
 
-    def key(r, e_n):
-        return round(float(r["k_n"])), round(float(r["theta_deg"])), e_n
+    def key(r, e_n):  # the same chute but for e_n (and friction): size, k, angle
+        return number(r, "particles"), round(float(r["k_n"])), round(float(r["theta_deg"])), e_n
 
     without = {key(r, float(r["e_n"])): r for r in de}
-    with_mu = {key(r, float(r["e_n"])): r for r in frictional}
     for r in frictional:
         pair = {0.9: 0.8, 0.5: 0.6}.get(float(r["e_n"]))  # none for an e_n outside Table II's pairs
         other = without.get(key(r, pair)) if pair else None
@@ -222,12 +221,19 @@ def friction_claims(frictional, de):
                         f"without, k = {float(r['k_n']):g})", "larger with friction",
                         f"{fmt(*coordination(r), 3)} against {fmt(*coordination(other), 3)}",
                         "agrees" if larger(r, other) else "disagrees"))
-        lower = with_mu.get(key(r, 0.5)) if float(r["e_n"]) == 0.9 else None
-        if lower:
-            out.append((f"coordination rises as e_n falls (μ {float(r['mu']):g}, {float(r['theta_deg']):g}°, "
-                        f"k = {float(r['k_n']):g})", "e_n 0.5 above 0.9",
-                        f"{fmt(*coordination(lower), 3)} against {fmt(*coordination(r), 3)}",
-                        "agrees" if larger(lower, r) else "disagrees"))
+    # "The coordination number increases systematically as the coefficient of restitution is
+    # decreased" (Sec. III A): each model's two e_n of Table II at the same chute.
+    for rows, model, (high, low) in ((frictional, "μ 0.5", (0.9, 0.5)), (de, "frictionless", (0.8, 0.6))):
+        index = {key(r, float(r["e_n"])): r for r in rows}
+        for r in rows:
+            lower = index.get(key(r, low)) if float(r["e_n"]) == high else None
+            if lower:
+                size = number(r, "particles")
+                spheres = f"{size:.0f} spheres, " if math.isfinite(size) and size != CAMPAIGN_PARTICLES else ""
+                out.append((f"coordination rises as e_n falls ({spheres}{model}, {float(r['theta_deg']):g}°, "
+                            f"k = {float(r['k_n']):g})", f"e_n {low:g} above {high:g}",
+                            f"{fmt(*coordination(lower), 3)} against {fmt(*coordination(r), 3)}",
+                            "agrees" if larger(lower, r) else "disagrees"))
     return out
 
 
@@ -260,7 +266,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
     matched: RESULTS/matched.csv, for the chute's T*_own (a rerun's where the produce predates it);
     frictional: the rows of the linear model with friction (RESULTS/linear_friction.csv), for the
     contact statistics the paper reports for every model."""
-    out = friction_claims(frictional, de)
+    out = coordination_claims(frictional, de)
     # Table II's frictionless rows flow at 21-24 deg (PARAMETERS.md); a bed that stopped is no flow.
     for r in arrested:
         out.append((f"steady flow ({series_label(r)}, k = {float(r['k_n']):g})", "flows (Table II, 21°–24°)",
@@ -317,6 +323,13 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
         out.append((f"Z_0 rises, Z_n≥1 fall with k ({series_label(rows[0])}; Figs. 25–27)",
                     "monotonic for θ ≥ 22°; Z_1, Z_2 flat at 21°", "; ".join(text for _, text in trends),
                     ("agrees" if all(m for m, _ in trends) else "disagrees") if expect else "–"))
+    # "The fraction of particles with two or more contacts is small, typically less than 0.15, for
+    # theta > 21" (Sec. V), at the stiffnesses of real materials: the stiffest rows, 2e8.
+    for r in list(de) + list(frictional):
+        if float(r["k_n"]) >= 2e8 and float(r["theta_deg"]) > 21:
+            (z2, e2), (z3, e3) = get(r, "Z.2"), get(r, "Z.3")
+            out.append((f"two or more contacts < 0.15 at 2e8 ({series_label(r)})", "< 0.15 (θ > 21°)",
+                        fmt(z2 + z3, math.hypot(e2, e3), 3), "agrees" if z2 + z3 < 0.15 else "disagrees"))
     # Force ratio and cosine, as defined and as the paper's magnitudes read (Figs. 5-10: every model).
     for r in list(de) + list(frictional):
         fr, fr_err = get(r, "force_ratio")

@@ -166,22 +166,31 @@ class Reproduce(unittest.TestCase):
         slope = [line for line in text.splitlines() if line.startswith("| coordination ∝")][0]
         self.assertIn("-0.50, -0.50, -0.50", slope)
 
+    def test_coordination_rises_as_e_n_falls_without_friction_at_the_same_size(self):
+        e08 = dict(row(2e5, coordination=(1.46, 0.02)), particles="2000")
+        e06 = dict(e08, series="linear_frictionless_e0.6_theta23", e_n="0.6", **{"bulk.coordination.mean": "1.61"})
+        text = reproduce.claims_markdown(reproduce.coordination_claims([], [e08, e06]))
+        self.assertIn("| coordination rises as e_n falls (frictionless, 23°, k = 200000) | e_n 0.6 above 0.8 "
+                      "| 1.61 ± 0.02 against 1.46 ± 0.02 | agrees |", text)
+        # An 8000-sphere e_n 0.6 row is no partner for a 2000-sphere e_n 0.8 one.
+        self.assertEqual(reproduce.coordination_claims([], [e08, dict(e06, particles="8000")]), [])
+
     def test_coordination_with_friction_and_lower_restitution_judged_beyond_two_sigma(self):
         without = row(2e5, coordination=(1.46, 0.02))
         mu = lambda e, c: dict(row(2e5, coordination=(c, 0.02)), series=f"linear_friction_e{e}_theta23",  # noqa: E731
                                e_n=str(e), mu="0.5")
-        text = reproduce.claims_markdown(reproduce.friction_claims([mu(0.9, 1.77), mu(0.5, 2.10)], [without]))
+        text = reproduce.claims_markdown(reproduce.coordination_claims([mu(0.9, 1.77), mu(0.5, 2.10)], [without]))
         self.assertIn("| coordination larger with friction (μ 0.5, e_n 0.9, 23° against e_n 0.8 without, k = 200000) "
                       "| larger with friction | 1.77 ± 0.02 against 1.46 ± 0.02 | agrees |", text)
         self.assertIn("| coordination rises as e_n falls (μ 0.5, 23°, k = 200000) | e_n 0.5 above 0.9 "
                       "| 2.1 ± 0.02 against 1.77 ± 0.02 | agrees |", text)
         self.assertEqual(text.count("| agrees |"), 2)  # e_n 0.5 has no frictionless 0.6 row to pair with
         # 0.05 apart is within 2 sigma (0.057): not larger.
-        text = reproduce.claims_markdown(reproduce.friction_claims([mu(0.9, 1.51), mu(0.5, 1.56)], [without]))
+        text = reproduce.claims_markdown(reproduce.coordination_claims([mu(0.9, 1.51), mu(0.5, 1.56)], [without]))
         self.assertEqual((text.count("| disagrees |"), text.count("| agrees |")), (2, 0))
         # An e_n outside Table II's pairs is compared with nothing, not with its own e_n.
         same = dict(without, e_n="0.7", series="linear_frictionless_e0.7_theta23")
-        self.assertEqual(reproduce.friction_claims([mu(0.7, 1.77)], [same]), [])
+        self.assertEqual(reproduce.coordination_claims([mu(0.7, 1.77)], [same]), [])
 
     def test_campaign_rows_become_collector_rows(self):
         r = reproduce.as_collected(self.rows()[0], "dem")
