@@ -355,6 +355,22 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
         out.append(("Q6 < 0.025 (random state)", "< 0.025",
                     f"{min(q6):.4f} – {max(q6):.4f} over {len(q6)} runs" + beside,
                     "agrees" if max(q6) < 0.025 else f"disagrees in {sum(q > 0.025 for q in q6)} runs"))
+    # Fig. 15: <v_i^2>/T and I<w_i^2>/T "vary in a small range of 0.9-1.1 for both the event-driven
+    # and the DE simulations"; the flow direction holds the most translational energy, the vorticity
+    # direction the most rotational.
+    parts = ("u_x", "u_y", "u_z", "omega_x", "omega_y", "omega_z")
+    for who, rows in (("DE", de), ("ED", ed)):
+        a = [[number(r, f"bulk.anisotropy.{p}.mean") for p in parts] for r in rows]
+        a = [x for x in a if all(math.isfinite(v) for v in x)]
+        if not a:
+            continue
+        low, high = min(min(x) for x in a), max(max(x) for x in a)
+        out.append((f"energy components 0.9–1.1 of T ({who}; Fig. 15)", "0.9–1.1 (DE and ED)",
+                    f"{low:.2f} – {high:.2f} over {len(a)} runs", "agrees" if low >= 0.9 and high <= 1.1 else "disagrees"))
+        ordered = sum(x[0] > max(x[1:3]) and x[5] > max(x[3:5]) for x in a)
+        out.append((f"most translational energy along the flow, most rotational along the vorticity ({who}; Fig. 15)",
+                    "u_x and ω_z the largest", f"in {ordered} of {len(a)} runs",
+                    "agrees" if ordered == len(a) else "disagrees"))
     om = [(get(r, "omega_ratio")) for r in de]
     if om:
         worst = max(om, key=lambda m: abs(m[0] + 0.5))

@@ -216,6 +216,20 @@ class Reproduce(unittest.TestCase):
         self.assertEqual((c[2], c[3]), ("e_n 0.8 arrested, at rest 4.09", "no flow to compare"))
         self.assertEqual(line([dict(at21(2.5), theta_deg="22")], [], []), [])  # 21 deg only
 
+    def test_energy_components_in_range_and_ordered(self):
+        parts = ("u_x", "u_y", "u_z", "omega_x", "omega_y", "omega_z")
+        aniso = lambda *v: {f"anisotropy.{p}": (x, 0.01) for p, x in zip(parts, v)}  # noqa: E731
+        de = [row(2e5, **aniso(1.08, 1.02, 0.92, 0.95, 0.96, 1.07)), row(2e6, **aniso(1.05, 1.0, 0.93, 0.97, 0.97, 1.08))]
+        lines = {c[0]: c for c in reproduce.claims(de, [])}
+        rng = lines["energy components 0.9–1.1 of T (DE; Fig. 15)"]
+        order = lines["most translational energy along the flow, most rotational along the vorticity (DE; Fig. 15)"]
+        self.assertEqual((rng[2], rng[3], order[2], order[3]), ("0.92 – 1.08 over 2 runs", "agrees", "in 2 of 2 runs", "agrees"))
+        de[1] = row(2e6, **aniso(1.6, 1.0, 0.8, 0.90, 0.87, 0.88))  # omega_z not the largest rotation
+        lines = {c[0]: c for c in reproduce.claims(de, [])}
+        self.assertEqual(lines["energy components 0.9–1.1 of T (DE; Fig. 15)"][3], "disagrees")
+        self.assertEqual(lines["most translational energy along the flow, most rotational along the vorticity "
+                               "(DE; Fig. 15)"][2], "in 1 of 2 runs")
+
     def test_a_row_of_another_size_says_its_own(self):
         r = row(2e5)
         self.assertEqual(reproduce.series_label(dict(r, particles="2000")), "e_n 0.8, 23°")
