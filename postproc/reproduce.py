@@ -490,6 +490,17 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                         f"{k} {100 * c:+.0f} ± {100 * e:.0f} %" for k, (c, e) in change.items() if k != "phi")
                     + f"; φ {change['phi'][0]:+.4f} ({state(r)})",
                     "agrees" if all(abs(change[k][0]) < 0.1 for k in ("T_star", "D_star")) else "disagrees"))
+        # "The coordination number within the bulk ... varies by about 15 %" (Sec. III A), read as: its
+        # line changes by at most twice that across the bulk. Beside it, its two factors: the
+        # collision frequency and the mean contact time (coordination / collision frequency).
+        c, c_err = number(f, "coordination.change"), number(f, "coordination.change_err")
+        if math.isfinite(c):
+            out.append((f"coordination varies by about 15 % across the bulk ({series_label(r)}, k = {float(r['k_n']):g})",
+                        "about 15 % (Sec. III A)",
+                        f"{100 * c:+.0f} ± {100 * c_err:.0f} %; collision frequency "
+                        f"{100 * number(f, 'collision_frequency.change'):+.0f} %, contact time "
+                        f"{100 * number(f, 'contact_time.change'):+.0f} ± {100 * number(f, 'contact_time.change_err'):.0f} %",
+                        "agrees" if abs(c) <= 0.3 else "disagrees"))
     # e_n = 0.9 without friction accelerates without bound (Sec. II): every segment after the
     # start-up accelerating.
     for series in sorted({r["series"] for r in accelerating}):

@@ -258,6 +258,13 @@ class Reproduce(unittest.TestCase):
         lines = [c for c in reproduce.claims(rows, [], (), flat) if c[0].startswith("T* and D* flat")]
         self.assertEqual([c[3] for c in lines], ["agrees", "disagrees"])
         self.assertIn("D_star -43 ± 7 %", lines[1][2])
+        flat[0].update({"coordination.change": "-0.12", "coordination.change_err": "0.02", "collision_frequency.change": "-0.1",
+                        "contact_time.change": "-0.02", "contact_time.change_err": "0.02"})
+        flat[1].update({"coordination.change": "-0.75", "coordination.change_err": "0.05", "collision_frequency.change": "-0.5",
+                        "contact_time.change": "-0.3", "contact_time.change_err": "0.02"})
+        lines = [c for c in reproduce.claims(rows, [], (), flat) if c[0].startswith("coordination varies")]
+        self.assertEqual([c[3] for c in lines], ["agrees", "disagrees"])
+        self.assertEqual(lines[1][2], "-75 ± 5 %; collision frequency -50 %, contact time -30 ± 2 %")
 
     def test_shear_box_collision_frequency_against_eq6(self):
         sys.path.insert(0, os.path.join(HERE, "..", "..", "postproc"))

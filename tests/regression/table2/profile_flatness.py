@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """Are T* = T/(m gammadot^2 d^2) and D* = D d^4/(m (T/m)^(3/2)) flat in height (Sec. IV, Fig. 12),
-and is phi?
+and is phi? And how much does the coordination vary across the bulk (Sec. III A: "about 15 %"),
+beside the collision frequency per particle and their ratio (the mean contact time: in binary
+contacts, the coordination is the collision frequency times the contact time)?
 For each produce's profiles.h5 below ROOT/table2: the bins of the bulk, a straight line fitted to
 each profile against height, and its change across the bulk relative to the profile's mean, with
 the least-squares standard error from the scatter of the bins about the line (neighbouring bins
@@ -36,19 +38,23 @@ def main():
     a = p.parse_args()
     w = csv.writer(sys.stdout)
     w.writerow(["series", "stage", "bins", "T_star.mean", "T_star.change", "T_star.change_err",
-                "D_star.mean", "D_star.change", "D_star.change_err", "phi.mean", "phi.change", "phi.change_err"])
+                "D_star.mean", "D_star.change", "D_star.change_err", "phi.mean", "phi.change", "phi.change_err",
+                "coordination.mean", "coordination.change", "coordination.change_err", "collision_frequency.change",
+                "collision_frequency.change_err", "contact_time.change", "contact_time.change_err"])
     for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_*", "profiles.h5"))):
         if not re.search(r"_(produce([0-9][0-9])?|extend)$", os.path.dirname(path)):  # not a folder moved aside
             continue
         with h5py.File(path, "r") as f:
-            y, t, d, g, phi = (f[n][:] for n in ("y", "T", "D", "gammadot", "phi"))
+            y, t, d, g, phi, c, nu = (f[n][:] for n in ("y", "T", "D", "gammadot", "phi", "coordination",
+                                                       "collision_frequency"))
         inside = (y >= a.bulk[0]) & (y <= a.bulk[1])
-        y, t, d, g, phi = y[inside], t[inside], d[inside], g[inside], phi[inside]
+        y, t, d, g, phi, c, nu = y[inside], t[inside], d[inside], g[inside], phi[inside], c[inside], nu[inside]
         t_star, d_star = t / g**2, d / t**1.5  # m = d = 1
         stage = os.path.basename(os.path.dirname(path))
         series = os.path.basename(os.path.dirname(os.path.dirname(path)))
         w.writerow([series, stage, len(y), t_star.mean(), *line_change(y, t_star), d_star.mean(), *line_change(y, d_star),
-                    phi.mean(), *line_change(y, phi)])
+                    phi.mean(), *line_change(y, phi), c.mean(), *line_change(y, c), *line_change(y, nu),
+                    *line_change(y, c / nu)])
 
 
 if __name__ == "__main__":
