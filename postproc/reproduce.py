@@ -465,7 +465,10 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                     f"k = {float(r['k_n']):g}; Fig. 21)", "agree (DE 2e8, ED, theory)",
                     f"tan θ = {tan:.4f}; ED at φ = {phi:.4f}: {fmt(mu, err, 4)} (B_yy DE/ED {get(r, 'B_yy')[0] / ed_byy:.2f});"
                     " ED gives tan θ at φ = " + (f"{hard_phi:.4f}" if math.isfinite(hard_phi) else "– (outside the scan)")
-                    + f" ({state(r)})", "agrees" if abs(tan - mu) < 2 * err else "disagrees"))
+                    + f" ({state(r)}); angle {float(r['theta_deg']) - math.degrees(math.atan(mu)):+.2f}°",
+                    ("agrees" if abs(tan - mu) < 2 * err else "disagrees")
+                    # Sec. V's own tolerance: DE and ED angles "a difference of less than 1°" at phi = 0.56.
+                    + ("; within 1°" if abs(float(r["theta_deg"]) - math.degrees(math.atan(mu))) < 1 else "; beyond 1°")))
     # The shear box against the paper's own ED fit of the collision frequency (Eq. 6, Table III).
     for e_n in sorted({round(float(r["e_n"]), 6) for r in scan}):
         boxes = sorted((r for r in scan if round(float(r["e_n"]), 6) == e_n and r.get("order") == "random"),

@@ -300,8 +300,12 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(len(lines), 2)
         self.assertIn("ED gives tan θ at φ = 0.5555", lines[0])
         self.assertIn("(B_yy DE/ED 1.50)", lines[1])
-        self.assertTrue(lines[0].endswith("| disagrees |"), lines[0])  # 0.0095 off, err 0.001
-        self.assertTrue(lines[1].endswith("| agrees |"), lines[1])
+        # 0.0095 off, err 0.001, but 0.46 deg: within the paper's 1 deg (Sec. V)
+        self.assertTrue(lines[0].endswith("angle +0.46° | disagrees; within 1° |"), lines[0])
+        self.assertTrue(lines[1].endswith("angle +0.00° | agrees; within 1° |"), lines[1])
+        steep = dict(off, theta_deg="24")  # 24 deg where the box carries 22.54
+        line = [c for c in reproduce.claims([steep], [], scan) if c[0].startswith("tan θ")][0]
+        self.assertEqual(line[3], "disagrees; beyond 1°")
         # Outside the scan's phi range there is no claim, and ordered boxes are not on the line.
         self.assertTrue(math.isnan(reproduce.interpolate(reproduce.scan_curves(scan)[0.8], 0.60)[0]))
         scan[2]["order"] = "ordered"
