@@ -7,8 +7,8 @@
 1. The Table II campaign's rows (RESULTS/linear_frictionless.csv, RESULTS/ed_matched.csv, written
    by cluster/campaign.py; RESULTS/linear_friction.csv, the frictional rows, for Figs. 3, 6, 9
    and the contact claims; RESULTS/linear_frictionless_8000.csv, 22 and 21 deg at the paper's
-   8000 spheres, for the claims and limits) and the shear boxes of the phi scans (RESULTS/ed_mu_scan*.csv, written by
-   RESULTS/ed_mu_scan_table.py) become one table in the collector's format, RESULTS/table.csv: the
+   8000 spheres, for the claims and limits) and the shear boxes of the phi scans
+   (RESULTS/ed_mu_scan*.csv, written by RESULTS/ed_mu_scan_table.py) become one table in the collector's format, RESULTS/table.csv: the
    scene columns that postproc/figures.py selects on are filled in from each row's identity
    (k_n, e_n, angle, mu; the shear box's e_n and phi).
 2. The paper's figures from that table (postproc/figures.py): DE filled, ED open, into FIGURES.
@@ -156,11 +156,15 @@ def fmt(x, err=None, digits=4):
 CAMPAIGN_PARTICLES = 2000  # the Table II lists' size; a row of another size (the paper's 8000) says its own
 
 
+def size_label(r):
+    """'8000 spheres, ' for a row of another size than the campaign's, else ''."""
+    size = number(r, "particles")
+    return f"{size:.0f} spheres, " if math.isfinite(size) and size != CAMPAIGN_PARTICLES else ""
+
+
 def series_label(r):
     friction = f"μ {float(r['mu']):g}, " if number(r, "mu") > 0 else ""
-    size = number(r, "particles")
-    spheres = f"{size:.0f} spheres, " if math.isfinite(size) and size != CAMPAIGN_PARTICLES else ""
-    return f"{spheres}{friction}e_n {float(r['e_n']):g}, {float(r['theta_deg']):g}°"
+    return f"{size_label(r)}{friction}e_n {float(r['e_n']):g}, {float(r['theta_deg']):g}°"
 
 
 def interpolate(points, x):
@@ -228,9 +232,7 @@ def coordination_claims(frictional, de):
         for r in rows:
             lower = index.get(key(r, low)) if float(r["e_n"]) == high else None
             if lower:
-                size = number(r, "particles")
-                spheres = f"{size:.0f} spheres, " if math.isfinite(size) and size != CAMPAIGN_PARTICLES else ""
-                out.append((f"coordination rises as e_n falls ({spheres}{model}, {float(r['theta_deg']):g}°, "
+                out.append((f"coordination rises as e_n falls ({size_label(r)}{model}, {float(r['theta_deg']):g}°, "
                             f"k = {float(r['k_n']):g})", f"e_n {low:g} above {high:g}",
                             f"{fmt(*coordination(lower), 3)} against {fmt(*coordination(r), 3)}",
                             "agrees" if larger(lower, r) else "disagrees"))
@@ -461,14 +463,15 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
         err = math.hypot(mu_err, slope * phi_err)
         hard_phi = crossing(points, tan)
         ed_byy = math.exp(interpolate(log_byy.get(round(float(r["e_n"]), 6), []), phi)[0])
+        gap = float(r["theta_deg"]) - math.degrees(math.atan(mu))  # the chute's angle less the box's at its phi
         out.append((f"tan θ against the shear box's −B_xy/B_yy at the chute's φ ({series_label(r)}, "
                     f"k = {float(r['k_n']):g}; Fig. 21)", "agree (DE 2e8, ED, theory)",
                     f"tan θ = {tan:.4f}; ED at φ = {phi:.4f}: {fmt(mu, err, 4)} (B_yy DE/ED {get(r, 'B_yy')[0] / ed_byy:.2f});"
                     " ED gives tan θ at φ = " + (f"{hard_phi:.4f}" if math.isfinite(hard_phi) else "– (outside the scan)")
-                    + f" ({state(r)}); angle {float(r['theta_deg']) - math.degrees(math.atan(mu)):+.2f}°",
+                    + f" ({state(r)}); angle {gap:+.2f}°",
                     ("agrees" if abs(tan - mu) < 2 * err else "disagrees")
                     # Sec. V's own tolerance: DE and ED angles "a difference of less than 1°" at phi = 0.56.
-                    + ("; within 1°" if abs(float(r["theta_deg"]) - math.degrees(math.atan(mu))) < 1 else "; beyond 1°")))
+                    + ("; within 1°" if abs(gap) < 1 else "; beyond 1°")))
     # The shear box against the paper's own ED fit of the collision frequency (Eq. 6, Table III).
     for e_n in sorted({round(float(r["e_n"]), 6) for r in scan}):
         boxes = sorted((r for r in scan if round(float(r["e_n"]), 6) == e_n and r.get("order") == "random"),
