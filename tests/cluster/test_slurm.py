@@ -37,15 +37,16 @@ SWEEP_SETS = ["run.seed=2"]
 SHEAR_BOX_LENGTH = {"count": 100, "collisions_per_particle": 200, "equilibrate_collisions_per_particle": 200}
 CHAIN_WALL_S = 2  # run.wall_limit of each chained job; bagnold stops 5 % before it
 CHAIN_WALLS = 10  # the chain's steps, in wall limits at the sweep's speed
-# A tiny campaign (test_campaign.py's: 200 spheres, develop 20000 steps, two 0.05 sqrt(d/g) relax
-# segments, a 0.1 produce, a 100-sphere box), about 15 s of runs: stopped every CAMPAIGN_WALL_S.
+# A tiny campaign (test_campaign.py's: 200 spheres, two 0.05 sqrt(d/g) relax segments, a 0.1
+# produce, a 100-sphere box) whose develop, 1.5 x 10^6 steps, takes about 12 s on an idle core:
+# longer than CAMPAIGN_WALL_S, so a wall falls inside it and a successor must resume it.
 CAMPAIGN_WALL_S = 6
 CAMPAIGN_LIST = {
     "family": "linear_frictionless", "e_n": [0.8], "theta": [23], "stiffness": ["2e5"], "ed": True,
     "scene": os.path.join(SOURCE, "input", "table2", "linear_frictionless", "k{k}_e{e}_theta{theta}.toml"),
     "set": ["particles.count=200", "box.base_x=5.0", "box.base_z=5.0", "run.equilibrate_steps=0",
             "diagnostics.bulk=[2.0,6.0]", "run.thermo_every=1000000"],
-    "develop": {"steps": 20000, "set": ["run.sample_every=50", "output.checkpoint_every=2000"]},
+    "develop": {"steps": 1500000, "set": ["run.sample_every=500", "output.checkpoint_every=100000"]},
     "relax": {"segment": 0.05, "cap": 0.1, "sample": 0.005, "checkpoint": 0.01, "chain_chunk": 0.01,
               "again_after": [], "extend_after": []},
     "produce": {"length": 0.1, "sample": 0.005, "checkpoint": 0.01},
@@ -379,8 +380,8 @@ def main():
         check([e["stage"] for e in ends if e["state"] == "done"] ==
               ["develop", "k2e5_relax01", "k2e5_relax02", "k2e5_produce", "k2e5_ed"],
               f"campaign chain: every stage done once, in order ({[(e['stage'], e['state']) for e in ends]})")
-        check(any(e["stopped"] and e["state"] == "resumable" for e in ends),
-              "campaign chain: a stage stopped at a wall and resumed by a successor")
+        check(any(e["stage"] == "develop" and e["stopped"] and e["state"] == "resumable" for e in ends),
+              "campaign chain: the develop stopped at a wall and resumed by a successor")
         rows = list(csv.DictReader(open(os.path.join(campaign_root, "results", "linear_frictionless.csv")))) \
             if os.path.exists(os.path.join(campaign_root, "results", "linear_frictionless.csv")) else []
         check([r["stage"] for r in rows] == ["k2e5_produce"], "campaign chain: the produce's row landed")
