@@ -230,6 +230,14 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(lines["most translational energy along the flow, most rotational along the vorticity "
                                "(DE; Fig. 15)"][2], "in 1 of 2 runs")
 
+    def test_two_or_more_contacts_at_the_stiff_end_only(self):
+        rows = [row(2e7, **{"Z.2": (0.2, 0.01), "Z.3": (0.1, 0.01)}), row(2e8, **{"Z.2": (0.04, 0.001), "Z.3": (0.005, 0.001)})]
+        lines = [c for c in reproduce.claims(rows, []) if c[0].startswith("two or more contacts")]
+        self.assertEqual([(c[2], c[3]) for c in lines], [("0.045 ± 0.0014", "agrees")])  # 2e7 is not judged
+        rows[1] = row(2e8, **{"Z.2": (0.12, 0.001), "Z.3": (0.05, 0.001)})
+        lines = [c for c in reproduce.claims(rows, []) if c[0].startswith("two or more contacts")]
+        self.assertEqual(lines[0][3], "disagrees")
+
     def test_a_row_of_another_size_says_its_own(self):
         r = row(2e5)
         self.assertEqual(reproduce.series_label(dict(r, particles="2000")), "e_n 0.8, 23°")
