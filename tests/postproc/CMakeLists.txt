@@ -4,3 +4,7 @@ foreach(suite theory figures speed_accuracy reproduce relaxation)
   add_test(NAME postproc_${suite} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(postproc_${suite} PROPERTIES LABELS postproc TIMEOUT 120)
 endforeach()
+# Runs a small shear box: the real Lees–Edwards state, read back with no pair closer than d.
+add_test(NAME postproc_pair_correlation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_pair_correlation.py
+                                                $<TARGET_FILE:bagnold>)
+set_tests_properties(postproc_pair_correlation PROPERTIES LABELS postproc TIMEOUT 120)
