@@ -19,6 +19,8 @@ import sys
 import h5py
 import numpy as np
 
+PROFILES = ("T", "D", "gammadot", "phi", "coordination", "collision_frequency")
+
 
 def line_change(y, x):
     """(change of the fitted line across y's range / mean of x, its standard error)."""
@@ -45,15 +47,16 @@ def main():
         if not re.search(r"_(produce([0-9][0-9])?|extend)$", os.path.dirname(path)):  # not a folder moved aside
             continue
         with h5py.File(path, "r") as f:
-            y, t, d, g, phi, c, nu = (f[n][:] for n in ("y", "T", "D", "gammadot", "phi", "coordination",
-                                                       "collision_frequency"))
-        inside = (y >= a.bulk[0]) & (y <= a.bulk[1])
-        y, t, d, g, phi, c, nu = y[inside], t[inside], d[inside], g[inside], phi[inside], c[inside], nu[inside]
-        t_star, d_star = t / g**2, d / t**1.5  # m = d = 1
+            y = f["y"][:]
+            inside = (y >= a.bulk[0]) & (y <= a.bulk[1])
+            prof = {name: f[name][:][inside] for name in PROFILES}
+        y = y[inside]
+        t_star, d_star = prof["T"] / prof["gammadot"]**2, prof["D"] / prof["T"]**1.5  # m = d = 1
+        c, nu = prof["coordination"], prof["collision_frequency"]
         stage = os.path.basename(os.path.dirname(path))
         series = os.path.basename(os.path.dirname(os.path.dirname(path)))
         w.writerow([series, stage, len(y), t_star.mean(), *line_change(y, t_star), d_star.mean(), *line_change(y, d_star),
-                    phi.mean(), *line_change(y, phi), c.mean(), *line_change(y, c), *line_change(y, nu),
+                    prof["phi"].mean(), *line_change(y, prof["phi"]), c.mean(), *line_change(y, c), *line_change(y, nu),
                     *line_change(y, c / nu)])
 
 
