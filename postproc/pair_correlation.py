@@ -29,7 +29,8 @@ particles lazily: r + (t − t_own) v).
 Usage: pair_correlation.py (--chute | --box) FILE... [--label L] [--bulk Y1 Y2] [--profile OUT.csv]
   FILE: a chute's checkpoint.h5 or snapshots.h5 (each saved step a state), or a shear box's
   checkpoint.h5; the states are one run, its errors the scatter between them. Prints one CSV row:
-  φ, N(ε) and the flux per unit strain for each ε of NEAR, and the pairs closer than d per centre."""
+  φ, N(ε) and the flux per unit strain for each ε of NEAR, <n_x n_y> of the pairs within 10^-4 d,
+  and the pairs closer than d per centre."""
 import argparse
 import csv
 import math
@@ -65,9 +66,9 @@ def shell_counts(centres, points, box, edges):
 class State:
     """The shell counts of one saved state: per centre, and the number density they are over."""
 
-    def __init__(self, counts, centres, density, touching, inflow, shear_rate):
+    def __init__(self, counts, centres, density, touching, approach, shear_rate):
         self.counts, self.centres, self.density, self.touching = counts, centres, density, touching
-        self.inflow, self.shear_rate = inflow, shear_rate
+        (self.inflow, self.lean_sum), self.shear_rate = approach, shear_rate
 
     @property
     def phi(self):
@@ -89,14 +90,18 @@ class State:
         of FLUX_GAPS)."""
         return self.inflow[float(gap)] / (gap * self.centres * self.shear_rate)
 
+    def lean(self, gap):
+        """<n_x n_y> of the pairs within ε of contact: negative along the compressive axis."""
+        return self.lean_sum[float(gap)] / (self.near(gap) * self.centres)
+
     def below_d(self):
         """Pairs closer than d per centre: the coordination of a soft bed, 0 for hard spheres."""
         return self.touching / self.centres
 
 
 def approach(centres, centre_v, points, point_v, box, gaps=FLUX_GAPS):
-    """Per ε of gaps: Σ over ordered pairs (centre, point) at separations in [d, d + ε) of the
-    approach speed max(−w_n, 0), w_n = (v_c − v_p)·(r_c − r_p)/|r_c − r_p|."""
+    """Per ε of gaps, sums over ordered pairs (centre, point) at separations in [d, d + ε): of the
+    approach speed max(−w_n, 0), w_n = (v_c − v_p)·n, and of n_x n_y, n = (r_c − r_p)/|r_c − r_p|."""
     shift = np.where(box >= FAR, 0.5 * FAR, 0.0)
     c, p = np.mod(centres + shift, box), np.mod(points + shift, box)
     pairs = cKDTree(c, boxsize=box).sparse_distance_matrix(
@@ -107,7 +112,9 @@ def approach(centres, centre_v, points, point_v, box, gaps=FLUX_GAPS):
     dr = c[i] - p[j]
     dr -= box * np.round(dr / box)
     speed = np.maximum(-np.einsum("ij,ij->i", centre_v[i] - point_v[j], dr) / r, 0.0)
-    return {gap: float(speed[r < DIAMETER + gap].sum()) for gap in gaps}
+    lean = dr[:, 0] * dr[:, 1] / r**2
+    return ({gap: float(speed[r < DIAMETER + gap].sum()) for gap in gaps},
+            {gap: float(lean[r < DIAMETER + gap].sum()) for gap in gaps})
 
 
 def chute_state(position, velocity, box_x, box_z, bulk, edges=EDGES):
@@ -121,9 +128,9 @@ def chute_state(position, velocity, box_x, box_z, bulk, edges=EDGES):
         raise ValueError(f"the bulk [{y1}, {y2}] is thinner than two shells of {edges[-1]}")
     box = np.array([box_x, FAR, box_z])
     counts = shell_counts(position[inner], position, box, np.concatenate([[0.5 * DIAMETER], edges]))
-    inflow = approach(position[inner], velocity[inner], position, velocity, box)
+    pairs = approach(position[inner], velocity[inner], position, velocity, box)
     shear_rate = np.polyfit(y[inner], velocity[inner, 0], 1)[0]
-    return State(counts[1:], inner.sum(), density, counts[0], inflow, shear_rate)
+    return State(counts[1:], inner.sum(), density, counts[0], pairs, shear_rate)
 
 
 def at_time(position, own_time, velocity, time, length, shift):
@@ -150,8 +157,8 @@ def box_state(position, length, shift, velocity=None, shear_rate=1.0, edges=EDGE
     points[:, [0, 2]] = np.mod(points[:, [0, 2]], length)
     box = np.array([length, FAR, length])
     counts = shell_counts(position, points, box, np.concatenate([[0.5 * DIAMETER], edges]))
-    inflow = approach(position, velocity, points, point_v, box)
-    return State(counts[1:], len(position), len(position) / length ** 3, counts[0], inflow, shear_rate)
+    pairs = approach(position, velocity, points, point_v, box)
+    return State(counts[1:], len(position), len(position) / length ** 3, counts[0], pairs, shear_rate)
 
 
 def read_chute(path, bulk):
@@ -219,6 +226,7 @@ def summary(label, kind, states):
         row[f"near_{gap:g}"], row[f"near_{gap:g}.err"] = mean_err([s.near(gap) for s in states])
     for gap in NEAR:
         row[f"rate_{gap:g}"], row[f"rate_{gap:g}.err"] = mean_err([s.collisions_per_strain(gap) for s in states])
+    row["lean_0.0001"], row["lean_0.0001.err"] = mean_err([s.lean(1e-4) for s in states])
     row["below_d"], row["below_d.err"] = mean_err([s.below_d() for s in states])
     return row
 

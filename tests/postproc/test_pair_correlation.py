@@ -39,6 +39,7 @@ class Lattice(unittest.TestCase):
         state = pc.chute_state(r, np.zeros_like(r), side, side, (2.0 * self.a, 6.0 * self.a))  # between planes
         self.assertEqual(state.near(1e-3), 12.0)
         self.assertEqual(state.below_d(), 0.0)
+        self.assertAlmostEqual(state.lean(1e-3), 0.0, delta=1e-12)  # FCC's 12 neighbours: symmetric
         self.assertAlmostEqual(state.phi, math.pi / (3 * math.sqrt(2)) / NN ** 3, delta=1e-9)
 
     def test_box_with_a_slide_of_whole_cells_counts_twelve(self):
@@ -106,6 +107,8 @@ class LeesEdwards(unittest.TestCase):
         shift = 2.5  # the image above moved +2.5 in x: the top particle's image below is at x − 2.5
         r = np.array([[1.0, 0.3, 2.0], [1.0 + shift, self.length - 0.5, 2.0]])
         self.assertEqual(pc.box_state(r, self.length, shift).below_d(), 1.0)  # 0.8 apart
+        touching = np.array([[1.0, 0.3, 2.0], [1.0 + shift - 0.7072, self.length - 0.4072, 2.0]])  # 1.0001 apart, at 45°
+        self.assertAlmostEqual(pc.box_state(touching, self.length, shift).lean(1e-2), 0.5, delta=1e-9)
         self.assertEqual(pc.box_state(r, self.length, 0.0).below_d(), 0.0)
 
     def test_particles_brought_to_the_box_time(self):
