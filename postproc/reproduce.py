@@ -578,6 +578,14 @@ def write_csv(path, rows):
             w.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()})
 
 
+def figure_rows(chutes, boxes, other_size):
+    """The figures' rows: the chutes and the shear boxes, less the boxes matched to a chute of
+    another size (other_size), so that a figure's DE and ED points are of one chute size."""
+    apart = {r["series"] for r in other_size}
+    return ([as_collected(r, "dem") for r in chutes] +
+            [as_collected(r, "event_driven") for r in boxes if r.get("series") not in apart])
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--results", default=os.path.join(REPO, "tests", "regression", "table2"))
@@ -600,8 +608,7 @@ def main(argv=None):
     # claims and limits; the figures keep to one size, the 2000-sphere list's.
     paper_size, paper_arrested = flows_and_arrested(read_rows(os.path.join(a.results, "linear_frictionless_8000.csv")))
     table = os.path.join(a.results, "table.csv")
-    write_csv(table, [as_collected(r, "dem") for r in de + frictional] +
-              [as_collected(r, "event_driven") for r in ed + scan])
+    write_csv(table, figure_rows(de + frictional, ed + scan, paper_size))
     limits = limit_table(de + paper_size, ed, scan)
     write_csv(os.path.join(a.results, "limit.csv"), limits)
     print(f"reproduce: {len(de)} frictionless (and {len(paper_size)} at 8000 spheres) and {len(frictional)} frictional "

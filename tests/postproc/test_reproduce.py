@@ -238,6 +238,15 @@ class Reproduce(unittest.TestCase):
         lines = [c for c in reproduce.claims(rows, []) if c[0].startswith("two or more contacts")]
         self.assertEqual(lines[0][3], "disagrees")
 
+    def test_figures_keep_to_one_chute_size(self):
+        chute = self.rows()[0]
+        box = dict(chute, stage="k2e5_ed", phi="0.56")
+        big = dict(chute, series="linear_frictionless_8000_e0.8_theta23", particles="8000")
+        big_box = dict(big, stage="k2e5_ed")
+        rows = reproduce.figure_rows([chute], [box, big_box], [big])
+        self.assertEqual([(r["run"], r["engine"]) for r in rows],
+                         [(f"{chute['series']}/{chute['stage']}", "dem"), (f"{box['series']}/k2e5_ed", "event_driven")])
+
     def test_a_row_of_another_size_says_its_own(self):
         r = row(2e5)
         self.assertEqual(reproduce.series_label(dict(r, particles="2000")), "e_n 0.8, 23°")
