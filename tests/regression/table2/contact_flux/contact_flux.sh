@@ -2,11 +2,13 @@
 # SPDX-License-Identifier: MIT
 # States for postproc/pair_correlation.py: why does the chute collide more often per unit strain than
 # the shear box at its phi? One run per case, in ${CAMPAIGN_ROOT:-/work/campaign}/contact_flux/CASE:
-#   chute24k2e5, chute24k2e6, chute24k2e7  the campaign's 24 deg, e_n = 0.8 produce (k<K>_produce)
-#              continued 20 sqrt(d/g) with a snapshot every 1 sqrt(d/g) (2000 spheres, 10 d x 5 d)
-#   box<PHI>   the campaign's shear box (2000 spheres, e_n = 0.8, e_t = 1, 2x10^4 + 2x10^4 collisions
-#              per particle) at PHI, its checkpoint every 1000 collisions per particle copied aside
-#              to CASE.states/ (the averaging stage's states are those with integers/stage >= 1)
+#   chute24k<K>     the campaign's 24 deg, e_n = 0.8 row at K (k<K>_produce or _extend; K = 2e5, 2e6, 2e7)
+#                   continued 20 sqrt(d/g) with a snapshot every 1 sqrt(d/g) (2000 spheres, 10 d x 5 d)
+#   chute24e06k<K>  the same at e_n = 0.6
+#   box<PHI>        the campaign's shear box (2000 spheres, e_n = 0.8, e_t = 1, 2x10^4 + 2x10^4 collisions
+#                   per particle) at PHI, its checkpoint every 1000 collisions per particle copied aside
+#                   to CASE.states/ (the averaging stage's states are those with integers/stage >= 1)
+#   box<PHI>e06     the same at e_n = 0.6
 #   contact_flux.sh CASE...
 set -euo pipefail
 bagnold=${BAGNOLD:-$(cd "$(dirname "$0")/../../../.." && pwd)/build/release/bagnold}
@@ -17,20 +19,29 @@ for case in "$@"; do
   out=$root/contact_flux/$case
   rm -rf "$out" "$out.states"
   case $case in
-    chute24k2e5 | chute24k2e6 | chute24k2e7)
-      k=${case#chute24k}
-      # steps per sqrt(d/g) at dt = 0.02 t_c (the campaign's stages)
-      case $k in 2e5) per=10040 ;; 2e6) per=31749 ;; 2e7) per=100400 ;; esac
-      nice "$bagnold" run "$checkout/input/table2/linear_frictionless/k${k}_e0.8_theta24.toml" --out "$out" \
+    chute24k2e[5-7] | chute24e06k2e[5-7])
+      k=${case#*k} e=0.8
+      [[ $case == chute24e06* ]] && e=0.6
+      # steps per sqrt(d/g) at dt = 0.02 t_c (the campaign's stages; t_c depends on e_n)
+      case $e$k in
+        0.82e5) per=10040 ;; 0.82e6) per=31749 ;; 0.82e7) per=100400 ;;
+        0.62e5) per=9936 ;; 0.62e6) per=31413 ;; 0.62e7) per=99360 ;;
+      esac
+      # the row's last stage: its extension where the produce's chain was too short to judge
+      last_stage=$root/table2/linear_frictionless_e${e}_theta24/k${k}_extend
+      [ -d "$last_stage" ] || last_stage=${last_stage%_extend}_produce
+      nice "$bagnold" run "$checkout/input/table2/linear_frictionless/k${k}_e${e}_theta24.toml" --out "$out" \
         --set particles.count=2000 --set box.base_x=10.0 --set box.base_z=5.0 --set run.equilibrate_steps=0 \
         --set "diagnostics.bulk=[5.0,31.0]" --set run.sample_every=$((per / 4)) --set run.steps=$((20 * per)) \
         --set output.snapshot_every=$per \
-        --set "run.initial=\"$root/table2/linear_frictionless_e0.8_theta24/k${k}_produce/checkpoint.h5\"" > "$out.log" 2>&1
+        --set "run.initial=\"$last_stage/checkpoint.h5\"" > "$out.log" 2>&1
       ;;
     box*)
+      phi=${case#box} e=0.8
+      [[ $phi == *e06 ]] && phi=${phi%e06} e=0.6
       mkdir -p "$out.states"
-      nice "$bagnold" run "$checkout/input/shear_box.toml" --out "$out" --set shear_box.phi=${case#box} \
-        --set shear_box.count=2000 --set shear_box.e_n=0.8 --set shear_box.collisions_per_particle=20000 \
+      nice "$bagnold" run "$checkout/input/shear_box.toml" --out "$out" --set shear_box.phi=$phi \
+        --set shear_box.count=2000 --set shear_box.e_n=$e --set shear_box.collisions_per_particle=20000 \
         --set shear_box.equilibrate_collisions_per_particle=20000 --set output.checkpoint_every=2000000 > "$out.log" 2>&1 &
       pid=$! last=""
       while kill -0 $pid 2>/dev/null; do  # each checkpoint is renamed into place: a new inode
