@@ -107,8 +107,8 @@ def approach(centres, centre_v, points, point_v, box, gaps=FLUX_GAPS):
     pairs = cKDTree(c, boxsize=box).sparse_distance_matrix(
         cKDTree(p, boxsize=box), DIAMETER + max(gaps), output_type="ndarray")
     i, j, r = pairs["i"], pairs["j"], pairs["v"]
-    touching = r >= EDGES[0]  # not a centre with itself, nor a soft pair in contact
-    i, j, r = i[touching], j[touching], r[touching]
+    outside = r >= EDGES[0]  # not a centre with itself, nor a soft pair in contact
+    i, j, r = i[outside], j[outside], r[outside]
     dr = c[i] - p[j]
     dr -= box * np.round(dr / box)
     speed = np.maximum(-np.einsum("ij,ij->i", centre_v[i] - point_v[j], dr) / r, 0.0)
