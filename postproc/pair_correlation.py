@@ -36,6 +36,7 @@ import csv
 import math
 import os
 import sys
+import tomllib
 
 import h5py
 import numpy as np
@@ -52,15 +53,34 @@ FLUX_GAPS = tuple(float(g) for g in GAPS if 0.0 < g <= 0.01)  # the shells the f
 FAR = 1.0e4  # the non-periodic y direction, as a box side no pair can reach across
 
 
-def shell_counts(centres, points, box, edges):
-    """Ordered pairs (centre, point) per shell [edges[i], edges[i+1]), minimum image in each
-    periodic direction of box (FAR for none); edges start above 0."""
-    shift = np.where(box >= FAR, 0.5 * FAR, 0.0)  # cKDTree wants coordinates in [0, box)
-    c = np.mod(centres + shift, box)
-    p = np.mod(points + shift, box)
-    # Cumulative counts (distance <= edge); a centre's own zero distance is in each and cancels.
-    cumulative = cKDTree(c, boxsize=box).count_neighbors(cKDTree(p, boxsize=box), edges)
-    return np.diff(cumulative.astype(float))
+class Neighbours:
+    """Centres and the points around them in one box (minimum image in each periodic direction of
+    box, FAR for none), their k-d trees built once for the shell counts and the approach sums."""
+
+    def __init__(self, centres, points, box):
+        shift = np.where(box >= FAR, 0.5 * FAR, 0.0)  # cKDTree wants coordinates in [0, box)
+        self.box = box
+        self.c, self.p = np.mod(centres + shift, box), np.mod(points + shift, box)
+        self.c_tree, self.p_tree = cKDTree(self.c, boxsize=box), cKDTree(self.p, boxsize=box)
+
+    def shell_counts(self, edges):
+        """Ordered pairs (centre, point) per shell [edges[i], edges[i+1]); edges start above 0."""
+        # Cumulative counts (distance <= edge); a centre's own zero distance is in each and cancels.
+        return np.diff(self.c_tree.count_neighbors(self.p_tree, edges).astype(float))
+
+    def approach(self, centre_v, point_v, gaps=FLUX_GAPS):
+        """Per ε of gaps, sums over ordered pairs at separations in [d, d + ε): of the approach
+        speed max(−w_n, 0), w_n = (v_c − v_p)·n, and of n_x n_y, n = (r_c − r_p)/|r_c − r_p|."""
+        pairs = self.c_tree.sparse_distance_matrix(self.p_tree, DIAMETER + max(gaps), output_type="ndarray")
+        i, j, r = pairs["i"], pairs["j"], pairs["v"]
+        outside = r >= EDGES[0]  # not a centre with itself, nor a soft pair in contact
+        i, j, r = i[outside], j[outside], r[outside]
+        dr = self.c[i] - self.p[j]
+        dr -= self.box * np.round(dr / self.box)
+        speed = np.maximum(-np.einsum("ij,ij->i", centre_v[i] - point_v[j], dr) / r, 0.0)
+        lean = dr[:, 0] * dr[:, 1] / r**2
+        return ({gap: float(speed[r < DIAMETER + gap].sum()) for gap in gaps},
+                {gap: float(lean[r < DIAMETER + gap].sum()) for gap in gaps})
 
 
 class State:
@@ -99,24 +119,6 @@ class State:
         return self.touching / self.centres
 
 
-def approach(centres, centre_v, points, point_v, box, gaps=FLUX_GAPS):
-    """Per ε of gaps, sums over ordered pairs (centre, point) at separations in [d, d + ε): of the
-    approach speed max(−w_n, 0), w_n = (v_c − v_p)·n, and of n_x n_y, n = (r_c − r_p)/|r_c − r_p|."""
-    shift = np.where(box >= FAR, 0.5 * FAR, 0.0)
-    c, p = np.mod(centres + shift, box), np.mod(points + shift, box)
-    pairs = cKDTree(c, boxsize=box).sparse_distance_matrix(
-        cKDTree(p, boxsize=box), DIAMETER + max(gaps), output_type="ndarray")
-    i, j, r = pairs["i"], pairs["j"], pairs["v"]
-    outside = r >= EDGES[0]  # not a centre with itself, nor a soft pair in contact
-    i, j, r = i[outside], j[outside], r[outside]
-    dr = c[i] - p[j]
-    dr -= box * np.round(dr / box)
-    speed = np.maximum(-np.einsum("ij,ij->i", centre_v[i] - point_v[j], dr) / r, 0.0)
-    lean = dr[:, 0] * dr[:, 1] / r**2
-    return ({gap: float(speed[r < DIAMETER + gap].sum()) for gap in gaps},
-            {gap: float(lean[r < DIAMETER + gap].sum()) for gap in gaps})
-
-
 def chute_state(position, velocity, box_x, box_z, bulk, edges=EDGES):
     """One chute state (positions (N, 3), y the height above the base's top), centres in the bulk; its
     shear rate is the slope of a line through the centres' u_x(y)."""
@@ -127,8 +129,9 @@ def chute_state(position, velocity, box_x, box_z, bulk, edges=EDGES):
     if not inner.any():
         raise ValueError(f"the bulk [{y1}, {y2}] is thinner than two shells of {edges[-1]}")
     box = np.array([box_x, FAR, box_z])
-    counts = shell_counts(position[inner], position, box, np.concatenate([[0.5 * DIAMETER], edges]))
-    pairs = approach(position[inner], velocity[inner], position, velocity, box)
+    near = Neighbours(position[inner], position, box)
+    counts = near.shell_counts(np.concatenate([[0.5 * DIAMETER], edges]))
+    pairs = near.approach(velocity[inner], velocity)
     shear_rate = np.polyfit(y[inner], velocity[inner, 0], 1)[0]
     return State(counts[1:], inner.sum(), density, counts[0], pairs, shear_rate)
 
@@ -156,8 +159,9 @@ def box_state(position, length, shift, velocity=None, shear_rate=1.0, edges=EDGE
     point_v = np.concatenate([velocity, velocity[top] - jump, velocity[bottom] + jump])
     points[:, [0, 2]] = np.mod(points[:, [0, 2]], length)
     box = np.array([length, FAR, length])
-    counts = shell_counts(position, points, box, np.concatenate([[0.5 * DIAMETER], edges]))
-    pairs = approach(position, velocity, points, point_v, box)
+    near = Neighbours(position, points, box)
+    counts = near.shell_counts(np.concatenate([[0.5 * DIAMETER], edges]))
+    pairs = near.approach(velocity, point_v)
     return State(counts[1:], len(position), len(position) / length ** 3, counts[0], pairs, shear_rate)
 
 
@@ -196,14 +200,7 @@ def read_box(path):
 def shear_rate(scene):
     """shear_box.shear_rate of a scene's TOML text (1, its default, where it is not given)."""
     text = scene.decode() if isinstance(scene, bytes) else str(scene)
-    section = ""
-    for line in text.splitlines():
-        line = line.split("#")[0].strip()
-        if line.startswith("["):
-            section = line.strip("[]")
-        elif section == "shear_box" and line.split("=")[0].strip() == "shear_rate":
-            return float(line.split("=")[1])
-    return 1.0
+    return float(tomllib.loads(text).get("shear_box", {}).get("shear_rate", 1.0))
 
 
 def mean_err(values):
