@@ -8,6 +8,7 @@ and writes each result with its provenance as it finishes.
                                   [--bagnold BIN] [--series GLOB] [--stiffness K] [--dry-run]
   cluster/campaign.py status LIST... [--root ROOT] [--bagnold BIN] [--series GLOB]
   cluster/campaign.py stop [--root ROOT] [--no-wait]
+  cluster/campaign.py merge RESULTS... [--into DIR] [--series GLOB] [--stiffness K]
 
   LIST       a campaign list (TOML, or JSON for a Python older than 3.11): cluster/campaign/*.toml
   --root     where the runs go (default /work/campaign): ROOT/table2/<series>/<stage>/
@@ -23,6 +24,13 @@ and writes each result with its provenance as it finishes.
              spend hours on one series' 2e8 gives every series its 2e5 row, and a later run
              without it continues each series from where it stopped
   --dry-run  print what would be launched now, launch nothing
+  merge      RESULTS, a `run --results` folder (its series' json and its CSVs) or a CSV that a
+             script of tests/regression/table2 made from a root, into DIR (default
+             tests/regression/table2 of this checkout): for each (series, stiffness) RESULTS has,
+             the committed rows of it are replaced by RESULTS' (cluster/results_merge.py), the
+             other rows kept byte for byte; --series, --stiffness: only those series and
+             stiffnesses (the json too: a series' whole folder of them, a stage's by its name).
+             Every file is made before any is written
 On a cluster, the queue runs as a chain of one-node jobs: cluster/slurm/campaign.sbatch (a relax
 stage's next segment depends on the verdict of the last one, so a series cannot be a fixed
 dependency chain of jobs; the queue is what the job chain continues).
@@ -130,6 +138,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path[:0] = [HERE, os.path.join(HERE, "slurm")]
 import chain_drift  # noqa: E402  (steadiness over a chain of windows)
 import collect  # noqa: E402  (flatten)
+import results_merge  # noqa: E402  (rows merged by series and stiffness)
 import run_state  # noqa: E402  (run_state, scene_keys)
 
 HOST = socket.gethostname()
@@ -835,26 +844,11 @@ def running_elsewhere(out):
 def replace_row(path, row):
     """Put row into the CSV at path, replacing the row of the same series and stiffness (one row
     per stiffness: a later try's produce replaces the earlier try's)."""
-    rows = []
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError:
-        pass
-    rows = [r for r in rows if (r["series"], float(r["k_n"])) != (row["series"], float(row["k_n"]))] + [row]
-    columns = {}
-    for r in rows:
-        for key in r:
-            columns.setdefault(key, None)
-    rows.sort(key=lambda r: (r["series"], float(r["k_n"]), r["stage"]))
-    import io
-    text = io.StringIO()
-    writer = csv.DictWriter(text, fieldnames=list(columns), lineterminator="\n")
-    writer.writeheader()
-    for r in rows:
-        writer.writerow({k: ("true" if v is True else "false" if v is False else repr(v) if isinstance(v, float)
-                             else v) for k, v in r.items()})
-    write_atomic(path, text.getvalue())
+    header, rows, line_end = results_merge.read(path)
+    text = {k: ("true" if v is True else "false" if v is False else repr(v) if isinstance(v, float) else v)
+            for k, v in row.items()}
+    header, rows, _ = results_merge.merge_rows(header, rows, list(text), [text])
+    write_atomic(path, results_merge.render(header, rows, line_end))
 
 
 # --- commands -----------------------------------------------------------------------------
@@ -1026,11 +1020,67 @@ def cmd_stop(args):
     return 0
 
 
+def cmd_merge(args):
+    """Results (a `run --results` folder: its series' json and its CSVs; or single CSVs) into
+    the committed folder, a (series, stiffness) at a time; every file is made before any is
+    written, so a bad row leaves the folder as it was."""
+    into = os.path.abspath(args.into)
+    stiffnesses = {as_float(k) for k in args.stiffness or []}
+    if None in stiffnesses:
+        raise ValueError(f"--stiffness: expected numbers such as 2e5, found {' '.join(args.stiffness)}")
+    writes = {}  # path -> text
+    for source in args.sources:
+        if os.path.isdir(source):
+            for name in results_merge.series_folders(source, args.series):
+                for entry in sorted(os.listdir(os.path.join(source, name))):
+                    k = results_merge.stiffness({"stage": entry})
+                    if entry.endswith(".json") and (not stiffnesses or (k and k[0] in stiffnesses)):
+                        with open(os.path.join(source, name, entry)) as f:
+                            text = f.read()
+                        target = os.path.join(into, name, entry)
+                        old = read_text(target)
+                        if old != text:
+                            writes[target] = text
+                            print(f"merge: {name}/{entry} ({'replaced' if old is not None else 'new'})")
+            csvs = [os.path.join(source, f) for f in sorted(os.listdir(source)) if f.endswith(".csv")]
+        elif os.path.isfile(source):
+            csvs = [source]
+        else:
+            raise ValueError(f"{source}: expected a results folder or a CSV file")
+        for path in csvs:
+            target = os.path.join(into, os.path.basename(path))
+            text, groups = results_merge.merge_file(path, target, args.series, stiffnesses, writes.get(target))
+            if text is not None:  # a later source may take a file back to what it was
+                if text != read_text(target):
+                    writes[target] = text
+                else:
+                    writes.pop(target, None)
+            for series, (k, suffix) in groups:
+                print(f"merge: {os.path.basename(target)} {series} {k:.0e}{suffix}".replace("e+0", "e"))
+    for path, text in writes.items():
+        write_atomic(path, text)
+    print(f"campaign.py: merged into {into}: {len(writes)} file(s) changed")
+    return 0
+
+
+def read_text(path):
+    try:
+        with open(path, newline="") as f:
+            return f.read()
+    except FileNotFoundError:
+        return None
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
     default_bin = os.environ.get("BAGNOLD", os.path.join(CHECKOUT, "build", "release", "bagnold"))
+    p = sub.add_parser("merge")
+    p.add_argument("sources", nargs="+", metavar="RESULTS")
+    p.add_argument("--into", default=os.path.join(CHECKOUT, "tests", "regression", "table2"))
+    p.add_argument("--series", action="append")
+    p.add_argument("--stiffness", action="append")
     for name in ("run", "status", "stop"):
         p = sub.add_parser(name)
         p.add_argument("--root", default="/work/campaign")
@@ -1050,6 +1100,8 @@ def main(argv=None):
     if args.command == "stop":
         return cmd_stop(args)
     try:
+        if args.command == "merge":
+            return cmd_merge(args)
         lists = [load_list(path) for path in args.lists]
         if not os.access(args.bagnold, os.X_OK):
             raise ValueError(f"no bagnold binary at {args.bagnold} (build it, or give --bagnold)")

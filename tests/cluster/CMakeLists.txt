@@ -16,3 +16,7 @@ set_tests_properties(cluster_campaign PROPERTIES LABELS cluster TIMEOUT 300)
 # cluster/chain_drift.py on synthetic chains of known drift (seconds).
 add_test(NAME cluster_chain_drift COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_chain_drift.py)
 set_tests_properties(cluster_chain_drift PROPERTIES LABELS cluster TIMEOUT 120)
+# cluster/results_merge.py and `campaign.py merge` on hand-made CSVs (under a second).
+add_test(NAME cluster_results_merge
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_merge.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster_results_merge PROPERTIES LABELS cluster TIMEOUT 60)

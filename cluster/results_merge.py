@@ -1,0 +1,96 @@
+# SPDX-License-Identifier: MIT
+"""Rows of a campaign's result CSVs merged into committed ones, a (series, stiffness) at a time.
+
+A result CSV (a family's <family>.csv, ed_matched.csv, or what a script of tests/regression/table2
+made from a campaign root: matched.csv, profile_flatness.csv, released.csv, verdict_noise.csv)
+has a `series` column and says its stiffness by `k_n` or, failing that, by its `stage`
+(k<K>_...). For each (series, stiffness) the new file has, every committed row of it is replaced
+by the new file's rows of it: what one run of a script gives for a stiffness is whole (a later
+try's produce replaces the earlier try's row; a chain's relax segments come together), and rows
+of other series or stiffnesses are kept as they are, byte for byte. Values are copied as text,
+never reformatted; the committed header's order is kept and columns it lacks are appended; the
+rows are kept sorted by (series, stiffness), stable within one; the line ends are the committed
+file's."""
+import csv
+import fnmatch
+import io
+import os
+import re
+
+STAGE_K = re.compile(r"k([0-9.]+e[0-9]+)_")
+K_TEXT = re.compile(r"([0-9.]+(?:e[+-]?[0-9]+)?)(.*)")
+
+
+def stiffness(row):
+    """(k as a float, suffix) from k_n ('2e5', '200000.0', '2e8.cap200': a chain moved aside)
+    or, where there is none, from the stage name; None where neither says it."""
+    text = row.get("k_n")
+    if not text:
+        m = STAGE_K.match(row.get("stage") or "")
+        text = m[1] if m else None
+    m = K_TEXT.fullmatch(text or "")
+    return (float(m[1]), m[2]) if m else None
+
+
+def key(row):
+    return row["series"], stiffness(row)
+
+
+def read(path, text=None):
+    """(header, rows, line end) of a CSV: the file at path, or `text` as its contents where
+    given; ([], [], "\\n") where there is no file."""
+    if text is None:
+        try:
+            with open(path, newline="") as f:
+                text = f.read()
+        except FileNotFoundError:
+            return [], [], "\n"
+    reader = csv.DictReader(io.StringIO(text))
+    rows = list(reader)
+    return list(reader.fieldnames or []), rows, "\r\n" if text.split("\n", 1)[0].endswith("\r") else "\n"
+
+
+def render(header, rows, line_end):
+    text = io.StringIO()
+    writer = csv.DictWriter(text, fieldnames=header, lineterminator=line_end, restval="")
+    writer.writeheader()
+    writer.writerows(rows)
+    return text.getvalue()
+
+
+def merge_rows(header, rows, new_header, new_rows, series=None, stiffnesses=None):
+    """(header, rows) of the committed rows with the new ones merged in; `series`: fnmatch
+    patterns, only the new rows of a series matching one of them are taken; `stiffnesses`:
+    floats, only the new rows at one of them. Also the list of (series, stiffness) groups that
+    were replaced or added."""
+    taken = [r for r in new_rows if (not series or any(fnmatch.fnmatchcase(r["series"], p) for p in series))
+             and (not stiffnesses or stiffness(r)[0] in stiffnesses)]
+    groups = {key(r) for r in taken}
+    kept = [r for r in rows if key(r) not in groups]
+    merged = sorted(kept + taken, key=key)  # stable: the order within a group stays
+    header = header + [c for c in new_header if c not in header]
+    return header, merged, sorted(groups)
+
+
+def merge_file(new_path, into_path, series=None, stiffnesses=None, pending=None):
+    """(the merged text of into_path, or of `pending` (its text as merged so far), with the CSV at
+    new_path merged in, or None where nothing is taken; the groups taken). Nothing is written:
+    the caller writes every file or none."""
+    header, rows, line_end = read(into_path, pending)
+    new_header, new_rows, _ = read(new_path)
+    for path, rows_of in ((new_path, new_rows), (into_path, rows)):
+        for line, row in enumerate(rows_of, start=2):
+            if not row.get("series") or stiffness(row) is None:
+                raise ValueError(f"{path}, line {line}: expected a series and a stiffness (k_n, or a stage "
+                                 f"k<K>_...), found series {row.get('series')!r}, k_n {row.get('k_n')!r}, "
+                                 f"stage {row.get('stage')!r}")
+    header, merged, groups = merge_rows(header, rows, new_header, new_rows, series, stiffnesses)
+    return (render(header, merged, line_end) if groups else None), groups
+
+
+def series_folders(results, series=None):
+    """The series folders of a results directory (what `campaign.py run --results` writes)."""
+    for name in sorted(os.listdir(results)):
+        if os.path.isdir(os.path.join(results, name)) and \
+                (not series or any(fnmatch.fnmatchcase(name, p) for p in series)):
+            yield name
