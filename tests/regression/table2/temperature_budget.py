@@ -36,7 +36,8 @@ def ratio(a, a_err, b, b_err):
 
 
 def main():
-    matched, chutes, boxes = by_key("matched.csv"), by_key("linear_frictionless.csv"), by_key("ed_matched.csv")
+    matched, boxes = by_key("matched.csv"), by_key("ed_matched.csv")
+    chutes = by_key("linear_frictionless.csv") | by_key("linear_frictionless_8000.csv")  # the two sizes
     w = csv.writer(sys.stdout)
     w.writerow(["series", "k_n", "phi", "B_xy.de_over_ed", "B_xy.de_over_ed.err", "normal_share", "normal_share.err",
                 "r", "T", "D_star_n.de_over_ed", "D_star_n.de_over_ed.err", "T.de_over_ed", "T.de_over_ed.err",
