@@ -9,6 +9,7 @@ and writes each result with its provenance as it finishes.
   cluster/campaign.py status LIST... [--root ROOT] [--bagnold BIN] [--series GLOB]
   cluster/campaign.py stop [--root ROOT] [--no-wait]
   cluster/campaign.py merge RESULTS... [--into DIR] [--series GLOB] [--stiffness K]
+  cluster/campaign.py sets LIST [--ed]
 
   LIST       a campaign list (TOML, or JSON for a Python older than 3.11): cluster/campaign/*.toml
   --root     where the runs go (default /work/campaign): ROOT/table2/<series>/<stage>/
@@ -31,6 +32,9 @@ and writes each result with its provenance as it finishes.
              other rows kept byte for byte; --series, --stiffness: only those series and
              stiffnesses (the json too: a series' whole folder of them, a stage's by its name).
              Every file is made before any is written
+  sets       the list's chute settings (`set`; --ed: `ed_run.set`) as `--set` arguments, one
+             word a line, for the scripts that continue the campaign's runs
+             (tests/regression/table2/*/*.sh: `mapfile -t sets < <(cluster/campaign.py sets LIST)`)
 On a cluster, the queue runs as a chain of one-node jobs: cluster/slurm/campaign.sbatch (a relax
 stage's next segment depends on the verdict of the last one, so a series cannot be a fixed
 dependency chain of jobs; the queue is what the job chain continues).
@@ -1063,6 +1067,13 @@ def cmd_merge(args):
     return 0
 
 
+def cmd_sets(args):
+    spec = load_list(args.list)
+    for item in (spec["ed_run"] if args.ed else spec).get("set", []):
+        print(f"--set\n{item}")
+    return 0
+
+
 def read_text(path):
     try:
         with open(path, newline="") as f:
@@ -1081,6 +1092,9 @@ def main(argv=None):
     p.add_argument("--into", default=os.path.join(CHECKOUT, "tests", "regression", "table2"))
     p.add_argument("--series", action="append")
     p.add_argument("--stiffness", action="append")
+    p = sub.add_parser("sets")
+    p.add_argument("list", metavar="LIST")
+    p.add_argument("--ed", action="store_true")
     for name in ("run", "status", "stop"):
         p = sub.add_parser(name)
         p.add_argument("--root", default="/work/campaign")
@@ -1100,8 +1114,8 @@ def main(argv=None):
     if args.command == "stop":
         return cmd_stop(args)
     try:
-        if args.command == "merge":
-            return cmd_merge(args)
+        if args.command in ("merge", "sets"):
+            return cmd_merge(args) if args.command == "merge" else cmd_sets(args)
         lists = [load_list(path) for path in args.lists]
         if not os.access(args.bagnold, os.X_OK):
             raise ValueError(f"no bagnold binary at {args.bagnold} (build it, or give --bagnold)")

@@ -376,6 +376,13 @@ class Campaign(unittest.TestCase):
                 self.assertEqual(len(starts), count, r.stdout)
                 self.assertTrue(all(" develop (new" in line for line in starts), r.stdout)
 
+    def test_the_lists_settings_for_the_scripts_that_continue_its_runs(self):
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"))
+        run = lambda *a: subprocess.run([sys.executable, CAMPAIGN, "sets", lst, *a],  # noqa: E731
+                                        capture_output=True, text=True).stdout.splitlines()
+        self.assertEqual(run(), [w for item in SMALL for w in ("--set", item)])
+        self.assertEqual(run("--ed"), [w for item in ED["set"] for w in ("--set", item)])
+
     def test_series_chosen_by_any_of_several_globs(self):
         lst = os.path.join(SOURCE, "cluster", "campaign", "table2_linear_frictionless.toml")
         r = self.campaign("run", lst, "--dry-run", "--jobs", "20", "--series", "*_e0.8_theta23",

@@ -14,6 +14,9 @@ set -euo pipefail
 bagnold=${BAGNOLD:-$(cd "$(dirname "$0")/../../../.." && pwd)/build/release/bagnold}
 checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
 root=${CAMPAIGN_ROOT:-/work/campaign}
+campaign_list=$checkout/cluster/campaign/table2_linear_frictionless.toml  # the rows' own settings
+mapfile -t chute_sets < <("$checkout/cluster/campaign.py" sets "$campaign_list")
+mapfile -t box_sets < <("$checkout/cluster/campaign.py" sets "$campaign_list" --ed)
 mkdir -p "$root/contact_flux"
 for case in "$@"; do
   out=$root/contact_flux/$case
@@ -22,17 +25,17 @@ for case in "$@"; do
     chute24k2e[5-7] | chute24e06k2e[5-7])
       k=${case#*k} e=0.8
       [[ $case == chute24e06* ]] && e=0.6
-      # steps per sqrt(d/g) at dt = 0.02 t_c (the campaign's stages; t_c depends on e_n)
+      # steps per sqrt(d/g): the row's produce's steps over its 100 sqrt(d/g) (dt = 0.02 t_c; t_c depends on e_n)
       case $e$k in
         0.82e5) per=10040 ;; 0.82e6) per=31749 ;; 0.82e7) per=100400 ;;
         0.62e5) per=9936 ;; 0.62e6) per=31413 ;; 0.62e7) per=99360 ;;
       esac
+      scene=$checkout/input/table2/linear_frictionless/k${k}_e${e}_theta24.toml
       # the row's last stage: its extension where the produce's chain was too short to judge
       last_stage=$root/table2/linear_frictionless_e${e}_theta24/k${k}_extend
       [ -d "$last_stage" ] || last_stage=${last_stage%_extend}_produce
-      nice "$bagnold" run "$checkout/input/table2/linear_frictionless/k${k}_e${e}_theta24.toml" --out "$out" \
-        --set particles.count=2000 --set box.base_x=10.0 --set box.base_z=5.0 --set run.equilibrate_steps=0 \
-        --set "diagnostics.bulk=[5.0,31.0]" --set run.sample_every=$((per / 4)) --set run.steps=$((20 * per)) \
+      nice "$bagnold" run "$scene" --out "$out" "${chute_sets[@]}" \
+        --set run.sample_every=$((per / 4)) --set run.steps=$((20 * per)) \
         --set output.snapshot_every=$per \
         --set "run.initial=\"$last_stage/checkpoint.h5\"" > "$out.log" 2>&1
       ;;
@@ -40,9 +43,8 @@ for case in "$@"; do
       phi=${case#box} e=0.8
       [[ $phi == *e06 ]] && phi=${phi%e06} e=0.6
       mkdir -p "$out.states"
-      nice "$bagnold" run "$checkout/input/shear_box.toml" --out "$out" --set shear_box.phi=$phi \
-        --set shear_box.count=2000 --set shear_box.e_n=$e --set shear_box.collisions_per_particle=20000 \
-        --set shear_box.equilibrate_collisions_per_particle=20000 --set output.checkpoint_every=2000000 > "$out.log" 2>&1 &
+      nice "$bagnold" run "$checkout/input/shear_box.toml" --out "$out" "${box_sets[@]}" --set shear_box.phi=$phi \
+        --set shear_box.e_n=$e --set output.checkpoint_every=2000000 > "$out.log" 2>&1 &
       pid=$! last=""
       while kill -0 $pid 2>/dev/null; do  # each checkpoint is renamed into place: a new inode
         inode=$(stat -c %i "$out/checkpoint.h5" 2>/dev/null || true)

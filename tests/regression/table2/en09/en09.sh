@@ -12,8 +12,8 @@ bagnold=${BAGNOLD:-/work/campaign/bin/bagnold-032505a}
 checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
 scene=$checkout/input/table2/linear_frictionless/k2e5_e0.8_theta$theta.toml
 dir=${CAMPAIGN_ROOT:-/work/campaign}/en09/theta$theta
-sets=(--set particles.count=2000 --set box.base_x=10.0 --set box.base_z=5.0 --set contact.gamma_n=42.40
-      --set run.equilibrate_steps=0 --set "diagnostics.bulk=[5.0,31.0]" --set run.steps=$segment
-      --set run.sample_every=1000 --set output.checkpoint_every=500000)
+mapfile -t sets < <("$checkout/cluster/campaign.py" sets "$checkout/cluster/campaign/table2_linear_frictionless.toml")
+sets+=(--set contact.gamma_n=42.40 --set run.steps=$segment --set run.sample_every=1000
+       --set output.checkpoint_every=500000)
 source "$(dirname "$0")/../segments.sh"
 run_segments "$bagnold" "$scene" "$dir" "$segments" "" -- "${sets[@]}"

@@ -21,8 +21,8 @@ mkdir -p $D
 # Steps per sqrt(d/g) at the 2000-sphere produce's time step (its 100 sqrt(d/g)).
 per_unit=$(/usr/bin/python3 -c "import json; print(json.load(open('$source/summary.json'))['scene']['run']['steps'] / 100.0)")
 steps() { /usr/bin/python3 -c "print(round($1 * $per_unit))"; }
-SETS=(--set particles.count=8000 --set box.base_x=20.0 --set box.base_z=10.0 --set run.equilibrate_steps=0
-      --set "diagnostics.bulk=[5.0,31.0]" --set run.sample_every=$(steps 0.01) --set output.checkpoint_every=$(steps 5))
+mapfile -t SETS < <("$checkout/cluster/campaign.py" sets "$checkout/cluster/campaign/table2_linear_frictionless_8000.toml")
+SETS+=(--set run.sample_every=$(steps 0.01) --set output.checkpoint_every=$(steps 5))
 go() {  # name steps initial
   if [ -f $D/$1/summary.json ] && grep -q '"steps": '$2 $D/$1/summary.json; then return; fi
   if [ -f $D/$1/checkpoint.h5 ]; then nice $B run $S --out $D/$1 "${SETS[@]}" --set run.steps=$2 --set run.initial=\"$3\" --restart $D/$1/checkpoint.h5 >> $D/$1.log 2>&1

@@ -18,9 +18,8 @@ scene=$checkout/input/table2/linear_frictionless/k${k}_e${e}_theta${theta}.toml
 dt=$("$bagnold" check "$scene" | sed -n 's/^dt = //p' | head -1)
 sample=$(/usr/bin/python3 -c "print(round(0.05/$dt))")
 steps=$(/usr/bin/python3 -c "s=$sample*4; print(round($seg/$dt/s)*s)")
-sets=(--set particles.count=2000 --set box.base_x=10.0 --set box.base_z=5.0 --set run.equilibrate_steps=0
-      --set "diagnostics.bulk=[5.0,31.0]" --set run.steps=$steps --set run.sample_every=$sample
-      --set output.checkpoint_every=$((steps / 10)))
+mapfile -t sets < <("$checkout/cluster/campaign.py" sets "$checkout/cluster/campaign/table2_linear_frictionless.toml")
+sets+=(--set run.steps=$steps --set run.sample_every=$sample --set output.checkpoint_every=$((steps / 10)))
 n=$(/usr/bin/python3 -c "import math; print(math.ceil($total/$seg - 1e-9))")
 source "$here/../segments.sh"
 run_segments "$bagnold" "$scene" "$root/long_relax/${series}_k$k" "$n" "$root/table2/$series/k${k}_produce/checkpoint.h5" -- "${sets[@]}"

@@ -17,17 +17,18 @@ checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
 root=${CAMPAIGN_ROOT:-/work/campaign}
 steady24=$root/table2/linear_frictionless_e0.8_theta24/k2e5_produce/checkpoint.h5
 creep21e06=$root/table2/linear_frictionless_e0.6_theta21/develop/checkpoint.h5
-small=(--set particles.count=2000 --set box.base_x=10.0 --set box.base_z=5.0)
-common=(--set run.equilibrate_steps=0 --set "diagnostics.bulk=[5.0,31.0]" --set run.sample_every=1000
-        --set output.checkpoint_every=500000)
+# the campaign's chute settings, at its size (2000 spheres) or the paper's (8000: the scenes' own)
+mapfile -t small < <("$checkout/cluster/campaign.py" sets "$checkout/cluster/campaign/table2_linear_frictionless.toml")
+mapfile -t big < <("$checkout/cluster/campaign.py" sets "$checkout/cluster/campaign/table2_linear_frictionless_8000.toml")
+common=(--set run.sample_every=1000 --set output.checkpoint_every=500000)
 for case in "$@"; do
   e=0.8
   case $case in
     rest21 | rest22) theta=${case#rest} sets=("${small[@]}" --set run.steps=${STEPS:-2000000}) ;;
     hot21) theta=21 sets=("${small[@]}" --set run.steps=${STEPS:-2000000} --set chute.initial_temperature=2.0) ;;
     tilt21 | tilt22) theta=${case#tilt} sets=("${small[@]}" --set run.steps=${STEPS:-3000000} --set "run.initial=\"$steady24\"") ;;
-    big21) theta=21 sets=(--set run.steps=${STEPS:-2000000} --set chute.initial_temperature=2.0) ;;
-    wide21e06) theta=21 e=0.6 sets=(--set run.steps=${STEPS:-7950000} --set "run.initial=\"$creep21e06\"") ;;
+    big21) theta=21 sets=("${big[@]}" --set run.steps=${STEPS:-2000000} --set chute.initial_temperature=2.0) ;;
+    wide21e06) theta=21 e=0.6 sets=("${big[@]}" --set run.steps=${STEPS:-7950000} --set "run.initial=\"$creep21e06\"") ;;
     *) echo "low_angle.sh: unknown case $case" >&2; exit 2 ;;
   esac
   out=$root/low_angle/$case
