@@ -1025,42 +1025,13 @@ def cmd_stop(args):
 
 
 def cmd_merge(args):
-    """Results (a `run --results` folder: its series' json and its CSVs; or single CSVs) into
-    the committed folder, a (series, stiffness) at a time; every file is made before any is
+    """Results into the committed folder (results_merge.plan); every file is made before any is
     written, so a bad row leaves the folder as it was."""
-    into = os.path.abspath(args.into)
     stiffnesses = {as_float(k) for k in args.stiffness or []}
     if None in stiffnesses:
         raise ValueError(f"--stiffness: expected numbers such as 2e5, found {' '.join(args.stiffness)}")
-    writes = {}  # path -> text
-    for source in args.sources:
-        if os.path.isdir(source):
-            for name in results_merge.series_folders(source, args.series):
-                for entry in sorted(os.listdir(os.path.join(source, name))):
-                    k = results_merge.stiffness({"stage": entry})
-                    if entry.endswith(".json") and (not stiffnesses or (k and k[0] in stiffnesses)):
-                        with open(os.path.join(source, name, entry)) as f:
-                            text = f.read()
-                        target = os.path.join(into, name, entry)
-                        old = read_text(target)
-                        if old != text:
-                            writes[target] = text
-                            print(f"merge: {name}/{entry} ({'replaced' if old is not None else 'new'})")
-            csvs = [os.path.join(source, f) for f in sorted(os.listdir(source)) if f.endswith(".csv")]
-        elif os.path.isfile(source):
-            csvs = [source]
-        else:
-            raise ValueError(f"{source}: expected a results folder or a CSV file")
-        for path in csvs:
-            target = os.path.join(into, os.path.basename(path))
-            text, groups = results_merge.merge_file(path, target, args.series, stiffnesses, writes.get(target))
-            if text is not None:  # a later source may take a file back to what it was
-                if text != read_text(target):
-                    writes[target] = text
-                else:
-                    writes.pop(target, None)
-            for series, (k, suffix) in groups:
-                print(f"merge: {os.path.basename(target)} {series} {k:.0e}{suffix}".replace("e+0", "e"))
+    into = os.path.abspath(args.into)
+    writes = results_merge.plan(args.sources, into, args.series, stiffnesses)
     for path, text in writes.items():
         write_atomic(path, text)
     print(f"campaign.py: merged into {into}: {len(writes)} file(s) changed")
@@ -1072,14 +1043,6 @@ def cmd_sets(args):
     for item in (spec["ed_run"] if args.ed else spec).get("set", []):
         print(f"--set\n{item}")
     return 0
-
-
-def read_text(path):
-    try:
-        with open(path, newline="") as f:
-            return f.read()
-    except FileNotFoundError:
-        return None
 
 
 def main(argv=None):

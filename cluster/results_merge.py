@@ -39,12 +39,9 @@ def key(row):
 def read(path, text=None):
     """(header, rows, line end) of a CSV: the file at path, or `text` as its contents where
     given; ([], [], "\\n") where there is no file."""
+    text = read_text(path) if text is None else text
     if text is None:
-        try:
-            with open(path, newline="") as f:
-                text = f.read()
-        except FileNotFoundError:
-            return [], [], "\n"
+        return [], [], "\n"
     reader = csv.DictReader(io.StringIO(text))
     rows = list(reader)
     return list(reader.fieldnames or []), rows, "\r\n" if text.split("\n", 1)[0].endswith("\r") else "\n"
@@ -88,9 +85,47 @@ def merge_file(new_path, into_path, series=None, stiffnesses=None, pending=None)
     return (render(header, merged, line_end) if groups else None), groups
 
 
-def series_folders(results, series=None):
-    """The series folders of a results directory (what `campaign.py run --results` writes)."""
-    for name in sorted(os.listdir(results)):
-        if os.path.isdir(os.path.join(results, name)) and \
-                (not series or any(fnmatch.fnmatchcase(name, p) for p in series)):
-            yield name
+def plan(sources, into, series=None, stiffnesses=None, log=print):
+    """{path: text} of what merging `sources` into the folder `into` changes. A source is a
+    results folder (what `campaign.py run --results` writes: <series>/<stage>.json, copied, and
+    CSVs, merged) or one CSV; CSVs merge into the file of the same name, a later source's onto
+    an earlier's."""
+    writes = {}
+    for source in sources:
+        if os.path.isdir(source):
+            for name in sorted(os.listdir(source)):
+                folder = os.path.join(source, name)
+                if not os.path.isdir(folder) or (series and not any(fnmatch.fnmatchcase(name, p) for p in series)):
+                    continue
+                for entry in sorted(os.listdir(folder)):
+                    k = stiffness({"stage": entry})
+                    if entry.endswith(".json") and (not stiffnesses or (k and k[0] in stiffnesses)):
+                        target, text = os.path.join(into, name, entry), read_text(os.path.join(folder, entry))
+                        old = read_text(target)
+                        if old != text:
+                            writes[target] = text
+                            log(f"merge: {name}/{entry} ({'replaced' if old is not None else 'new'})")
+            csvs = [os.path.join(source, f) for f in sorted(os.listdir(source)) if f.endswith(".csv")]
+        elif os.path.isfile(source):
+            csvs = [source]
+        else:
+            raise ValueError(f"{source}: expected a results folder or a CSV file")
+        for path in csvs:
+            target = os.path.join(into, os.path.basename(path))
+            text, groups = merge_file(path, target, series, stiffnesses, writes.get(target))
+            if text is not None:  # a later source may take a file back to what it was
+                if text != read_text(target):
+                    writes[target] = text
+                else:
+                    writes.pop(target, None)
+            for name, (k, suffix) in groups:
+                log(f"merge: {os.path.basename(target)} {name} {k:.0e}{suffix}".replace("e+0", "e"))
+    return writes
+
+
+def read_text(path):
+    try:
+        with open(path, newline="") as f:
+            return f.read()
+    except FileNotFoundError:
+        return None
