@@ -48,7 +48,8 @@ DIAMETER = 1.0
 GAPS = np.array([-1e-9, 1e-5, 2e-5, 5e-5, 1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 5e-3, 0.01, 0.02, 0.03, 0.05, 0.1,
                  0.2, 0.3, 0.5])
 EDGES = DIAMETER + GAPS
-NEAR = (2e-5, 1e-4, 1e-3)  # the ε of the summary; the flux converges by 1e-4 (within its error)
+NEAR = (2e-5, 1e-4, 1e-3)  # the ε of the summary; by 2e-5 the flux is the counted rate in most runs, not yet
+#                            where soft pairs re-collide from gaps below 1e-5 (contact_flux/README.md)
 FLUX_GAPS = tuple(float(g) for g in GAPS if 0.0 < g <= 0.01)  # the shells the flux is summed over
 FAR = 1.0e4  # the non-periodic y direction, as a box side no pair can reach across
 
