@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # States for postproc/pair_correlation.py: why does the chute collide more often per unit strain than
 # the shear box at its phi? One run per case, in ${CAMPAIGN_ROOT:-/work/campaign}/contact_flux/CASE:
-#   chute24k<K>     the campaign's 24 deg, e_n = 0.8 row at K (k<K>_produce or _extend; K = 2e5, 2e6, 2e7)
+#   chute24k<K>     the campaign's 24 deg, e_n = 0.8 row at K (k<K>_produce or _extend; K = 2e5 ... 2e8)
 #                   continued 20 sqrt(d/g) with a snapshot every 1 sqrt(d/g) (2000 spheres, 10 d x 5 d)
 #   chute24e06k<K>  the same at e_n = 0.6
 #   wide22k<K>      the 8000-sphere list's 22 deg, e_n = 0.8 row at K (2e5, 2e6; 20 d x 10 d), continued
@@ -25,15 +25,15 @@ for case in "$@"; do
   out=$root/contact_flux/$case
   rm -rf "$out" "$out.states"
   case $case in
-    chute24k2e[5-7] | chute24e06k2e[5-7] | wide22k2e[5-6] | wide22e06k2e[5-6])
+    chute24k2e[5-8] | chute24e06k2e[5-8] | wide22k2e[5-6] | wide22e06k2e[5-6])
       k=${case#*k} e=0.8 theta=${case//[!0-9]/} theta=${theta:0:2}
       [[ $case == *e06* ]] && e=0.6
       series=linear_frictionless_e${e}_theta$theta sets=("${chute_sets[@]}")
       [[ $case == wide* ]] && series=linear_frictionless_8000_e${e}_theta$theta sets=("${wide_sets[@]}")
       # steps per sqrt(d/g): the row's produce's steps over its 100 sqrt(d/g) (dt = 0.02 t_c; t_c depends on e_n)
       case $e$k in
-        0.82e5) per=10040 ;; 0.82e6) per=31749 ;; 0.82e7) per=100400 ;;
-        0.62e5) per=9936 ;; 0.62e6) per=31413 ;; 0.62e7) per=99360 ;;
+        0.82e5) per=10040 ;; 0.82e6) per=31749 ;; 0.82e7) per=100400 ;; 0.82e8) per=317500 ;;
+        0.62e5) per=9936 ;; 0.62e6) per=31413 ;; 0.62e7) per=99360 ;; 0.62e8) per=314200 ;;
       esac
       scene=$checkout/input/table2/linear_frictionless/k${k}_e${e}_theta$theta.toml
       # the row's last stage: its extension where the produce's chain was too short to judge
