@@ -58,15 +58,20 @@ def render(header, rows, line_end):
 def merge_rows(header, rows, new_header, new_rows, series=None, stiffnesses=None):
     """(header, rows) of the committed rows with the new ones merged in; `series`: fnmatch
     patterns, only the new rows of a series matching one of them are taken; `stiffnesses`:
-    floats, only the new rows at one of them. Also the list of (series, stiffness) groups that
-    were replaced or added."""
+    floats, only the new rows at one of them. Also {(series, stiffness): "new", "replaced" or
+    "unchanged"} of the groups taken."""
     taken = [r for r in new_rows if (not series or any(fnmatch.fnmatchcase(r["series"], p) for p in series))
              and (not stiffnesses or stiffness(r)[0] in stiffnesses)]
-    groups = {key(r) for r in taken}
+    header = header + [c for c in new_header if c not in header]
+    as_text = lambda group: [[r.get(c) or "" for c in header] for r in group]  # noqa: E731
+    groups = {}
+    for g in sorted({key(r) for r in taken}):
+        old = [r for r in rows if key(r) == g]
+        groups[g] = "new" if not old else \
+            "unchanged" if as_text(old) == as_text([r for r in taken if key(r) == g]) else "replaced"
     kept = [r for r in rows if key(r) not in groups]
     merged = sorted(kept + taken, key=key)  # stable: the order within a group stays
-    header = header + [c for c in new_header if c not in header]
-    return header, merged, sorted(groups)
+    return header, merged, groups
 
 
 def merge_file(new_path, into_path, series=None, stiffnesses=None, pending=None):
@@ -118,8 +123,8 @@ def plan(sources, into, series=None, stiffnesses=None, log=print):
                     writes[target] = text
                 else:
                     writes.pop(target, None)
-            for name, (k, suffix) in groups:
-                log(f"merge: {os.path.basename(target)} {name} {k:.0e}{suffix}".replace("e+0", "e"))
+            for (name, (k, suffix)), status in groups.items():
+                log(f"merge: {os.path.basename(target)} {name} {k:.0e}{suffix} ({status})".replace("e+0", "e"))
     return writes
 
 

@@ -53,7 +53,7 @@ class MergeRows(unittest.TestCase):
                                           "C,k2e5_produce,200000.0,0.5500,1\n"
                                           "A,k2e6_produce02,2000000.0,0.5770,2\n")
         text, groups = results_merge.merge_file(new, committed)
-        self.assertEqual(groups, [("A", (2e6, "")), ("C", (2e5, ""))])
+        self.assertEqual(groups, {("A", (2e6, "")): "replaced", ("C", (2e5, "")): "new"})
         lines = text.split("\n")
         self.assertEqual(lines[0], "series,stage,k_n,phi,odd,extra")  # committed order, then the new column
         self.assertEqual(lines[1], "A,k2e5_produce,200000.0,0.5750,\"x, y\",")  # kept as it was
@@ -65,7 +65,7 @@ class MergeRows(unittest.TestCase):
     def test_a_file_merged_into_itself_is_unchanged_with_its_line_ends(self):
         crlf = write(self.path("matched.csv"), FAMILY.replace("\n", "\r\n"))
         text, groups = results_merge.merge_file(crlf, crlf)
-        self.assertEqual(len(groups), 3)
+        self.assertEqual(list(groups.values()), ["unchanged"] * 3)
         self.assertEqual(text, FAMILY.replace("\n", "\r\n"))
 
     def test_the_stage_gives_the_stiffness_and_a_chain_moved_aside_is_its_own(self):
@@ -77,7 +77,7 @@ class MergeRows(unittest.TestCase):
         noise = write(self.path("noise.csv"), "series,k_n,w\nA,2e8,1\nA,2e8.cap200,2\n")
         new = write(self.path("new2.csv"), "series,k_n,w\nA,2e8,5\n")
         text, groups = results_merge.merge_file(new, noise)
-        self.assertEqual(groups, [("A", (2e8, ""))])
+        self.assertEqual(list(groups), [("A", (2e8, ""))])
         self.assertEqual(text, "series,k_n,w\nA,2e8,5\nA,2e8.cap200,2\n")
 
     def test_only_the_series_asked_for(self):
@@ -85,11 +85,11 @@ class MergeRows(unittest.TestCase):
         new = write(self.path("new.csv"), "series,stage,k_n,phi\nA,k2e5_produce,200000.0,0.1\n"
                                           "B,k2e5_produce,200000.0,0.2\n")
         text, groups = results_merge.merge_file(new, committed, ["B*"])
-        self.assertEqual(groups, [("B", (2e5, ""))])
+        self.assertEqual(list(groups), [("B", (2e5, ""))])
         self.assertIn("A,k2e5_produce,200000.0,0.5750", text)
         self.assertIn("B,k2e5_produce,200000.0,0.2", text)
-        self.assertEqual(results_merge.merge_file(new, committed, ["D*"]), (None, []))
-        self.assertEqual(results_merge.merge_file(new, committed, None, {2e6}), (None, []))
+        self.assertEqual(results_merge.merge_file(new, committed, ["D*"]), (None, {}))
+        self.assertEqual(results_merge.merge_file(new, committed, None, {2e6}), (None, {}))
         self.assertEqual(len(results_merge.merge_file(new, committed, None, {2e5})[1]), 2)
 
 
@@ -110,7 +110,7 @@ class MergeCommand(unittest.TestCase):
     def test_a_results_folder_lands_once(self):
         r = merge(self.results, "--into", self.into)
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("merge: family.csv C 2e5", r.stdout)
+        self.assertIn("merge: family.csv C 2e5 (new)", r.stdout)
         self.assertEqual(read(os.path.join(self.into, "C", "k2e5_produce.json")), '{"series": "C"}\n')
         self.assertTrue(read(os.path.join(self.into, "family.csv")).endswith("C,k2e5_produce,200000.0,0.55,\n"))
         before = read(os.path.join(self.into, "family.csv"))
