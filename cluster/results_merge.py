@@ -98,18 +98,12 @@ def plan(sources, into, series=None, stiffnesses=None, log=print):
     writes = {}
     for source in sources:
         if os.path.isdir(source):
-            for name in sorted(os.listdir(source)):
-                folder = os.path.join(source, name)
-                if not os.path.isdir(folder) or (series and not any(fnmatch.fnmatchcase(name, p) for p in series)):
-                    continue
-                for entry in sorted(os.listdir(folder)):
-                    k = stiffness({"stage": entry})
-                    if entry.endswith(".json") and (not stiffnesses or (k and k[0] in stiffnesses)):
-                        target, text = os.path.join(into, name, entry), read_text(os.path.join(folder, entry))
-                        old = read_text(target)
-                        if old != text:
-                            writes[target] = text
-                            log(f"merge: {name}/{entry} ({'replaced' if old is not None else 'new'})")
+            for relative in stage_jsons(source, series, stiffnesses):
+                target, text = os.path.join(into, relative), read_text(os.path.join(source, relative))
+                old = read_text(target)
+                if old != text:
+                    writes[target] = text
+                    log(f"merge: {relative} ({'replaced' if old is not None else 'new'})")
             csvs = [os.path.join(source, f) for f in sorted(os.listdir(source)) if f.endswith(".csv")]
         elif os.path.isfile(source):
             csvs = [source]
@@ -126,6 +120,17 @@ def plan(sources, into, series=None, stiffnesses=None, log=print):
             for (name, (k, suffix)), status in groups.items():
                 log(f"merge: {os.path.basename(target)} {name} {k:.0e}{suffix} ({status})".replace("e+0", "e"))
     return writes
+
+
+def stage_jsons(results, series=None, stiffnesses=None):
+    """<series>/<stage>.json paths under a results folder, of the series and stiffnesses asked for."""
+    for name in sorted(os.listdir(results)):
+        folder = os.path.join(results, name)
+        if os.path.isdir(folder) and (not series or any(fnmatch.fnmatchcase(name, p) for p in series)):
+            for entry in sorted(os.listdir(folder)):
+                k = stiffness({"stage": entry})
+                if entry.endswith(".json") and (not stiffnesses or (k and k[0] in stiffnesses)):
+                    yield os.path.join(name, entry)
 
 
 def read_text(path):

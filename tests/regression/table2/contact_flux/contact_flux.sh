@@ -13,8 +13,9 @@
 #   box<PHI>e06     the same at e_n = 0.6
 #   contact_flux.sh CASE...
 set -euo pipefail
-bagnold=${BAGNOLD:-$(cd "$(dirname "$0")/../../../.." && pwd)/build/release/bagnold}
-checkout=$(cd "$(dirname "$0")/../../../.." && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
+checkout=$(cd "$here/../../../.." && pwd)
+bagnold=${BAGNOLD:-$checkout/build/release/bagnold}
 root=${CAMPAIGN_ROOT:-/work/campaign}
 campaign_list=$checkout/cluster/campaign/table2_linear_frictionless.toml  # the rows' own settings
 mapfile -t chute_sets < <("$checkout/cluster/campaign.py" sets "$campaign_list")
@@ -26,19 +27,19 @@ for case in "$@"; do
   rm -rf "$out" "$out.states"
   case $case in
     chute24k2e[5-8] | chute24e06k2e[5-8] | wide22k2e[5-6] | wide22e06k2e[5-6])
-      k=${case#*k} e=0.8 theta=${case//[!0-9]/} theta=${theta:0:2}
-      [[ $case == *e06* ]] && e=0.6
-      series=linear_frictionless_e${e}_theta$theta sets=("${chute_sets[@]}")
-      [[ $case == wide* ]] && series=linear_frictionless_8000_e${e}_theta$theta sets=("${wide_sets[@]}")
-      # steps per sqrt(d/g): the row's produce's steps over its 100 sqrt(d/g) (dt = 0.02 t_c; t_c depends on e_n)
-      case $e$k in
-        0.82e5) per=10040 ;; 0.82e6) per=31749 ;; 0.82e7) per=100400 ;; 0.82e8) per=317500 ;;
-        0.62e5) per=9936 ;; 0.62e6) per=31413 ;; 0.62e7) per=99360 ;; 0.62e8) per=314200 ;;
-      esac
+      [[ $case =~ ^(chute|wide)([0-9]+)(e06)?k(2e[5-8])$ ]]
+      theta=${BASH_REMATCH[2]} k=${BASH_REMATCH[4]} e=0.8
+      [[ -n ${BASH_REMATCH[3]} ]] && e=0.6
+      family=linear_frictionless sets=("${chute_sets[@]}")
+      [[ ${BASH_REMATCH[1]} == wide ]] && family=linear_frictionless_8000 sets=("${wide_sets[@]}")
+      series=${family}_e${e}_theta$theta
+      # the committed row's stage (its produce, or its extension where the produce's chain was too
+      # short to judge) and its steps per sqrt(d/g)
+      read -r stage per < <(/usr/bin/python3 -c "import csv, sys
+r = [r for r in csv.DictReader(open(sys.argv[1])) if r['series'] == sys.argv[2] and float(r['k_n']) == float(sys.argv[3])][0]
+print(r['stage'], round(int(r['steps']) / round(float(r['production_time']))))" "$here/../$family.csv" "$series" "$k")
       scene=$checkout/input/table2/linear_frictionless/k${k}_e${e}_theta$theta.toml
-      # the row's last stage: its extension where the produce's chain was too short to judge
-      last_stage=$root/table2/$series/k${k}_extend
-      [ -d "$last_stage" ] || last_stage=${last_stage%_extend}_produce
+      last_stage=$root/table2/$series/$stage
       nice "$bagnold" run "$scene" --out "$out" "${sets[@]}" \
         --set run.sample_every=$((per / 4)) --set run.steps=$((20 * per)) \
         --set output.snapshot_every=$per \
