@@ -1,0 +1,329 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""The tables tests/regression/table2 makes from a campaign root (profile_flatness.py, released.py,
+verdict_noise.py, matched.py), each on a synthetic root with a known answer, and land.sh, which
+merges them and the campaign's results into the committed folder.
+- profile_flatness: a linear T* changes across the bulk by its slope times the span over its mean,
+  with no error; a flat D* and phi do not change; the error of a line with scatter is the
+  least-squares one (numpy's own fit); only produces and extensions count.
+- released: the released share of the bulk dissipation with its propagated error, and the chute's
+  B_yy over the box's where the campaign's record says the box took this produce's phi.
+- verdict_noise: a chain walked by its start links (not by folder name), the first window after a
+  stiffness switch left out, a known drift per 100 sqrt(d/g) found within its error.
+- matched: DE and ED side by side, the chute's alpha, T_wn and C fitted from a histogram of Eq. 7
+  with known ones, T*_own from a rerun only where the rerun is the same trajectory.
+- land.sh, on a copy of the checkout: a root's rows replace the committed ones of their (series,
+  stiffness), whole, and nothing else changes, landing again changes nothing, and bad input (exit 2) changes
+  nothing. About 40 s (land.sh remakes the figures).
+Usage: test_table2_tables.py"""
+import csv
+import filecmp
+import io
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TABLE2 = os.path.join("tests", "regression", "table2")
+sys.path.insert(0, os.path.join(SOURCE, "postproc"))
+sys.dont_write_bytecode = True
+import theory  # noqa: E402
+
+SERIES = "linear_frictionless_e0.7_theta25"  # in no committed list
+
+
+def copy_checkout(source, dest):
+    """The parts of a checkout that land.sh reads and writes, so that what it writes is the copy's."""
+    for part in ("cluster", "postproc", TABLE2, os.path.join("docs", "figures", "table2")):
+        shutil.copytree(os.path.join(source, part), os.path.join(dest, part))
+    shutil.copy(os.path.join(source, "docs", "reproduction.md"), os.path.join(dest, "docs"))
+
+
+def write_json(path, value):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        json.dump(value, f)
+
+
+def value(mean, err):
+    return {"mean": mean, "err": err}
+
+
+def summary(k_n, steps=1000, run_steps=1000, start="", flow_state="steady", bulk=None, **extra):
+    return {"steps": steps, "scene": {"run": {"steps": run_steps}, "contact": {"k_n": k_n}}, "start": start,
+            "flow_state": flow_state, "particles": 2000, "bulk": bulk or {}, **extra}
+
+
+def write_profiles(run_dir, y, profiles=None, series=None, wn=None):
+    os.makedirs(run_dir, exist_ok=True)
+    with h5py.File(os.path.join(run_dir, "profiles.h5"), "w") as f:
+        f["y"] = y
+        for name, x in (profiles or {}).items():
+            f[name] = x
+        for name, x in (series or {}).items():
+            f[f"series/{name}"] = x
+        if wn is not None:
+            f["collisions/wn_edges"], f["collisions/wn_histogram"] = wn
+
+
+def table(script, root, *args, checkout):
+    r = subprocess.run([sys.executable, os.path.join(checkout, TABLE2, script), root, *args],
+                       capture_output=True, text=True)
+    if r.returncode:
+        raise AssertionError(f"{script}: {r.stderr}")
+    return list(csv.DictReader(io.StringIO(r.stdout)))
+
+
+class Tables(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.checkout = os.path.join(self.tmp.name, "checkout")
+        os.makedirs(os.path.join(self.checkout, TABLE2))
+        for part in ("cluster", "postproc"):  # what the scripts import, by their own path
+            shutil.copytree(os.path.join(SOURCE, part), os.path.join(self.checkout, part))
+        for script in ("profile_flatness.py", "released.py", "verdict_noise.py", "matched.py"):
+            shutil.copy(os.path.join(SOURCE, TABLE2, script), os.path.join(self.checkout, TABLE2))
+        self.root = os.path.join(self.tmp.name, "root")
+        self.series = os.path.join(self.root, "table2", SERIES)
+        self.records = os.path.join(self.checkout, TABLE2, SERIES)  # the campaign's committed records
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def run_table(self, script, *args):
+        return table(script, self.root, *args, checkout=self.checkout)
+
+    # ------------------------------------------------------------------ profile_flatness.py
+    def flat_bed(self, noise=0.0):
+        """Bins 0.5 ... 39.5 (26 in the bulk 5-31, mean height 18, span 25): T = 1 + 0.004 (y - 18),
+        so T* = T / 0.5^2 changes by 0.004 x 25 = 0.1 of its mean 4; D = 3 T^1.5 (D* = 3 flat);
+        the coordination changes by 0.2 at a flat collision frequency (contact time: 0.2)."""
+        y = np.arange(40) + 0.5
+        t = 1.0 + 0.004 * (y - 18.0) + noise * (-1.0) ** np.arange(40)
+        return y, {"T": t, "D": 3.0 * t ** 1.5, "gammadot": np.full(40, 0.5), "phi": np.full(40, 0.58),
+                   "coordination": 0.5 * (1.0 + 0.008 * (y - 18.0)), "collision_frequency": np.full(40, 2.0)}
+
+    def test_a_linear_profile_changes_by_its_slope_and_a_flat_one_not_at_all(self):
+        y, profiles = self.flat_bed()
+        for stage in ("k2e6_produce", "k2e7_extend", "k2e6_relax01", "k2e6_produce.cap200"):
+            write_profiles(os.path.join(self.series, stage), y, profiles)
+        rows = self.run_table("profile_flatness.py")
+        self.assertEqual([r["stage"] for r in rows], ["k2e6_produce", "k2e7_extend"])  # not a relax, not one aside
+        for r in rows:
+            self.assertEqual(r["bins"], "26")
+            for name, mean, change in (("T_star", 4.0, 0.1), ("D_star", 3.0, 0.0), ("phi", 0.58, 0.0),
+                                       ("coordination", 0.5, 0.2)):
+                self.assertAlmostEqual(float(r[f"{name}.mean"]), mean, delta=1e-12)
+                self.assertAlmostEqual(float(r[f"{name}.change"]), change, delta=1e-12)
+                self.assertLess(float(r[f"{name}.change_err"]), 1e-12)
+            self.assertAlmostEqual(float(r["collision_frequency.change"]), 0.0, delta=1e-12)
+            self.assertAlmostEqual(float(r["contact_time.change"]), 0.2, delta=1e-12)
+
+    def test_the_change_error_is_the_least_squares_one_from_the_scatter(self):
+        y, profiles = self.flat_bed(noise=0.01)
+        write_profiles(os.path.join(self.series, "k2e6_produce"), y, profiles)
+        r = self.run_table("profile_flatness.py")[0]
+        inside = (y >= 5) & (y <= 31)
+        t_star = profiles["T"][inside] / 0.25
+        (slope, _), cov = np.polyfit(y[inside], t_star, 1, cov=True)  # scaled by the residuals / (n - 2)
+        self.assertAlmostEqual(float(r["T_star.change"]), slope * 25 / t_star.mean(), delta=1e-12)
+        self.assertAlmostEqual(float(r["T_star.change_err"]), np.sqrt(cov[0, 0]) * 25 / t_star.mean(), delta=1e-12)
+        self.assertGreater(float(r["T_star.change_err"]), 0.005)
+
+    # ------------------------------------------------------------------ released.py
+    def chute(self, stage, k_n, released, total, b_yy, **kw):
+        bulk = {"phi": value(0.58, 0.001), "coordination": value(0.5, 0.01), "B_yy": value(*b_yy)}
+        s = summary(k_n, bulk=bulk, energy_balance={"bulk": {"dissipation": {"released": value(*released),
+                                                                             "total": value(*total)}}}, **kw)
+        write_json(os.path.join(self.series, stage, "summary.json"), s)
+
+    def box(self, k, bulk, chute_stage, flow_state="steady"):
+        write_json(os.path.join(self.series, f"k{k}_ed", "summary.json"), {"flow_state": flow_state, "bulk": bulk})
+        write_json(os.path.join(self.records, f"k{k}_ed.json"), {"chute": {"stage": chute_stage}})
+
+    def test_the_released_share_and_the_box_the_record_names(self):
+        self.chute("k2e6_produce", 2e6, (0.3, 0.03), (1.0, 0.04), (200.0, 10.0))
+        self.box("2e6", {"B_yy": value(160.0, 5.0)}, "k2e6_produce")
+        self.chute("k2e7_produce", 2e7, (0.1, 0.01), (1.0, 0.04), (180.0, 9.0))
+        self.box("2e7", {"B_yy": value(150.0, 5.0)}, "k2e7_produce02")  # took a later try's phi
+        self.chute("k2e7_produce02", 2e7, (0.1, 0.01), (1.0, 0.04), (180.0, 9.0), steps=500)  # not finished
+        self.chute("k2e5_produce", 2e5, (0.5, 0.05), (1.0, 0.04), (300.0, 9.0))
+        self.box("2e5", None, "k2e5_produce", flow_state="inelastic_collapse")
+        self.chute("k2e8_relax03", 2e8, (0.08, 0.008), (1.0, 0.04), (90.0, 9.0))
+        rows = {r["stage"]: r for r in self.run_table("released.py")}
+        self.assertEqual(sorted(rows), ["k2e5_produce", "k2e6_produce", "k2e7_produce", "k2e8_relax03"])
+        r = rows["k2e6_produce"]
+        self.assertEqual((r["k_n"], r["released_share"], r["B_yy"], r["ed.B_yy"]), ("2e6", "0.300", "200.0", "160.0"))
+        self.assertEqual(r["released_share.err"], f"{0.3 * np.hypot(0.1, 0.04):.3f}")  # relative errors in quadrature
+        self.assertEqual(r["B_yy.de_over_ed"], "1.25")
+        for stage in ("k2e7_produce", "k2e5_produce", "k2e8_relax03"):  # another try's box, a collapse, no box
+            self.assertEqual((rows[stage]["ed.B_yy"], rows[stage]["B_yy.de_over_ed"]), ("", ""), stage)
+
+    # ------------------------------------------------------------------ verdict_noise.py
+    def window(self, stage, k_n, parent, t0, flow_state, rate, rng, length=50.0, finished=True):
+        """A window of `length` from absolute time t0, its kinetic energy 1 + rate t plus noise of 10^-4."""
+        t = t0 + np.arange(0.0, length, 0.05)
+        e = 1.0 + rate * t + 1e-4 * rng.standard_normal(len(t))
+        start = f"initial {os.path.join(self.series, parent, 'checkpoint.h5')}"
+        s = summary(k_n, steps=1000 if finished else 400, start=start, flow_state=flow_state,
+                    bulk={n: value(1.0, 0.01) for n in ("phi", "B_yy", "T_star")},
+                    drifts={"kinetic_energy": {"slope": rate, "err": rate / 3}})
+        write_json(os.path.join(self.series, stage, "summary.json"), s)
+        write_profiles(os.path.join(self.series, stage), np.arange(3.0), series={"time": t - t0, "kinetic_energy": e})
+
+    def test_a_chain_in_start_order_without_the_window_after_the_switch(self):
+        rng = np.random.default_rng(19)
+        write_json(os.path.join(self.series, "develop", "summary.json"), summary(2e5, start="pour"))
+        rate = 5e-4  # 5 % per 100 of the energy at t = 0
+        # folder names sort produce < relax02 < relax01's successor: the chain is the start links'
+        self.window("k2e6_relax01", 2e6, "k2e5_produce", 0.0, "decelerating", rate, rng)
+        self.window("k2e6_relax02", 2e6, "k2e6_relax01", 50.0, "accelerating", rate, rng)
+        self.window("k2e6_produce", 2e6, "k2e6_relax02", 100.0, "steady", rate, rng, length=100.0)
+        # at the develop's stiffness no switch: the first window stays
+        self.window("k2e5_relax01", 2e5, "develop", 0.0, "steady", 0.0, rng, length=100.0)
+        self.window("k2e5_produce", 2e5, "k2e5_relax01", 100.0, "steady", 0.0, rng, length=100.0)
+        # an unfinished window ends the chain there: one window left after the switch, no row
+        self.window("k2e7_relax01", 2e7, "k2e6_produce", 0.0, "steady", 0.0, rng, length=100.0)
+        self.window("k2e7_relax02", 2e7, "k2e7_relax01", 100.0, "steady", 0.0, rng, length=100.0)
+        self.window("k2e7_relax03", 2e7, "k2e7_relax02", 200.0, "steady", 0.0, rng, length=100.0, finished=False)
+        self.window("k2e7_relax04", 2e7, "k2e7_relax03", 300.0, "steady", 0.0, rng, length=100.0)
+        rows = {r["k_n"]: r for r in self.run_table("verdict_noise.py")}
+        self.assertEqual(sorted(rows), ["2e5", "2e6"])
+        r = rows["2e6"]
+        self.assertEqual((r["windows"], r["verdicts"], r["chain_time"]), ("2", "accelerating steady", "150"))
+        self.assertEqual(r["z"], "+3.0 +3.0")
+        # the fit's drift over its mean: rate x 100 / (1 + rate x 125), 125 the chain's mean absolute time
+        expected = rate * 100 / (1 + rate * 125)
+        self.assertLess(abs(float(r["drift_per_100"]) - expected), 3 * float(r["drift_per_100.err"]) + 1e-4)
+        self.assertLess(float(r["drift_per_100.err"]), 0.002)
+        self.assertEqual(r["chain_verdict"], "slow drift")  # 0.047 + 2 err within the tolerance 0.1
+        self.assertEqual((rows["2e5"]["windows"], rows["2e5"]["chain_verdict"]), ("2", "steady"))
+
+    # ------------------------------------------------------------------ matched.py
+    def test_de_and_ed_side_by_side_with_the_fitted_distribution_and_t_own_from_a_true_rerun(self):
+        edges = np.linspace(0.0, 8.0, 401)
+        mid = 0.5 * (edges[1:] + edges[:-1])
+        f = theory.wn_distribution(mid, 1.8, 0.7, c=0.5, unit_area=True)
+        de_bulk = {n: value(v, 0.1 * abs(v)) for n, v in (("B_xx", 210.0), ("B_yy", 200.0), ("B_zz", 190.0),
+                                                          ("B_xy", -95.0), ("T_star", 1.5), ("nu_star", 300.0))}
+        de_bulk["phi"] = value(0.58123, 0.0004)
+        ed_bulk = {n: value(v, 0.01 * abs(v)) for n, v in (("B_xx", 161.0), ("B_yy", 160.0), ("B_zz", 150.0),
+                                                           ("B_xy", -70.0), ("T_star", 1.4), ("nu_star", 250.0),
+                                                           ("alpha", 1.7), ("T_wn", 1.04), ("C", 0.6),
+                                                           ("T_star_own", 1.3))}
+        # at 2e6 the box took the second try's phi, as its record says: the first try is not the one
+        write_json(os.path.join(self.series, "k2e6_produce", "summary.json"),
+                   summary(2e6, bulk={**de_bulk, "B_yy": value(999.0, 1.0)}))
+        for stage, k_n, rerun_t in (("k2e6_produce02", 2e6, de_bulk["T_star"]), ("k2e7_produce", 2e7, value(1.6, 0.1))):
+            write_json(os.path.join(self.series, stage, "summary.json"), summary(k_n, bulk=de_bulk))
+            write_profiles(os.path.join(self.series, stage), np.arange(3.0), wn=(edges, f))
+            write_json(os.path.join(self.records, f"{stage}.json"), {"chain_drift": {"verdict": "slow drift"}})
+            # a rerun for T*_own: the same trajectory at 2e6 (T* equal), another at 2e7
+            write_json(os.path.join(self.root, "own_mean", SERIES, stage, "summary.json"),
+                       {"bulk": {"T_star": rerun_t, "T_star_own": value(1.2, 0.02)}})
+        self.box("2e6", ed_bulk, "k2e6_produce02")
+        self.box("2e7", None, "k2e7_produce", flow_state="inelastic_collapse")
+        rows = {r["k_n"]: r for r in self.run_table("matched.py")}
+        r = rows["2e6"]
+        self.assertEqual([r[n] for n in ("series", "e_n", "theta_deg", "particles", "phi", "chain_verdict", "ed_flow_state")],
+                         [SERIES, "0.7", "25", "2000", "0.5812", "slow drift", "steady"])
+        for n, de, ed in (("B_yy", "200", "160"), ("B_xy", "-95", "-70"), ("nu_star", "300", "250"),
+                          ("T_star_own", "1.2", "1.3"), ("alpha", None, "1.7"), ("C", None, "0.6")):
+            self.assertEqual(r[f"ed.{n}"], ed, n)
+            if de:
+                self.assertEqual(r[f"de.{n}"], de, n)
+        self.assertAlmostEqual(float(r["de.alpha"]), 1.8, delta=0.002)  # Eq. 8 on a 0.02-wide histogram
+        self.assertAlmostEqual(float(r["de.T_wn"]), 3 / 1.8 ** 2, delta=0.003)  # Eq. 9
+        self.assertAlmostEqual(float(r["de.C"]), 0.5, delta=0.005)
+        self.assertEqual(r["de.alpha.err"], "")
+        r = rows["2e7"]
+        self.assertEqual((r["ed_flow_state"], r["ed.B_yy"], r["ed.alpha"], r["de.B_yy"]), ("inelastic_collapse", "", "", "200"))
+        self.assertEqual(r["de.T_star_own"], "")  # the rerun is another trajectory
+
+
+class Land(unittest.TestCase):
+    """land.sh on a copy of the checkout and a root holding one stage of a committed row."""
+    ROW = ("linear_frictionless_e0.8_theta23", "k2e8_produce02")  # the committed 23 deg, 2e8 row
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.checkout = os.path.join(self.tmp.name, "checkout")
+        copy_checkout(SOURCE, self.checkout)
+        self.root, self.results = os.path.join(self.tmp.name, "root"), os.path.join(self.tmp.name, "results")
+        os.makedirs(self.results)
+        y = np.arange(40) + 0.5
+        t = 1.0 + 0.004 * (y - 18.0)  # T* changes by 0.1 across the bulk (as in Tables above)
+        write_profiles(os.path.join(self.root, "table2", *self.ROW), y,
+                       {"T": t, "D": 3.0 * t ** 1.5, "gammadot": np.full(40, 0.5), "phi": np.full(40, 0.58),
+                        "coordination": np.full(40, 0.5), "collision_frequency": np.full(40, 2.0)})
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def land(self, *args, root=None):
+        return subprocess.run(["bash", os.path.join(self.checkout, TABLE2, "land.sh"), root or self.root, self.results,
+                               *args], capture_output=True, text=True)
+
+    def changed(self, before):
+        """The files of the copy's table2 folder and docs that differ from those in `before`."""
+        out = []
+        for base in (TABLE2, "docs"):
+            for dirpath, _, files in os.walk(os.path.join(self.checkout, base)):
+                for name in files:
+                    path = os.path.join(dirpath, name)
+                    rel = os.path.relpath(path, self.checkout)
+                    if not filecmp.cmp(path, os.path.join(before, rel), shallow=False):
+                        out.append(rel)
+        return sorted(out)
+
+    def flatness(self):
+        with open(os.path.join(self.checkout, TABLE2, "profile_flatness.csv")) as f:
+            return list(csv.DictReader(f))
+
+    def test_a_root_row_replaces_its_own_and_landing_again_changes_nothing(self):
+        committed = self.flatness()
+        r = self.land("--series", self.ROW[0], "--stiffness", "2e8")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(os.path.join(TABLE2, "profile_flatness.csv"), self.changed(SOURCE))
+        self.assertTrue(set(self.changed(SOURCE)) <= {os.path.join(TABLE2, n) for n in
+                                                      ("profile_flatness.csv", "table.csv", "limit.csv")} |
+                        {os.path.join("docs", "reproduction.md")}, self.changed(SOURCE))
+        # the (series, stiffness) is replaced whole: the first try's row, which this root lacks, goes too
+        mine = lambda r: r["series"] == self.ROW[0] and r["stage"].startswith("k2e8_")
+        landed = self.flatness()
+        self.assertEqual([r for r in landed if not mine(r)], [r for r in committed if not mine(r)])
+        self.assertEqual([r["stage"] for r in committed if mine(r)], ["k2e8_produce", "k2e8_produce02"])
+        self.assertEqual([r["stage"] for r in landed if mine(r)], ["k2e8_produce02"])
+        self.assertAlmostEqual(float(next(filter(mine, landed))["T_star.change"]), 0.1, delta=1e-12)
+        once = os.path.join(self.tmp.name, "once")
+        copy_checkout(self.checkout, once)
+        self.assertEqual(self.land("--series", self.ROW[0], "--stiffness", "2e8").returncode, 0)
+        self.assertEqual(self.changed(once), [])
+
+    def test_another_series_or_stiffness_leaves_the_row(self):
+        for args in (("--series", "linear_frictionless_e0.8_theta24"), ("--stiffness", "2e7")):
+            r = self.land(*args)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(self.changed(SOURCE), [], args)
+
+    def test_bad_input_exits_2_and_changes_nothing(self):
+        with open(os.path.join(self.results, "other.csv"), "w") as f:
+            f.write("series,stage,phi\nC,develop,0.5\n")  # no stiffness to merge by
+        r = self.land()
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("other.csv, line 2: expected a series and a stiffness", r.stderr)
+        r = self.land(root=self.results)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("has no table2/", r.stderr)
+        self.assertEqual(self.changed(SOURCE), [])
+
+
+if __name__ == "__main__":
+    unittest.main()
