@@ -8,7 +8,7 @@ endforeach()
 add_test(NAME postproc_pair_correlation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_pair_correlation.py
                                                 $<TARGET_FILE:bagnold>)
 set_tests_properties(postproc_pair_correlation PROPERTIES LABELS postproc TIMEOUT 120)
-# tests/regression/table2's tables made from a campaign root, on synthetic roots, and land.sh on a
-# copy of the checkout (about 40 s: it remakes the figures).
+# tests/regression/table2's tables made from a campaign root (on synthetic roots) and from its CSVs
+# (temperature_budget), and land.sh on a copy of the checkout (about 40 s: it remakes the figures).
 add_test(NAME postproc_table2_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_table2_tables.py)
 set_tests_properties(postproc_table2_tables PROPERTIES LABELS postproc TIMEOUT 300)

@@ -12,6 +12,8 @@ merges them and the campaign's results into the committed folder.
   stiffness switch left out, a known drift per 100 sqrt(d/g) found within its error.
 - matched: DE and ED side by side, the chute's alpha, T_wn and C fitted from a histogram of Eq. 7
   with known ones, T*_own from a rerun only where the rerun is the same trajectory.
+- temperature_budget: on tables that obey the energy balance exactly, the temperature ratio its
+  three factors give closes (closure 1), with T* and with T_own.
 - land.sh, on a copy of the checkout: a root's rows replace the committed ones of their (series,
   stiffness), whole, and nothing else changes, landing again changes nothing, and bad input (exit 2) changes
   nothing. About 40 s (land.sh remakes the figures).
@@ -246,6 +248,55 @@ class Tables(unittest.TestCase):
         r = rows["2e7"]
         self.assertEqual((r["ed_flow_state"], r["ed.B_yy"], r["ed.alpha"], r["de.B_yy"]), ("inelastic_collapse", "", "", "200"))
         self.assertEqual(r["de.T_star_own"], "")  # the rerun is another trajectory
+
+
+def write_csv(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
+class TemperatureBudget(unittest.TestCase):
+    """temperature_budget.py on committed CSVs made to obey the energy balance exactly: the box's
+    shear work is its dissipation, -B_xy = D* T*^(3/2), the chute's r times that, with a share f_n
+    of it in the normal dashpots. T_chute / T_box then follows from the three factors (closure 1),
+    with T* and with T_own alike (D* is per T^(3/2): the same dissipation whichever T divides it)."""
+
+    def test_the_identity_closes_on_a_balanced_budget(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            shutil.copy(os.path.join(SOURCE, TABLE2, "temperature_budget.py"), tmp)
+            t_box, t_box_own, d_box = 1.0, 0.9, 50.0  # the box: T*, T_own, D* (per T*^1.5)
+            t_chute, t_chute_own, d_chute, r, f_n = 1.3, 1.2, 40.0, 0.95, 0.6
+            b_box, b_chute = -d_box * t_box ** 1.5, -d_chute * t_chute ** 1.5 / r
+            key = {"series": SERIES, "k_n": "2e6"}
+            write_csv(os.path.join(tmp, "matched.csv"), [{
+                **key, "phi": "0.5800", "de.B_xy": b_chute, "de.B_xy.err": 1.0, "ed.B_xy": b_box, "ed.B_xy.err": 0.5,
+                "de.T_star": t_chute, "de.T_star.err": 0.01, "ed.T_star": t_box, "ed.T_star.err": 0.01,
+                "de.T_star_own": t_chute_own, "de.T_star_own.err": 0.01, "ed.T_star_own": t_box_own,
+                "ed.T_star_own.err": 0.01}])
+            write_csv(os.path.join(tmp, "ed_matched.csv"), [{**key, "bulk.D_star.mean": d_box, "bulk.D_star.err": 1.0}])
+            bulk = "energy_balance.bulk."
+            write_csv(os.path.join(tmp, "linear_frictionless.csv"), [{
+                **key, bulk + "dissipation.normal.mean": f_n * 2.0, bulk + "dissipation.normal.err": 0.02,
+                bulk + "dissipation.total.mean": 2.0, bulk + "dissipation.total.err": 0.02,
+                bulk + "ratio_to_shear_work.mean": r, "bulk.D_star.mean": d_chute, "bulk.D_star.err": 1.0}])
+            write_csv(os.path.join(tmp, "linear_frictionless_8000.csv"), [{"series": "other", "k_n": "2e6"}])
+            out = subprocess.run([sys.executable, os.path.join(tmp, "temperature_budget.py")],
+                                 capture_output=True, text=True, check=True).stdout
+        rows = {r["T"]: r for r in csv.DictReader(io.StringIO(out))}
+        self.assertEqual(sorted(rows), ["T_star", "T_star_own"])
+        for t, ratio in (("T_star", t_chute / t_box), ("T_star_own", t_chute_own / t_box_own)):
+            row = rows[t]
+            self.assertAlmostEqual(float(row["T.de_over_ed"]), ratio, delta=6e-4, msg=t)
+            self.assertAlmostEqual(float(row["T.identity"]), ratio, delta=6e-4, msg=t)
+            self.assertEqual(row["closure"], "1.000", t)
+            self.assertEqual((row["normal_share"], row["r"], row["B_xy.de_over_ed"]),
+                             ("0.600", "0.950", f"{b_chute / b_box:.2f}"), t)
+        # D*_n per T*^1.5: f_n D*_chute / D*_box; per T_own^1.5 each side rescaled by (T*/T_own)^1.5
+        self.assertEqual(rows["T_star"]["D_star_n.de_over_ed"], f"{f_n * d_chute / d_box:.2f}")
+        own = f_n * d_chute * (t_chute / t_chute_own) ** 1.5 / (d_box * (t_box / t_box_own) ** 1.5)
+        self.assertEqual(rows["T_star_own"]["D_star_n.de_over_ed"], f"{own:.2f}")
 
 
 class Land(unittest.TestCase):
