@@ -5,11 +5,12 @@ verdict_noise.py, matched.py), each on a synthetic root with a known answer, and
 merges them and the campaign's results into the committed folder.
 - profile_flatness: a linear T* changes across the bulk by its slope times the span over its mean,
   with no error; a flat D* and phi do not change; the error of a line with scatter is the
-  least-squares one (numpy's own fit); only produces and extensions count.
+  least-squares one (numpy's own fit); only finished produces and extensions count.
 - released: the released share of the bulk dissipation with its propagated error, and the chute's
   B_yy over the box's where the campaign's record says the box took this produce's phi.
 - verdict_noise: a chain walked by its start links (not by folder name), the first window after a
-  stiffness switch left out, a known drift per 100 sqrt(d/g) found within its error.
+  stiffness switch left out, an extension taken in, a known drift per 100 sqrt(d/g) found within
+  its error.
 - matched: DE and ED side by side, the chute's alpha, T_wn and C fitted from a histogram of Eq. 7
   with known ones, T*_own from a rerun only where the rerun is the same trajectory.
 - temperature_budget: on tables that obey the energy balance exactly, the temperature ratio its
@@ -114,10 +115,13 @@ class Tables(unittest.TestCase):
 
     def test_a_linear_profile_changes_by_its_slope_and_a_flat_one_not_at_all(self):
         y, profiles = self.flat_bed()
-        for stage in ("k2e6_produce", "k2e7_extend", "k2e6_relax01", "k2e6_produce.cap200"):
+        for stage in ("k2e6_produce", "k2e7_extend", "k2e6_relax01", "k2e6_produce.cap200", "k2e8_produce"):
             write_profiles(os.path.join(self.series, stage), y, profiles)
+            write_json(os.path.join(self.series, stage, "summary.json"),
+                       summary(2e6, steps=500 if stage == "k2e8_produce" else 1000))
         rows = self.run_table("profile_flatness.py")
-        self.assertEqual([r["stage"] for r in rows], ["k2e6_produce", "k2e7_extend"])  # not a relax, not one aside
+        # not a relax, not one aside, not a run stopped before its end (its profiles are part of a window)
+        self.assertEqual([r["stage"] for r in rows], ["k2e6_produce", "k2e7_extend"])
         for r in rows:
             self.assertEqual(r["bins"], "26")
             for name, mean, change in (("T_star", 4.0, 0.1), ("D_star", 3.0, 0.0), ("phi", 0.58, 0.0),
@@ -131,6 +135,7 @@ class Tables(unittest.TestCase):
     def test_the_change_error_is_the_least_squares_one_from_the_scatter(self):
         y, profiles = self.flat_bed(noise=0.01)
         write_profiles(os.path.join(self.series, "k2e6_produce"), y, profiles)
+        write_json(os.path.join(self.series, "k2e6_produce", "summary.json"), summary(2e6))
         r = self.run_table("profile_flatness.py")[0]
         inside = (y >= 5) & (y <= 31)
         t_star = profiles["T"][inside] / 0.25
@@ -188,6 +193,7 @@ class Tables(unittest.TestCase):
         self.window("k2e6_relax01", 2e6, "k2e5_produce", 0.0, "decelerating", rate, rng)
         self.window("k2e6_relax02", 2e6, "k2e6_relax01", 50.0, "accelerating", rate, rng)
         self.window("k2e6_produce", 2e6, "k2e6_relax02", 100.0, "steady", rate, rng, length=100.0)
+        self.window("k2e6_extend", 2e6, "k2e6_produce", 200.0, "unknown", rate, rng, length=100.0)  # the chain goes on
         # at the develop's stiffness no switch: the first window stays
         self.window("k2e5_relax01", 2e5, "develop", 0.0, "steady", 0.0, rng, length=100.0)
         self.window("k2e5_produce", 2e5, "k2e5_relax01", 100.0, "steady", 0.0, rng, length=100.0)
@@ -199,13 +205,13 @@ class Tables(unittest.TestCase):
         rows = {r["k_n"]: r for r in self.run_table("verdict_noise.py")}
         self.assertEqual(sorted(rows), ["2e5", "2e6"])
         r = rows["2e6"]
-        self.assertEqual((r["windows"], r["verdicts"], r["chain_time"]), ("2", "accelerating steady", "150"))
-        self.assertEqual(r["z"], "+3.0 +3.0")
-        # the fit's drift over its mean: rate x 100 / (1 + rate x 125), 125 the chain's mean absolute time
-        expected = rate * 100 / (1 + rate * 125)
+        self.assertEqual((r["windows"], r["verdicts"], r["chain_time"]), ("3", "accelerating steady unknown", "250"))
+        self.assertEqual(r["z"], "+3.0 +3.0 +3.0")
+        # the fit's drift over its mean: rate x 100 / (1 + rate x 175), 175 the chain's mean absolute time
+        expected = rate * 100 / (1 + rate * 175)
         self.assertLess(abs(float(r["drift_per_100"]) - expected), 3 * float(r["drift_per_100.err"]) + 1e-4)
         self.assertLess(float(r["drift_per_100.err"]), 0.002)
-        self.assertEqual(r["chain_verdict"], "slow drift")  # 0.047 + 2 err within the tolerance 0.1
+        self.assertEqual(r["chain_verdict"], "slow drift")  # 0.046 + 2 err within the tolerance 0.1
         self.assertEqual((rows["2e5"]["windows"], rows["2e5"]["chain_verdict"]), ("2", "steady"))
 
     # ------------------------------------------------------------------ matched.py
@@ -314,6 +320,10 @@ class Land(unittest.TestCase):
         write_profiles(os.path.join(self.root, "table2", *self.ROW), y,
                        {"T": t, "D": 3.0 * t ** 1.5, "gammadot": np.full(40, 0.5), "phi": np.full(40, 0.58),
                         "coordination": np.full(40, 0.5), "collision_frequency": np.full(40, 2.0)})
+        bulk = {"phi": value(0.58, 0.001), "coordination": value(0.5, 0.01), "B_yy": value(200.0, 10.0)}
+        released = {"bulk": {"dissipation": {"released": value(0.3, 0.03), "total": value(1.0, 0.04)}}}
+        write_json(os.path.join(self.root, "table2", *self.ROW, "summary.json"),
+                   summary(2e8, bulk=bulk, energy_balance=released))
 
     def tearDown(self):
         self.tmp.cleanup()
@@ -344,7 +354,7 @@ class Land(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn(os.path.join(TABLE2, "profile_flatness.csv"), self.changed(SOURCE))
         self.assertTrue(set(self.changed(SOURCE)) <= {os.path.join(TABLE2, n) for n in
-                                                      ("profile_flatness.csv", "table.csv", "limit.csv")} |
+                                                      ("profile_flatness.csv", "released.csv", "table.csv", "limit.csv")} |
                         {os.path.join("docs", "reproduction.md")}, self.changed(SOURCE))
         # the (series, stiffness) is replaced whole: the first try's row, which this root lacks, goes too
         mine = lambda r: r["series"] == self.ROW[0] and r["stage"].startswith("k2e8_")
@@ -353,6 +363,9 @@ class Land(unittest.TestCase):
         self.assertEqual([r["stage"] for r in committed if mine(r)], ["k2e8_produce", "k2e8_produce02"])
         self.assertEqual([r["stage"] for r in landed if mine(r)], ["k2e8_produce02"])
         self.assertAlmostEqual(float(next(filter(mine, landed))["T_star.change"]), 0.1, delta=1e-12)
+        with open(os.path.join(self.checkout, TABLE2, "released.csv")) as f:
+            released = [(r["stage"], r["released_share"]) for r in csv.DictReader(f) if mine(r)]
+        self.assertEqual(released, [("k2e8_produce02", "0.300")])
         once = os.path.join(self.tmp.name, "once")
         copy_checkout(self.checkout, once)
         self.assertEqual(self.land("--series", self.ROW[0], "--stiffness", "2e8").returncode, 0)

@@ -4,14 +4,16 @@
 and is phi? And how much does the coordination vary across the bulk (Sec. III A: "about 15 %"),
 beside the collision frequency per particle and their ratio (the mean contact time: in binary
 contacts, the coordination is the collision frequency times the contact time)?
-For each produce's profiles.h5 below ROOT/table2: the bins of the bulk, a straight line fitted to
-each profile against height, and its change across the bulk relative to the profile's mean, with
-the least-squares standard error from the scatter of the bins about the line (neighbouring bins
-are correlated a little: the error is a lower bound). One CSV row per produce on stdout.
+For each finished produce's (and extension's) profiles.h5 below ROOT/table2: the bins of the
+bulk, a straight line fitted to each profile against height, and its change across the bulk
+relative to the profile's mean, with the least-squares standard error from the scatter of the
+bins about the line (neighbouring bins are correlated a little: the error is a lower bound). One
+CSV row per produce on stdout.
   profile_flatness.py [ROOT] [--bulk LO HI] > profile_flatness.csv      (ROOT: /work/campaign)"""
 import argparse
 import csv
 import glob
+import json
 import os
 import re
 import sys
@@ -20,6 +22,15 @@ import h5py
 import numpy as np
 
 PROFILES = ("T", "D", "gammadot", "phi", "coordination", "collision_frequency")
+
+
+def finished(run_dir):
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            s = json.load(f)
+    except (OSError, ValueError):
+        return False
+    return s["steps"] >= s["scene"]["run"]["steps"]
 
 
 def line_change(y, x):
@@ -45,6 +56,8 @@ def main():
                 "collision_frequency.change_err", "contact_time.change", "contact_time.change_err"])
     for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_*", "profiles.h5"))):
         if not re.search(r"_(produce([0-9][0-9])?|extend)$", os.path.dirname(path)):  # not a folder moved aside
+            continue
+        if not finished(os.path.dirname(path)):  # a stopped run's profiles are its checkpoint's, part of a window
             continue
         with h5py.File(path, "r") as f:
             y = f["y"][:]

@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: MIT
 """Are the flow-state verdicts' drift errors honest over a chain of consecutive windows?
 For each (series, k_n) of the raw campaign, the chain campaign.py judges a produce by: the relax
-segments (less the first after a stiffness switch, which holds the relaxation) and the produce,
-as far as they are finished, through cluster/chain_drift.py (the windows' kinetic-energy drifts
+segments (less the first after a stiffness switch, which holds the relaxation), the produce and
+its extension (k<K>_extend, the second production after an `unknown` chain), as far as they are
+finished, through cluster/chain_drift.py (the windows' kinetic-energy drifts
 z = slope/err, their sign changes, the chain's drift per 100 sqrt(d/g) from chunk means, and its
 verdict against the list's tolerance of 0.1 per 100; and whether the windows' 4-block errors of
 phi, B_yy and T* hold across windows: error_ratio). One CSV row per chain of at least two
@@ -28,9 +29,10 @@ def windows(series_dir, k, suffix=""):
     """The chain at stiffness k in time order, up to the first window not finished
     (chain_drift.window: None): from relax01, each next window the one started from the last
     one's checkpoint (relax segments, a produce, and after a produce whose chain was not bounded
-    campaign.py's relax segments and produce of the next try)."""
+    campaign.py's relax segments and produce of the next try, or after a last try's `unknown`
+    chain its extension)."""
     stages = {}
-    own = re.compile(rf"k{re.escape(k)}_(relax[0-9][0-9]|produce([0-9][0-9])?){re.escape(suffix)}$")
+    own = re.compile(rf"k{re.escape(k)}_(relax[0-9][0-9]|produce([0-9][0-9])?|extend){re.escape(suffix)}$")
     for d in glob.glob(os.path.join(series_dir, f"k{k}_*")):
         if own.match(os.path.basename(d)) and os.path.isfile(os.path.join(d, "summary.json")):
             with open(os.path.join(d, "summary.json")) as f:
