@@ -528,6 +528,17 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
         out.append(("energy balance of the bed (dissipation = work of gravity − dE/dt)", "(not in the paper)",
                     f"{min(b[0] for b in bal):.4f} – {max(b[0] for b in bal):.4f}", "closes within 1 %"
                     if abs(worst[0] - 1) < 0.01 + 2 * worst[1] else "does not close"))
+    # Momentum balance (bagnold's own check; Eqs. 1-2, PARAMETERS.md): in the bulk of a fully
+    # developed flow -sigma_xy/sigma_yy = tan(theta), in every flowing row, frictional or not.
+    mom = [(number(r, "bulk.tan_theta_measured.mean") / t - 1, number(r, "bulk.tan_theta_measured.err") / t)
+           for r in list(de) + list(frictional) for t in [math.tan(math.radians(number(r, "theta_deg")))]]
+    mom = [m for m in mom if math.isfinite(m[0]) and m[1] > 0]
+    if mom:
+        within = sum(abs(d) <= 2 * e for d, e in mom)
+        out.append(("momentum balance of the bulk (−σ_xy/σ_yy = tan θ)", "(Eqs. 1–2)",
+                    f"{100 * min(d for d, _ in mom):+.2f} % – {100 * max(d for d, _ in mom):+.2f} % of tan θ over "
+                    f"{len(mom)} rows, {within} within 2σ, largest {max(abs(d) / e for d, e in mom):.1f}σ",
+                    "holds within 1 % + 2σ" if all(abs(d) < 0.01 + 2 * e for d, e in mom) else "does not hold"))
     return out
 
 

@@ -3,7 +3,8 @@
 """postproc/reproduce.py on hand-made campaign rows: the limit k -> infinity of x = x_inf + a k^-1/2
 comes back from four exact points, the claims table is written between the document's markers and
 nowhere else, the force ratio is judged both as defined and over all particles, and the chute's
-tan(theta) is judged against a shear-box mu(phi) line of known slope."""
+tan(theta) is judged against a shear-box mu(phi) line of known slope; the momentum balance fires on a
+row 3 % off and not on rows within their errors."""
 import math
 import os
 import sys
@@ -229,6 +230,19 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(lines["energy components 0.9–1.1 of T (DE; Fig. 15)"][3], "disagrees")
         self.assertEqual(lines["most translational energy along the flow, most rotational along the vorticity "
                                "(DE; Fig. 15)"][2], "in 1 of 2 runs")
+
+    def test_momentum_balance_over_every_flowing_row(self):
+        tan23 = math.tan(math.radians(23))
+        line = lambda de, frictional=(): next(c for c in reproduce.claims(de, [], frictional=frictional)  # noqa: E731
+                                              if c[0].startswith("momentum balance"))
+        de = [row(2e5, tan_theta_measured=(tan23 * 1.002, tan23 * 0.002)),
+              row(2e6, tan_theta_measured=(tan23 * 0.995, tan23 * 0.002))]
+        self.assertEqual(line(de)[2:], ("-0.50 % – +0.20 % of tan θ over 2 rows, 1 within 2σ, largest 2.5σ",
+                                        "holds within 1 % + 2σ"))
+        # 3 % off in a frictional row, beyond 1 % + 2 sigma: it fires
+        off = dict(row(2e5, tan_theta_measured=(tan23 * 1.03, tan23 * 0.005)), series="linear_friction_e0.9_theta23")
+        self.assertEqual(line(de, [off])[3], "does not hold")
+        self.assertIn("over 3 rows", line(de, [off])[2])
 
     def test_two_or_more_contacts_at_the_stiff_end_only(self):
         rows = [row(2e7, **{"Z.2": (0.2, 0.01), "Z.3": (0.1, 0.01)}), row(2e8, **{"Z.2": (0.04, 0.001), "Z.3": (0.005, 0.001)})]
