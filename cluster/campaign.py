@@ -692,7 +692,7 @@ class Campaign:
         for stage in stages:
             landed = (stage.kind in ("produce", "ed") and stage.state == "done") or stage.state == "arrested" or \
                 (stage.kind == "ed" and stage.state == "failed" and (stage.summary or {}).get("failure"))
-            if landed and self.results:
+            if landed and self.results and self.writable:  # a dry run or `status` writes nothing
                 path = os.path.join(self.results, stage.series.name, stage.name + ".json")
                 old = read_json(path)
                 if not old or (old.get("summary") or {}).get("wall_s") != stage.summary.get("wall_s") or \

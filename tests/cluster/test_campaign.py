@@ -16,6 +16,7 @@ import json
 import math
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -178,6 +179,12 @@ class Campaign(unittest.TestCase):
         self.assertNotIn(" start ", r.stdout)
         self.assertEqual(len(journal(series)), len(events))
         self.assertEqual({n: files_of(os.path.join(series, n)) for n in stages}, before)
+        # A dry run writes no results (and says none): with the results gone, none come back.
+        shutil.rmtree(self.results)
+        r = self.campaign("run", lst, "--dry-run")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertNotIn("results:", r.stdout)
+        self.assertFalse(os.path.exists(self.results))
         r = self.campaign("status", lst)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertRegex(r.stdout, r"k2e5_relax02\s+not relaxed")
