@@ -333,16 +333,13 @@ class Land(unittest.TestCase):
                                *args], capture_output=True, text=True)
 
     def changed(self, before):
-        """The files of the copy's table2 folder and docs that differ from those in `before`."""
-        out = []
-        for base in (TABLE2, "docs"):
-            for dirpath, _, files in os.walk(os.path.join(self.checkout, base)):
-                for name in files:
-                    path = os.path.join(dirpath, name)
-                    rel = os.path.relpath(path, self.checkout)
-                    if not filecmp.cmp(path, os.path.join(before, rel), shallow=False):
-                        out.append(rel)
-        return sorted(out)
+        """The files of the copy's table2 folder and docs/reproduction.md that differ from those in
+        `before` (not the figures: their bytes are matplotlib's, not land.sh's)."""
+        out = [os.path.join("docs", "reproduction.md")]
+        for dirpath, _, files in os.walk(os.path.join(self.checkout, TABLE2)):
+            out += [os.path.relpath(os.path.join(dirpath, name), self.checkout) for name in files]
+        return sorted(rel for rel in out if not filecmp.cmp(os.path.join(self.checkout, rel), os.path.join(before, rel),
+                                                            shallow=False))
 
     def flatness(self):
         with open(os.path.join(self.checkout, TABLE2, "profile_flatness.csv")) as f:
