@@ -76,6 +76,16 @@ def write_profiles(run_dir, y, profiles=None, series=None, wn=None):
             f["collisions/wn_edges"], f["collisions/wn_histogram"] = wn
 
 
+def flat_bed(noise=0.0):
+    """Bins 0.5 ... 39.5 (26 in the bulk 5-31, mean height 18, span 25): T = 1 + 0.004 (y - 18),
+    so T* = T / 0.5^2 changes by 0.004 x 25 = 0.1 of its mean 4; D = 3 T^1.5 (D* = 3 flat);
+    the coordination changes by 0.2 at a flat collision frequency (contact time: 0.2)."""
+    y = np.arange(40) + 0.5
+    t = 1.0 + 0.004 * (y - 18.0) + noise * (-1.0) ** np.arange(40)
+    return y, {"T": t, "D": 3.0 * t ** 1.5, "gammadot": np.full(40, 0.5), "phi": np.full(40, 0.58),
+               "coordination": 0.5 * (1.0 + 0.008 * (y - 18.0)), "collision_frequency": np.full(40, 2.0)}
+
+
 def table(script, root, *args, checkout):
     r = subprocess.run([sys.executable, os.path.join(checkout, TABLE2, script), root, *args],
                        capture_output=True, text=True)
@@ -104,17 +114,8 @@ class Tables(unittest.TestCase):
         return table(script, self.root, *args, checkout=self.checkout)
 
     # ------------------------------------------------------------------ profile_flatness.py
-    def flat_bed(self, noise=0.0):
-        """Bins 0.5 ... 39.5 (26 in the bulk 5-31, mean height 18, span 25): T = 1 + 0.004 (y - 18),
-        so T* = T / 0.5^2 changes by 0.004 x 25 = 0.1 of its mean 4; D = 3 T^1.5 (D* = 3 flat);
-        the coordination changes by 0.2 at a flat collision frequency (contact time: 0.2)."""
-        y = np.arange(40) + 0.5
-        t = 1.0 + 0.004 * (y - 18.0) + noise * (-1.0) ** np.arange(40)
-        return y, {"T": t, "D": 3.0 * t ** 1.5, "gammadot": np.full(40, 0.5), "phi": np.full(40, 0.58),
-                   "coordination": 0.5 * (1.0 + 0.008 * (y - 18.0)), "collision_frequency": np.full(40, 2.0)}
-
     def test_a_linear_profile_changes_by_its_slope_and_a_flat_one_not_at_all(self):
-        y, profiles = self.flat_bed()
+        y, profiles = flat_bed()
         for stage in ("k2e6_produce", "k2e7_extend", "k2e6_relax01", "k2e6_produce.cap200", "k2e8_produce"):
             write_profiles(os.path.join(self.series, stage), y, profiles)
             write_json(os.path.join(self.series, stage, "summary.json"),
@@ -133,7 +134,7 @@ class Tables(unittest.TestCase):
             self.assertAlmostEqual(float(r["contact_time.change"]), 0.2, delta=1e-12)
 
     def test_the_change_error_is_the_least_squares_one_from_the_scatter(self):
-        y, profiles = self.flat_bed(noise=0.01)
+        y, profiles = flat_bed(noise=0.01)
         write_profiles(os.path.join(self.series, "k2e6_produce"), y, profiles)
         write_json(os.path.join(self.series, "k2e6_produce", "summary.json"), summary(2e6))
         r = self.run_table("profile_flatness.py")[0]
@@ -315,11 +316,7 @@ class Land(unittest.TestCase):
         copy_checkout(SOURCE, self.checkout)
         self.root, self.results = os.path.join(self.tmp.name, "root"), os.path.join(self.tmp.name, "results")
         os.makedirs(self.results)
-        y = np.arange(40) + 0.5
-        t = 1.0 + 0.004 * (y - 18.0)  # T* changes by 0.1 across the bulk (as in Tables above)
-        write_profiles(os.path.join(self.root, "table2", *self.ROW), y,
-                       {"T": t, "D": 3.0 * t ** 1.5, "gammadot": np.full(40, 0.5), "phi": np.full(40, 0.58),
-                        "coordination": np.full(40, 0.5), "collision_frequency": np.full(40, 2.0)})
+        write_profiles(os.path.join(self.root, "table2", *self.ROW), *flat_bed())  # T* changes by 0.1
         bulk = {"phi": value(0.58, 0.001), "coordination": value(0.5, 0.01), "B_yy": value(200.0, 10.0)}
         released = {"bulk": {"dissipation": {"released": value(0.3, 0.03), "total": value(1.0, 0.04)}}}
         write_json(os.path.join(self.root, "table2", *self.ROW, "summary.json"),
@@ -349,10 +346,11 @@ class Land(unittest.TestCase):
         committed = self.flatness()
         r = self.land("--series", self.ROW[0], "--stiffness", "2e8")
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn(os.path.join(TABLE2, "profile_flatness.csv"), self.changed(SOURCE))
-        self.assertTrue(set(self.changed(SOURCE)) <= {os.path.join(TABLE2, n) for n in
-                                                      ("profile_flatness.csv", "released.csv", "table.csv", "limit.csv")} |
-                        {os.path.join("docs", "reproduction.md")}, self.changed(SOURCE))
+        changed = self.changed(SOURCE)
+        self.assertIn(os.path.join(TABLE2, "profile_flatness.csv"), changed)
+        self.assertTrue(set(changed) <= {os.path.join(TABLE2, n) for n in
+                                         ("profile_flatness.csv", "released.csv", "table.csv", "limit.csv")} |
+                        {os.path.join("docs", "reproduction.md")}, changed)
         # the (series, stiffness) is replaced whole: the first try's row, which this root lacks, goes too
         mine = lambda r: r["series"] == self.ROW[0] and r["stage"].startswith("k2e8_")
         landed = self.flatness()

@@ -13,7 +13,6 @@ CSV row per produce on stdout.
 import argparse
 import csv
 import glob
-import json
 import os
 import re
 import sys
@@ -21,16 +20,10 @@ import sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "cluster"))
+from campaign import finished  # noqa: E402  (the campaign's own rule: a run that reached its steps)
+
 PROFILES = ("T", "D", "gammadot", "phi", "coordination", "collision_frequency")
-
-
-def finished(run_dir):
-    try:
-        with open(os.path.join(run_dir, "summary.json")) as f:
-            s = json.load(f)
-    except (OSError, ValueError):
-        return False
-    return s["steps"] >= s["scene"]["run"]["steps"]
 
 
 def line_change(y, x):

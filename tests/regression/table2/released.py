@@ -18,6 +18,8 @@ import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "cluster"))
+from campaign import finished  # noqa: E402  (the campaign's own rule: a run that reached its steps)
 
 
 def read(path):
@@ -54,9 +56,9 @@ def main():
 
 def rows(w, series, series_dir, stages):
     for d in stages:
-        s = read(os.path.join(d, "summary.json"))
-        if not s or s["steps"] < s["scene"]["run"]["steps"]:
+        if not finished(d):
             continue
+        s = read(os.path.join(d, "summary.json"))
         dis = s["energy_balance"]["bulk"]["dissipation"]
         share = dis["released"]["mean"] / dis["total"]["mean"]
         share_err = share * math.hypot(dis["released"]["err"] / dis["released"]["mean"],
