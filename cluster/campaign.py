@@ -8,7 +8,7 @@ and writes each result with its provenance as it finishes.
                                   [--bagnold BIN] [--series GLOB] [--stiffness K] [--dry-run]
   cluster/campaign.py status LIST... [--root ROOT] [--bagnold BIN] [--series GLOB]
   cluster/campaign.py stop [--root ROOT] [--no-wait]
-  cluster/campaign.py merge RESULTS... [--into DIR] [--series GLOB] [--stiffness K]
+  cluster/campaign.py merge RESULTS... [--into DIR] [--series GLOB] [--stiffness K] [--groups-of DIR]
   cluster/campaign.py sets LIST [--ed]
 
   LIST       a campaign list (TOML, or JSON for a Python older than 3.11): cluster/campaign/*.toml
@@ -30,7 +30,9 @@ and writes each result with its provenance as it finishes.
              tests/regression/table2 of this checkout): for each (series, stiffness) RESULTS has,
              the committed rows of it are replaced by RESULTS' (cluster/results_merge.py), the
              other rows kept byte for byte; --series, --stiffness: only those series and
-             stiffnesses (the json too: a series' whole folder of them, a stage's by its name).
+             stiffnesses (the json too: a series' whole folder of them, a stage's by its name);
+             --groups-of DIR: only the (series, stiffness) groups the CSVs of the results folder
+             DIR have rows of (a root's tables where its results landed: land.sh).
              Every file is made before any is written
   sets       the list's chute settings (`set`; --ed: `ed_run.set`) as `--set` arguments, one
              word a line, for the scripts that continue the campaign's runs
@@ -1031,7 +1033,10 @@ def cmd_merge(args):
     if None in stiffnesses:
         raise ValueError(f"--stiffness: expected numbers such as 2e5, found {' '.join(args.stiffness)}")
     into = os.path.abspath(args.into)
-    writes = results_merge.plan(args.sources, into, args.series, stiffnesses)
+    if args.groups_of and not os.path.isdir(args.groups_of):
+        raise ValueError(f"--groups-of {args.groups_of}: expected a results folder")
+    only = results_merge.groups(args.groups_of, args.series, stiffnesses) if args.groups_of else None
+    writes = results_merge.plan(args.sources, into, args.series, stiffnesses, only=only)
     for path, text in writes.items():
         write_atomic(path, text)
     print(f"campaign.py: merged into {into}: {len(writes)} file(s) changed")
@@ -1055,6 +1060,8 @@ def main(argv=None):
     p.add_argument("--into", default=os.path.join(CHECKOUT, "tests", "regression", "table2"))
     p.add_argument("--series", action="append")
     p.add_argument("--stiffness", action="append")
+    p.add_argument("--groups-of", metavar="RESULTS", help="take only the (series, stiffness) groups whose rows "
+                   "the results folder RESULTS holds")
     p = sub.add_parser("sets")
     p.add_argument("list", metavar="LIST")
     p.add_argument("--ed", action="store_true")

@@ -55,13 +55,19 @@ def render(header, rows, line_end):
     return text.getvalue()
 
 
-def merge_rows(header, rows, new_header, new_rows, series=None, stiffnesses=None):
-    """(header, rows) of the committed rows with the new ones merged in; `series`: fnmatch
-    patterns, only the new rows of a series matching one of them are taken; `stiffnesses`:
-    floats, only the new rows at one of them. Also {(series, stiffness): "new", "replaced" or
+def wanted(row, series=None, stiffnesses=None, only=None):
+    """Is the row asked for: its series matching one of the fnmatch patterns `series`, its
+    stiffness one of the floats `stiffnesses`, its (series, stiffness) one of the groups `only`
+    (each where given)?"""
+    return (not series or any(fnmatch.fnmatchcase(row["series"], p) for p in series)) and \
+        (not stiffnesses or stiffness(row)[0] in stiffnesses) and (only is None or key(row) in only)
+
+
+def merge_rows(header, rows, new_header, new_rows, series=None, stiffnesses=None, only=None):
+    """(header, rows) of the committed rows with the new ones merged in, of those rows only that
+    are wanted(series, stiffnesses, only). Also {(series, stiffness): "new", "replaced" or
     "unchanged"} of the groups taken."""
-    taken = [r for r in new_rows if (not series or any(fnmatch.fnmatchcase(r["series"], p) for p in series))
-             and (not stiffnesses or stiffness(r)[0] in stiffnesses)]
+    taken = [r for r in new_rows if wanted(r, series, stiffnesses, only)]
     header = header + [c for c in new_header if c not in header]
     as_text = lambda group: [[r.get(c) or "" for c in header] for r in group]  # noqa: E731
     groups = {}
@@ -74,7 +80,7 @@ def merge_rows(header, rows, new_header, new_rows, series=None, stiffnesses=None
     return header, merged, groups
 
 
-def merge_file(new_path, into_path, series=None, stiffnesses=None, pending=None):
+def merge_file(new_path, into_path, series=None, stiffnesses=None, pending=None, only=None):
     """(the merged text of into_path, or of `pending` (its text as merged so far), with the CSV at
     new_path merged in, or None where nothing is taken; the groups taken). Nothing is written:
     the caller writes every file or none."""
@@ -86,15 +92,15 @@ def merge_file(new_path, into_path, series=None, stiffnesses=None, pending=None)
                 raise ValueError(f"{path}, line {line}: expected a series and a stiffness (k_n, or a stage "
                                  f"k<K>_...), found series {row.get('series')!r}, k_n {row.get('k_n')!r}, "
                                  f"stage {row.get('stage')!r}")
-    header, merged, groups = merge_rows(header, rows, new_header, new_rows, series, stiffnesses)
+    header, merged, groups = merge_rows(header, rows, new_header, new_rows, series, stiffnesses, only)
     return (render(header, merged, line_end) if groups else None), groups
 
 
-def plan(sources, into, series=None, stiffnesses=None, log=print):
+def plan(sources, into, series=None, stiffnesses=None, log=print, only=None):
     """{path: text} of what merging `sources` into the folder `into` changes. A source is a
     results folder (what `campaign.py run --results` writes: <series>/<stage>.json, copied, and
     CSVs, merged) or one CSV; CSVs merge into the file of the same name, a later source's onto
-    an earlier's."""
+    an earlier's. `only`: the (series, stiffness) groups to take (groups()), or None for all."""
     writes = {}
     for source in sources:
         if os.path.isdir(source):
@@ -111,7 +117,7 @@ def plan(sources, into, series=None, stiffnesses=None, log=print):
             raise ValueError(f"{source}: expected a results folder or a CSV file")
         for path in csvs:
             target = os.path.join(into, os.path.basename(path))
-            text, groups = merge_file(path, target, series, stiffnesses, writes.get(target))
+            text, groups = merge_file(path, target, series, stiffnesses, writes.get(target), only)
             if text is not None:  # a later source may take a file back to what it was
                 if text != read_text(target):
                     writes[target] = text
@@ -120,6 +126,18 @@ def plan(sources, into, series=None, stiffnesses=None, log=print):
             for (name, (k, suffix)), status in groups.items():
                 log(f"merge: {os.path.basename(target)} {name} {k:.0e}{suffix} ({status})".replace("e+0", "e"))
     return writes
+
+
+def groups(results, series=None, stiffnesses=None):
+    """The (series, stiffness) groups of the rows of a results folder's CSVs that are wanted: what
+    merging that folder lands, so that tables made from the campaign's root, which also holds
+    chains still running, are taken for those groups alone (land.sh)."""
+    out = set()
+    for name in sorted(os.listdir(results)):
+        if name.endswith(".csv"):
+            out |= {key(r) for r in read(os.path.join(results, name))[1]
+                    if r.get("series") and stiffness(r) and wanted(r, series, stiffnesses)}
+    return out
 
 
 def stage_jsons(results, series=None, stiffnesses=None):

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 """cluster/results_merge.py and `campaign.py merge` on small hand-made CSVs and a results folder:
 a (series, stiffness) replaced whole, the other rows kept byte for byte, the committed header and
-line ends kept, the stiffness read from k_n or the stage, --series and --stiffness, a second merge changing
+line ends kept, the stiffness read from k_n or the stage, --series, --stiffness and --groups-of (only the
+(series, stiffness) groups a results folder holds), a second merge changing
 nothing, and a bad row refused with exit 2 and nothing written. Under a second.
 Usage: test_results_merge.py SOURCE_DIR"""
 import json
@@ -127,6 +128,19 @@ class MergeCommand(unittest.TestCase):
         self.assertEqual(os.listdir(os.path.join(self.into, "C")), ["k2e6_produce.json"])
         self.assertEqual(read(os.path.join(self.into, "family.csv")), FAMILY)
         self.assertEqual(merge(self.results, "--into", self.into, "--stiffness", "stiff").returncode, 2)
+
+    def test_groups_of_takes_only_the_groups_the_results_hold(self):
+        # a table made from a root that also holds C at 2e6 (still running) and A at 2e5
+        table = write(os.path.join(self.dir.name, "matched.csv"), "series,k_n,phi\n"
+                      "A,2e5,0.1\nC,2e5,0.2\nC,2e6,0.3\n")
+        r = merge(table, "--into", self.into, "--groups-of", self.results)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(read(os.path.join(self.into, "matched.csv")), "series,k_n,phi\nC,2e5,0.2\n")
+        self.assertIn("0 file(s) changed", merge(table, "--into", self.into, "--groups-of", self.results,
+                                                 "--stiffness", "2e6").stdout)
+        r = merge(table, "--into", self.into, "--groups-of", table)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--groups-of", r.stderr)
 
     def test_a_bad_row_is_refused_and_nothing_is_written(self):
         write(os.path.join(self.results, "other.csv"), "series,stage,phi\nC,develop,0.5\n")

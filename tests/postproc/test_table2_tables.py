@@ -10,14 +10,16 @@ merges them and the campaign's results into the committed folder.
   B_yy over the box's where the campaign's record says the box took this produce's phi.
 - verdict_noise: a chain walked by its start links (not by folder name), the first window after a
   stiffness switch left out, an extension taken in, a known drift per 100 sqrt(d/g) found within
-  its error.
+  its error; a chain still running ends at its last window that landed a row (a produce, an
+  extension, a segment that arrested), and one that landed none gives no row.
 - matched: DE and ED side by side, the chute's alpha, T_wn and C fitted from a histogram of Eq. 7
   with known ones, T*_own from a rerun only where the rerun is the same trajectory.
 - temperature_budget: on tables that obey the energy balance exactly, the temperature ratio its
   three factors give closes (closure 1), with T* and with T_own.
 - land.sh, on a copy of the checkout: a root's rows replace the committed ones of their (series,
-  stiffness), whole, and nothing else changes, landing again changes nothing, and bad input (exit 2) changes
-  nothing. About 40 s (land.sh remakes the figures).
+  stiffness), whole, and nothing else changes, landing again changes nothing, a stiffness the
+  results hold no row of keeps its committed rows though the root has tables of it, and bad
+  input (exit 2) changes nothing. About 40 s (land.sh remakes the figures).
 Usage: test_table2_tables.py"""
 import csv
 import filecmp
@@ -198,13 +200,25 @@ class Tables(unittest.TestCase):
         # at the develop's stiffness no switch: the first window stays
         self.window("k2e5_relax01", 2e5, "develop", 0.0, "steady", 0.0, rng, length=100.0)
         self.window("k2e5_produce", 2e5, "k2e5_relax01", 100.0, "steady", 0.0, rng, length=100.0)
-        # an unfinished window ends the chain there: one window left after the switch, no row
-        self.window("k2e7_relax01", 2e7, "k2e6_produce", 0.0, "steady", 0.0, rng, length=100.0)
-        self.window("k2e7_relax02", 2e7, "k2e7_relax01", 100.0, "steady", 0.0, rng, length=100.0)
-        self.window("k2e7_relax03", 2e7, "k2e7_relax02", 200.0, "steady", 0.0, rng, length=100.0, finished=False)
-        self.window("k2e7_relax04", 2e7, "k2e7_relax03", 300.0, "steady", 0.0, rng, length=100.0)
+        # a chain still running (a second try's segments after the produce, one unfinished) ends at
+        # the produce, the last window that landed a row: what the row was judged on
+        self.window("k2e7_relax01", 2e7, "k2e6_produce", 0.0, "steady", 0.0, rng)
+        self.window("k2e7_relax02", 2e7, "k2e7_relax01", 50.0, "decelerating", 0.0, rng)
+        self.window("k2e7_produce", 2e7, "k2e7_relax02", 100.0, "steady", 0.0, rng)
+        self.window("k2e7_relax03", 2e7, "k2e7_produce", 150.0, "accelerating", 0.0, rng)
+        self.window("k2e7_relax04", 2e7, "k2e7_relax03", 200.0, "steady", 0.0, rng, finished=False)
+        self.window("k2e7_relax05", 2e7, "k2e7_relax04", 250.0, "steady", 0.0, rng)
+        # a chain that arrested is reported to the segment that did; one of relax segments alone is not
+        self.window("k2e8_relax01", 2e8, "k2e7_produce", 0.0, "steady", 0.0, rng)
+        self.window("k2e8_relax02", 2e8, "k2e8_relax01", 50.0, "unknown", 0.0, rng)
+        self.window("k2e8_relax03", 2e8, "k2e8_relax02", 100.0, "arrested", 0.0, rng)
+        self.window("k5e8_relax01", 5e8, "k2e8_relax03", 0.0, "steady", 0.0, rng)
+        self.window("k5e8_relax02", 5e8, "k5e8_relax01", 50.0, "steady", 0.0, rng)
+        self.window("k5e8_relax03", 5e8, "k5e8_relax02", 100.0, "steady", 0.0, rng)
         rows = {r["k_n"]: r for r in self.run_table("verdict_noise.py")}
-        self.assertEqual(sorted(rows), ["2e5", "2e6"])
+        self.assertEqual(sorted(rows), ["2e5", "2e6", "2e7", "2e8"])
+        self.assertEqual((rows["2e7"]["windows"], rows["2e7"]["verdicts"]), ("2", "decelerating steady"))
+        self.assertEqual((rows["2e8"]["windows"], rows["2e8"]["verdicts"]), ("2", "unknown arrested"))
         r = rows["2e6"]
         self.assertEqual((r["windows"], r["verdicts"], r["chain_time"]), ("3", "accelerating steady unknown", "250"))
         self.assertEqual(r["z"], "+3.0 +3.0 +3.0")
@@ -307,7 +321,8 @@ class TemperatureBudget(unittest.TestCase):
 
 
 class Land(unittest.TestCase):
-    """land.sh on a copy of the checkout and a root holding one stage of a committed row."""
+    """land.sh on a copy of the checkout, results holding a committed row and a root holding its
+    stage, and a stage of the series' 2e7 that the results have no row of (a chain still running)."""
     ROW = ("linear_frictionless_e0.8_theta23", "k2e8_produce02")  # the committed 23 deg, 2e8 row
 
     def setUp(self):
@@ -316,11 +331,17 @@ class Land(unittest.TestCase):
         copy_checkout(SOURCE, self.checkout)
         self.root, self.results = os.path.join(self.tmp.name, "root"), os.path.join(self.tmp.name, "results")
         os.makedirs(self.results)
-        write_profiles(os.path.join(self.root, "table2", *self.ROW), *flat_bed())  # T* changes by 0.1
+        family = os.path.join(TABLE2, "linear_frictionless.csv")
+        with open(os.path.join(SOURCE, family), newline="") as f:  # the row as committed: it merges unchanged
+            lines = f.read().splitlines(keepends=True)
+        with open(os.path.join(self.results, "linear_frictionless.csv"), "w", newline="") as f:
+            f.writelines([lines[0]] + [line for line in lines if line.startswith(",".join(self.ROW) + ",")])
         bulk = {"phi": value(0.58, 0.001), "coordination": value(0.5, 0.01), "B_yy": value(200.0, 10.0)}
         released = {"bulk": {"dissipation": {"released": value(0.3, 0.03), "total": value(1.0, 0.04)}}}
-        write_json(os.path.join(self.root, "table2", *self.ROW, "summary.json"),
-                   summary(2e8, bulk=bulk, energy_balance=released))
+        for stage, k in ((self.ROW[1], 2e8), ("k2e7_produce", 2e7)):
+            write_profiles(os.path.join(self.root, "table2", self.ROW[0], stage), *flat_bed())  # T* changes by 0.1
+            write_json(os.path.join(self.root, "table2", self.ROW[0], stage, "summary.json"),
+                       summary(k, bulk=bulk, energy_balance=released))
 
     def tearDown(self):
         self.tmp.cleanup()
@@ -344,7 +365,7 @@ class Land(unittest.TestCase):
 
     def test_a_root_row_replaces_its_own_and_landing_again_changes_nothing(self):
         committed = self.flatness()
-        r = self.land("--series", self.ROW[0], "--stiffness", "2e8")
+        r = self.land("--series", self.ROW[0])  # the root's 2e7 is not landed: the results have no row of it
         self.assertEqual(r.returncode, 0, r.stderr)
         changed = self.changed(SOURCE)
         self.assertIn(os.path.join(TABLE2, "profile_flatness.csv"), changed)
@@ -363,7 +384,7 @@ class Land(unittest.TestCase):
         self.assertEqual(released, [("k2e8_produce02", "0.300")])
         once = os.path.join(self.tmp.name, "once")
         copy_checkout(self.checkout, once)
-        self.assertEqual(self.land("--series", self.ROW[0], "--stiffness", "2e8").returncode, 0)
+        self.assertEqual(self.land().returncode, 0)
         self.assertEqual(self.changed(once), [])
 
     def test_another_series_or_stiffness_leaves_the_row(self):

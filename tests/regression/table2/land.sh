@@ -2,11 +2,11 @@
 # SPDX-License-Identifier: MIT
 # Lands a campaign's results here: its --results folder merged in (cluster/campaign.py merge), the
 # CSVs made from its root (matched, profile_flatness, released, verdict_noise) merged in for the
-# same series and stiffnesses, then temperature_budget.csv and the claims and figures
-# (postproc/reproduce.py) made again from what is committed.
+# (series, stiffness) groups that RESULTS holds rows of, then temperature_budget.csv and the
+# claims and figures (postproc/reproduce.py) made again from what is committed.
 #   land.sh ROOT RESULTS [--series GLOB]... [--stiffness K]...
-# Give the series (and stiffnesses) that ROOT holds whole: a root whose chain of a stiffness is
-# shorter than the committed one's would replace a whole row with a part (README.md).
+# A chain still running in ROOT at a stiffness RESULTS has no row for leaves that stiffness's
+# committed rows as they are; verdict_noise.py ends a chain at its last landed window.
 set -euo pipefail
 (($# >= 2)) || { echo "usage: land.sh ROOT RESULTS [--series GLOB]... [--stiffness K]..." >&2; exit 2; }
 root=$1 results=$2
@@ -20,7 +20,7 @@ trap 'rm -rf "$made"' EXIT
 for script in matched profile_flatness released verdict_noise; do  # matched.py reads the json just merged
   /usr/bin/python3 "$here/$script.py" "$root" > "$made/$script.csv"
 done
-/usr/bin/python3 "$checkout/cluster/campaign.py" merge "$made"/*.csv "$@"
+/usr/bin/python3 "$checkout/cluster/campaign.py" merge "$made"/*.csv --groups-of "$results" "$@"
 /usr/bin/python3 "$here/temperature_budget.py" > "$made/temperature_budget.csv"
 mv "$made/temperature_budget.csv" "$here/temperature_budget.csv"
 /usr/bin/python3 "$checkout/postproc/reproduce.py" | tail -1

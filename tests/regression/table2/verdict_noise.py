@@ -3,8 +3,8 @@
 """Are the flow-state verdicts' drift errors honest over a chain of consecutive windows?
 For each (series, k_n) of the raw campaign, the chain campaign.py judges a produce by: the relax
 segments (less the first after a stiffness switch, which holds the relaxation), the produce and
-its extension (k<K>_extend, the second production after an `unknown` chain), as far as they are
-finished, through cluster/chain_drift.py (the windows' kinetic-energy drifts
+its extension (k<K>_extend, the second production after an `unknown` chain), up to its last
+finished window that landed a row, through cluster/chain_drift.py (the windows' kinetic-energy drifts
 z = slope/err, their sign changes, the chain's drift per 100 sqrt(d/g) from chunk means, and its
 verdict against the list's tolerance of 0.1 per 100; and whether the windows' 4-block errors of
 phi, B_yy and T* hold across windows: error_ratio). One CSV row per chain of at least two
@@ -26,8 +26,10 @@ import numpy as np  # noqa: E402
 
 
 def windows(series_dir, k, suffix=""):
-    """The chain at stiffness k in time order, up to the first window not finished
-    (chain_drift.window: None): from relax01, each next window the one started from the last
+    """The chain at stiffness k in time order, up to its last window that landed a row (a
+    produce, an extension, or a segment that arrested) before the first window not finished
+    (chain_drift.window: None), so that a chain still running reports what its row was judged
+    on, not a part of what comes next: from relax01, each next window the one started from the last
     one's checkpoint (relax segments, a produce, and after a produce whose chain was not bounded
     campaign.py's relax segments and produce of the next try, or after a last try's `unknown`
     chain its extension)."""
@@ -40,7 +42,7 @@ def windows(series_dir, k, suffix=""):
             # the folder it started from, by its name when it was made (aside folders took a suffix later)
             parent = os.path.basename(os.path.dirname(summary.get("start", "").removeprefix("initial ")))
             stages[parent] = (d, summary)
-    out = []
+    out, landed = [], 0
     name = os.path.basename(next((d for d, _ in stages.values() if d.endswith(f"_relax01{suffix}")), ""))
     step = next(((d, s) for d, s in stages.values() if os.path.basename(d) == name), None)
     while step:
@@ -49,8 +51,10 @@ def windows(series_dir, k, suffix=""):
         if w is None:
             break
         out.append((summary.get("flow_state", ""), w, summary["bulk"]))
+        if not own.match(os.path.basename(d))[1].startswith("relax") or summary.get("flow_state") == "arrested":
+            landed = len(out)
         step = stages.get(os.path.basename(d)[: len(os.path.basename(d)) - len(suffix)])
-    return out
+    return out[:landed]
 
 
 def error_ratio(bulks, name):
