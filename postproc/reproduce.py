@@ -146,6 +146,16 @@ def limit_table(de, ed, scan=()):
 
 
 # ---------------------------------------------------------------- the paper's claims, checked
+def bound_verdict(changes, bound):
+    """The verdict on "each change is within the bound" from (change, error) pairs: "agrees"
+    where every |change| is below it, "agrees within 2σ" where some exceeds it by less than
+    twice its error (a NaN error counts as none), "disagrees" where one exceeds it by more."""
+    err = lambda e: e if math.isfinite(e) else 0.0  # noqa: E731
+    if all(abs(c) < bound for c, _ in changes):
+        return "agrees"
+    return "agrees within 2σ" if all(abs(c) < bound + 2 * err(e) for c, e in changes) else "disagrees"
+
+
 def fmt(x, err=None, digits=4):
     if not math.isfinite(x):
         return "–"
@@ -391,17 +401,18 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
     # flow (a drifting production's B is the flow's at that moment only).
     for every in by_series.values():
         rows = [r for r in every if stands(r)]
-        changes = []
+        changes = []  # (change per decade, its error from the two rows' 4-block errors)
         for a, b in zip(rows, rows[1:]):
             decades = math.log10(float(b["k_n"]) / float(a["k_n"]))
-            changes.append((get(b, "B_yy")[0] / get(a, "B_yy")[0] - 1) / decades)
+            (ba, ea), (bb, eb) = get(a, "B_yy"), get(b, "B_yy")
+            changes.append(((bb / ba - 1) / decades, bb / ba * math.hypot(ea / ba, eb / bb) / decades))
         if changes:
             left = [r for r in every if not stands(r)]
             out.append((f"Bagnold coefficients change < 10 % per decade of k ({series_label(rows[0])})", "< 10 %",
-                        "B_yy: " + ", ".join(f"{100 * c:+.0f} %" for c in changes) + " between k = "
+                        "B_yy: " + ", ".join(f"{100 * c:+.0f} ± {100 * e:.0f} %" for c, e in changes) + " between k = "
                         + ", ".join(f"{float(r['k_n']):g}" for r in rows) + " (" + "; ".join(state(r) for r in rows) + ")"
                         + ("; left out: " + "; ".join(f"{float(r['k_n']):g} ({state(r)})" for r in left) if left else ""),
-                        "agrees" if all(abs(c) < 0.1 for c in changes) else "disagrees"))
+                        bound_verdict(changes, 0.1)))
     # phi at 23 deg, e_n = 0.8, 2e8.
     for r in de:
         if math.isclose(float(r["theta_deg"]), 23) and math.isclose(float(r["e_n"]), 0.8) and float(r["k_n"]) >= 2e8:
@@ -485,17 +496,23 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                         "ED/Eq. 6: " + ", ".join(f"{r:.2f}" for _, r, _ in ratios),
                         "agrees" if all(abs(r - 1) < max(0.05, 2 * e) for _, r, e in ratios) else "disagrees"))
     # T* and D* flat in height (Sec. IV, Fig. 12), read as: the straight line through the bulk's
-    # bins changes by less than 10 % of the mean across the bulk.
+    # bins changes by less than 10 % of the mean across the bulk. The error is the larger of the
+    # bins' scatter about the line and, where the root held the stiffness's chain, the change's
+    # scatter from window to window (profile_flatness.py); the bins' alone is a lower bound.
     for f in flatness:
         r = next((r for r in de if r["series"] == f["series"] and r["stage"] == f["stage"]), None)
         if not r:
             continue
-        change = {k: (number(f, f"{k}.change"), number(f, f"{k}.change_err")) for k in ("T_star", "D_star", "phi")}
+        change = {k: (number(f, f"{k}.change"), max(number(f, f"{k}.change_err"), number(f, f"{k}.change_scatter")
+                                                    if math.isfinite(number(f, f"{k}.change_scatter")) else 0.0))
+                  for k in ("T_star", "D_star", "phi")}
+        windows = math.isfinite(number(f, "T_star.change_scatter"))
         out.append((f"T* and D* flat in height ({series_label(r)}, k = {float(r['k_n']):g})",
                     "flat (Fig. 12)", "change across the bulk: " + ", ".join(
                         f"{k} {100 * c:+.0f} ± {100 * e:.0f} %" for k, (c, e) in change.items() if k != "phi")
-                    + f"; φ {change['phi'][0]:+.4f} ({state(r)})",
-                    "agrees" if all(abs(change[k][0]) < 0.1 for k in ("T_star", "D_star")) else "disagrees"))
+                    + (f" (errors with the scatter over {f['chain_windows']} windows)" if windows
+                       else " (errors from the bins alone: lower bounds)")
+                    + f"; φ {change['phi'][0]:+.4f} ({state(r)})", bound_verdict([change["T_star"], change["D_star"]], 0.1)))
         # "The coordination number within the bulk ... varies by about 15 %" (Sec. III A), read as: its
         # line changes by at most twice that across the bulk. Beside it, its two factors: the
         # collision frequency and the mean contact time (coordination / collision frequency).
@@ -506,7 +523,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                         f"{100 * c:+.0f} ± {100 * c_err:.0f} %; collision frequency "
                         f"{100 * number(f, 'collision_frequency.change'):+.0f} %, contact time "
                         f"{100 * number(f, 'contact_time.change'):+.0f} ± {100 * number(f, 'contact_time.change_err'):.0f} %",
-                        "agrees" if abs(c) <= 0.3 else "disagrees"))
+                        bound_verdict([(c, c_err)], 0.3)))
     # e_n = 0.9 without friction accelerates without bound (Sec. II): every segment after the
     # start-up accelerating.
     for series in sorted({r["series"] for r in accelerating}):

@@ -4,7 +4,8 @@
 comes back from four exact points, the claims table is written between the document's markers and
 nowhere else, the force ratio is judged both as defined and over all particles, and the chute's
 tan(theta) is judged against a shear-box mu(phi) line of known slope; the momentum balance fires on a
-row 3 % off and not on rows within their errors."""
+row 3 % off and not on rows within their errors; the bounds on changes (flatness, coordination,
+Bagnold coefficients per decade) agree, agree within 2σ or disagree by the change and its error."""
 import math
 import os
 import sys
@@ -288,7 +289,16 @@ class Reproduce(unittest.TestCase):
                  "D_star.change": "-0.43", "D_star.change_err": "0.07", "phi.change": "-0.003", "phi.change_err": "0.003"}]
         lines = [c for c in reproduce.claims(rows, [], (), flat) if c[0].startswith("T* and D* flat")]
         self.assertEqual([c[3] for c in lines], ["agrees", "disagrees"])
-        self.assertIn("D_star -43 ± 7 %", lines[1][2])
+        self.assertIn("D_star -43 ± 7 % (errors from the bins alone: lower bounds)", lines[1][2])
+        # 12 % is beyond the bound by less than 2 errors; 15 % by more, until the windows' scatter is the error
+        flat[0]["T_star.change"] = "0.12"
+        flat[1].update({"T_star.change": "0.15", "D_star.change": "0.0"})
+        lines = [c for c in reproduce.claims(rows, [], (), flat) if c[0].startswith("T* and D* flat")]
+        self.assertEqual([c[3] for c in lines], ["agrees within 2σ", "disagrees"])
+        flat[1].update({"chain_windows": "7", "T_star.change_scatter": "0.05", "D_star.change_scatter": "0.01"})
+        line = [c for c in reproduce.claims(rows, [], (), flat) if c[0].startswith("T* and D* flat")][1]
+        self.assertEqual(line[3], "agrees within 2σ")
+        self.assertIn("T_star +15 ± 5 %, D_star +0 ± 7 % (errors with the scatter over 7 windows)", line[2])
         flat[0].update({"coordination.change": "-0.12", "coordination.change_err": "0.02", "collision_frequency.change": "-0.1",
                         "contact_time.change": "-0.02", "contact_time.change_err": "0.02"})
         flat[1].update({"coordination.change": "-0.75", "coordination.change_err": "0.05", "collision_frequency.change": "-0.5",
@@ -296,6 +306,16 @@ class Reproduce(unittest.TestCase):
         lines = [c for c in reproduce.claims(rows, [], (), flat) if c[0].startswith("coordination varies")]
         self.assertEqual([c[3] for c in lines], ["agrees", "disagrees"])
         self.assertEqual(lines[1][2], "-75 ± 5 %; collision frequency -50 %, contact time -30 ± 2 %")
+
+    def test_bagnold_coefficients_per_decade_judged_within_their_errors(self):
+        def line(b_yy, err):
+            rows = [row(k, B_yy=(b, err)) for k, b in zip(KS[:3], b_yy)]
+            return [c for c in reproduce.claims(rows, []) if c[0].startswith("Bagnold coefficients")][0]
+        self.assertEqual(line([300.0, 315.0, 330.0], 1.0)[3], "agrees")
+        c = line([300.0, 315.0, 345.0], 1.0)  # +5 %, then +9.5 ± 0.5 %: within the bound
+        self.assertEqual((c[2].split(" between")[0], c[3]), ("B_yy: +5 ± 0 %, +10 ± 0 %", "agrees"))
+        self.assertEqual(line([300.0, 315.0, 350.0], 1.0)[3], "disagrees")  # +11.1 ± 0.5 %
+        self.assertEqual(line([300.0, 315.0, 350.0], 6.0)[3], "agrees within 2σ")  # +11.1 ± 2.7 %
 
     def test_shear_box_collision_frequency_against_eq6(self):
         sys.path.insert(0, os.path.join(HERE, "..", "..", "postproc"))

@@ -5,7 +5,8 @@ verdict_noise.py, matched.py), each on a synthetic root with a known answer, and
 merges them and the campaign's results into the committed folder.
 - profile_flatness: a linear T* changes across the bulk by its slope times the span over its mean,
   with no error; a flat D* and phi do not change; the error of a line with scatter is the
-  least-squares one (numpy's own fit); only finished produces and extensions count.
+  least-squares one (numpy's own fit); only finished produces and extensions count; the change's
+  scatter over the chain's windows is their standard deviation.
 - released: the released share of the bulk dissipation with its propagated error, and the chute's
   B_yy over the box's where the campaign's record says the box took this produce's phi.
 - verdict_noise: a chain walked by its start links (not by folder name), the first window after a
@@ -146,6 +147,26 @@ class Tables(unittest.TestCase):
         self.assertAlmostEqual(float(r["T_star.change"]), slope * 25 / t_star.mean(), delta=1e-12)
         self.assertAlmostEqual(float(r["T_star.change_err"]), np.sqrt(cov[0, 0]) * 25 / t_star.mean(), delta=1e-12)
         self.assertGreater(float(r["T_star.change_err"]), 0.005)
+
+    def test_the_change_scatter_over_the_chain_of_windows(self):
+        """T = 1 + a (y - 18): T* changes by 25 a across the bulk, D* by nothing; the chain at 2e6
+        without its first window (after the switch) changes by 0.10, 0.05, 0.15: deviation 0.05."""
+        y, profiles = flat_bed()
+        write_json(os.path.join(self.series, "develop", "summary.json"), summary(2e5, start="pour"))
+        parent = "k2e5_produce"
+        for stage, a in (("k2e6_relax01", 0.02), ("k2e6_relax02", 0.004), ("k2e6_relax03", 0.002), ("k2e6_produce", 0.006)):
+            t = 1.0 + a * (y - 18.0)
+            start = f"initial {os.path.join(self.series, parent, 'checkpoint.h5')}"
+            write_profiles(os.path.join(self.series, stage), y, dict(profiles, T=t, D=3.0 * t ** 1.5),
+                           series={"time": np.arange(0.0, 50.0, 0.05), "kinetic_energy": np.ones(1000)})
+            write_json(os.path.join(self.series, stage, "summary.json"),
+                       summary(2e6, start=start, drifts={"kinetic_energy": {"slope": 0.0, "err": 1e-3}}))
+            parent = stage
+        r = self.run_table("profile_flatness.py")[0]
+        self.assertEqual((r["stage"], r["chain_windows"]), ("k2e6_produce", "3"))
+        self.assertAlmostEqual(float(r["T_star.change"]), 0.15, delta=1e-12)
+        self.assertAlmostEqual(float(r["T_star.change_scatter"]), 0.05, delta=1e-12)
+        self.assertAlmostEqual(float(r["D_star.change_scatter"]), 0.0, delta=1e-12)
 
     # ------------------------------------------------------------------ released.py
     def chute(self, stage, k_n, released, total, b_yy, **kw):

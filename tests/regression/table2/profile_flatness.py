@@ -7,8 +7,12 @@ contacts, the coordination is the collision frequency times the contact time)?
 For each finished produce's (and extension's) profiles.h5 below ROOT/table2: the bins of the
 bulk, a straight line fitted to each profile against height, and its change across the bulk
 relative to the profile's mean, with the least-squares standard error from the scatter of the
-bins about the line (neighbouring bins are correlated a little: the error is a lower bound). One
-CSV row per produce on stdout.
+bins about the line (neighbouring bins are correlated a little: the error is a lower bound). Beside
+it, where the root holds the stiffness's chain (verdict_noise.judged: its relax windows, produce
+and extension, three or more), the scatter of the T* and D* changes from window to window (their
+standard deviation): what one window's change varies by in the flow, an error of the row's change
+that the bins' scatter does not see (its windows are half the produce's length or equal to it:
+an upper estimate where the windows are independent). One CSV row per produce on stdout.
   profile_flatness.py [ROOT] [--bulk LO HI] > profile_flatness.csv      (ROOT: /work/campaign)"""
 import argparse
 import csv
@@ -22,6 +26,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "cluster"))
 from campaign import finished  # noqa: E402  (the campaign's own rule: a run that reached its steps)
+from verdict_noise import judged  # noqa: E402
 
 PROFILES = ("T", "D", "gammadot", "phi", "coordination", "collision_frequency")
 
@@ -37,6 +42,28 @@ def line_change(y, x):
     return coef[1] * span / coef[0], slope_err * span / abs(coef[0])
 
 
+def bulk_profiles(path, bulk):
+    """(heights, T*, D* and the other profiles in the bulk) of a profiles.h5 (m = d = 1)."""
+    with h5py.File(path, "r") as f:
+        y = f["y"][:]
+        inside = (y >= bulk[0]) & (y <= bulk[1])
+        prof = {name: f[name][:][inside] for name in PROFILES}
+    return y[inside], prof["T"] / prof["gammadot"]**2, prof["D"] / prof["T"]**1.5, prof
+
+
+def scatter(series_dir, k, bulk):
+    """(number of windows, standard deviation of the T* change, of the D* change) over the
+    stiffness's chain; None for the deviations under three windows."""
+    changes = []
+    for _, _, _, d in judged(series_dir, k):
+        if os.path.isfile(os.path.join(d, "profiles.h5")):
+            y, t_star, d_star, _ = bulk_profiles(os.path.join(d, "profiles.h5"), bulk)
+            changes.append((line_change(y, t_star)[0], line_change(y, d_star)[0]))
+    if len(changes) < 3:
+        return len(changes), None, None
+    return (len(changes), *np.std(changes, axis=0, ddof=1))
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("root", nargs="?", default="/work/campaign")
@@ -46,24 +73,22 @@ def main():
     w.writerow(["series", "stage", "bins", "T_star.mean", "T_star.change", "T_star.change_err",
                 "D_star.mean", "D_star.change", "D_star.change_err", "phi.mean", "phi.change", "phi.change_err",
                 "coordination.mean", "coordination.change", "coordination.change_err", "collision_frequency.change",
-                "collision_frequency.change_err", "contact_time.change", "contact_time.change_err"])
+                "collision_frequency.change_err", "contact_time.change", "contact_time.change_err",
+                "chain_windows", "T_star.change_scatter", "D_star.change_scatter"])
     for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_*", "profiles.h5"))):
         if not re.search(r"_(produce([0-9][0-9])?|extend)$", os.path.dirname(path)):  # not a folder moved aside
             continue
         if not finished(os.path.dirname(path)):  # a stopped run's profiles are its checkpoint's, part of a window
             continue
-        with h5py.File(path, "r") as f:
-            y = f["y"][:]
-            inside = (y >= a.bulk[0]) & (y <= a.bulk[1])
-            prof = {name: f[name][:][inside] for name in PROFILES}
-        y = y[inside]
-        t_star, d_star = prof["T"] / prof["gammadot"]**2, prof["D"] / prof["T"]**1.5  # m = d = 1
+        y, t_star, d_star, prof = bulk_profiles(path, a.bulk)
         c, nu = prof["coordination"], prof["collision_frequency"]
         stage = os.path.basename(os.path.dirname(path))
-        series = os.path.basename(os.path.dirname(os.path.dirname(path)))
-        w.writerow([series, stage, len(y), t_star.mean(), *line_change(y, t_star), d_star.mean(), *line_change(y, d_star),
-                    prof["phi"].mean(), *line_change(y, prof["phi"]), c.mean(), *line_change(y, c), *line_change(y, nu),
-                    *line_change(y, c / nu)])
+        series_dir = os.path.dirname(os.path.dirname(path))
+        windows, t_scatter, d_scatter = scatter(series_dir, re.match(r"k(.+?)_", stage)[1], a.bulk)
+        w.writerow([os.path.basename(series_dir), stage, len(y), t_star.mean(), *line_change(y, t_star), d_star.mean(),
+                    *line_change(y, d_star), prof["phi"].mean(), *line_change(y, prof["phi"]), c.mean(), *line_change(y, c),
+                    *line_change(y, nu), *line_change(y, c / nu), windows,
+                    *("" if x is None else x for x in (t_scatter, d_scatter))])
 
 
 if __name__ == "__main__":

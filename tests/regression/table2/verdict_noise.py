@@ -50,11 +50,24 @@ def windows(series_dir, k, suffix=""):
         w = chain_drift.window(d)
         if w is None:
             break
-        out.append((summary.get("flow_state", ""), w, summary["bulk"]))
+        out.append((summary.get("flow_state", ""), w, summary["bulk"], d))
         if not own.match(os.path.basename(d))[1].startswith("relax") or summary.get("flow_state") == "arrested":
             landed = len(out)
         step = stages.get(os.path.basename(d)[: len(os.path.basename(d)) - len(suffix)])
     return out[:landed]
+
+
+def judged(series_dir, k, suffix=""):
+    """windows(), less the first after a stiffness switch (it holds the relaxation): the chain as
+    the campaign judges a produce by, at the develop's stiffness every window; empty without the
+    develop's summary (which says where the switch is)."""
+    try:
+        with open(os.path.join(series_dir, "develop", "summary.json")) as f:
+            first = float(json.load(f)["scene"]["contact"]["k_n"])
+    except FileNotFoundError:
+        return []
+    chain = windows(series_dir, k, suffix)
+    return chain if float(k) == first else chain[1:]
 
 
 def error_ratio(bulks, name):
@@ -84,23 +97,19 @@ def main():
                   for d in glob.glob(os.path.join(series_dir, f"k*_relax01{suffix}"))}
             if not ks:
                 continue
-            with open(os.path.join(series_dir, "develop", "summary.json")) as f:
-                first = float(json.load(f)["scene"]["contact"]["k_n"])  # the develop's stiffness: no switch
             for k in sorted(ks, key=float):
-                chain = windows(series_dir, k, suffix)
-                if float(k) != first:
-                    chain = chain[1:]  # the first window after the switch holds the relaxation
-                c = chain_drift.chain_stats([w for _, w, _ in chain], a.chunk)
+                chain = judged(series_dir, k, suffix)
+                c = chain_drift.chain_stats([w for _, w, _, _ in chain], a.chunk)
                 if c is None or len(chain) < 2:
                     continue
-                w.writerow([os.path.basename(series_dir), k + suffix, c["windows"], " ".join(v for v, _, _ in chain),
+                w.writerow([os.path.basename(series_dir), k + suffix, c["windows"], " ".join(v for v, _, _, _ in chain),
                             " ".join("-" if v is None else f"{v:+.1f}" for v in c["z"]),
                             "" if c["rms_z"] is None else f"{c['rms_z']:.2f}", c["sign_changes"],
                             f"{c['time']:.0f}", f"{c['chunk']:g}", c["chunks"], f"{c['chunk_scatter']:.4f}",
                             f"{c['chunk_rho']:.2f}", f"{c['drift_per_100']:+.4f}", f"{c['drift_per_100_err']:.4f}",
                             chain_drift.verdict(c, 0.1)] +
                            ["" if r is None else f"{r:.2f}"
-                            for r in (error_ratio([b for _, _, b in chain], n) for n in ("phi", "B_yy", "T_star"))])
+                            for r in (error_ratio([b for _, _, b, _ in chain], n) for n in ("phi", "B_yy", "T_star"))])
 
 if __name__ == "__main__":
     main()
