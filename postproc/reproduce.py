@@ -146,14 +146,27 @@ def limit_table(de, ed, scan=()):
 
 
 # ---------------------------------------------------------------- the paper's claims, checked
-def bound_verdict(changes, bound):
-    """The verdict on "each change is within the bound" from (change, error) pairs: "agrees"
-    where every |change| is below it, "agrees within 2σ" where some exceeds it by less than
-    twice its error (a NaN error counts as none), "disagrees" where one exceeds it by more."""
+def below(pairs, bound):
+    """The verdict on "each value is below the bound" from (value, error) pairs: "agrees" where
+    every value is, "agrees within 2σ" where some exceeds it by less than twice its error (a NaN
+    error counts as none), "disagrees" where one exceeds it by more."""
     err = lambda e: e if math.isfinite(e) else 0.0  # noqa: E731
-    if all(abs(c) < bound for c, _ in changes):
+    if all(v < bound for v, _ in pairs):
         return "agrees"
-    return "agrees within 2σ" if all(abs(c) < bound + 2 * err(e) for c, e in changes) else "disagrees"
+    return "agrees within 2σ" if all(v < bound + 2 * err(e) for v, e in pairs) else "disagrees"
+
+
+def within(changes, bound):
+    """below() for |change| < bound."""
+    return below([(abs(c), e) for c, e in changes], bound)
+
+
+def ratio(a, b):
+    """a / b of two (mean, error) pairs, with the error of independent errors in quadrature (a
+    NaN error counts as none)."""
+    rel = lambda m, e: e / m if math.isfinite(e) else 0.0  # noqa: E731
+    value = a[0] / b[0]
+    return value, abs(value) * math.hypot(rel(*a), rel(*b))
 
 
 def fmt(x, err=None, digits=4):
@@ -307,9 +320,11 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                         trend))
         last = rows[-1]
         if float(last["k_n"]) >= 2e8:
-            value = get(last, "coordination")[0]
-            out.append((f"coordination < 1 at 2e8 except 21° ({series_label(last)})", "< 1 (θ ≥ 22°)", fmt(value),
-                        "agrees" if (value < 1) == (float(last["theta_deg"]) >= 22) else "disagrees"))
+            value, err = get(last, "coordination")
+            # below 1 from 22 deg up; at 21 deg not: its distance from 1 then counts the other way
+            verdict = below([(value, err)], 1.0) if float(last["theta_deg"]) >= 22 else below([(-value, err)], -1.0)
+            out.append((f"coordination < 1 at 2e8 except 21° ({series_label(last)})", "< 1 (θ ≥ 22°)",
+                        fmt(value, err), verdict))
     # Z_n against k (Figs. 25-27): Z_0 rises and every Z_n>=1 falls with k for theta >= 22.
     for rows in by_series.values():
         if len(rows) < 2:
@@ -341,7 +356,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
         if float(r["k_n"]) >= 2e8 and float(r["theta_deg"]) > 21:
             (z2, e2), (z3, e3) = get(r, "Z.2"), get(r, "Z.3")
             out.append((f"two or more contacts < 0.15 at 2e8 ({series_label(r)})", "< 0.15 (θ > 21°)",
-                        fmt(z2 + z3, math.hypot(e2, e3), 3), "agrees" if z2 + z3 < 0.15 else "disagrees"))
+                        fmt(z2 + z3, math.hypot(e2, e3), 3), below([(z2 + z3, math.hypot(e2, e3))], 0.15)))
     # Force ratio and cosine, as defined and as the paper's magnitudes read (Figs. 5-10: every model).
     for r in list(de) + list(frictional):
         fr, fr_err = get(r, "force_ratio")
@@ -358,27 +373,32 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                     f"{fmt(cos, None, 3)} over ≥ 2 contacts; {fmt(cos * multi, None, 3)} over all",
                     "agrees over all particles" if -0.25 < cos * multi < 0 else "disagrees"))
     # Q6, spin, normal stresses.
-    q6 = [get(r, "q6")[0] for r in de]
+    q6 = [get(r, "q6") for r in de]
     if q6:
         # Beside it, the shear boxes at the chutes' phi: random sheared hard spheres, the paper's
         # reference for a random state, read by the same Eq. 3 (over collision normals).
         boxes = [q for q in (number(r, "bulk.q6.mean") for r in ed) if math.isfinite(q)]
         beside = f"; the shear box at the chutes' φ: {min(boxes):.4f} – {max(boxes):.4f} over {len(boxes)}" if boxes else ""
+        verdict = below(q6, 0.025)
         out.append(("Q6 < 0.025 (random state)", "< 0.025",
-                    f"{min(q6):.4f} – {max(q6):.4f} over {len(q6)} runs" + beside,
-                    "agrees" if max(q6) < 0.025 else f"disagrees in {sum(q > 0.025 for q in q6)} runs"))
+                    f"{min(q for q, _ in q6):.4f} – {max(q for q, _ in q6):.4f} over {len(q6)} runs" + beside,
+                    verdict + (f" in {sum(below([x], 0.025) == 'disagrees' for x in q6)} runs"
+                               if verdict == "disagrees" else "")))
     # Fig. 15: <v_i^2>/T and I<w_i^2>/T "vary in a small range of 0.9-1.1 for both the event-driven
     # and the DE simulations"; the flow direction holds the most translational energy, the vorticity
     # direction the most rotational.
     parts = ("u_x", "u_y", "u_z", "omega_x", "omega_y", "omega_z")
     for who, rows in (("DE", de), ("ED", ed)):
         a = [[number(r, f"bulk.anisotropy.{p}.mean") for p in parts] for r in rows]
+        a_err = [[number(r, f"bulk.anisotropy.{p}.err") for p in parts] for r, x in zip(rows, a)
+                 if all(math.isfinite(v) for v in x)]
         a = [x for x in a if all(math.isfinite(v) for v in x)]
         if not a:
             continue
         low, high = min(min(x) for x in a), max(max(x) for x in a)
         out.append((f"energy components 0.9–1.1 of T ({who}; Fig. 15)", "0.9–1.1 (DE and ED)",
-                    f"{low:.2f} – {high:.2f} over {len(a)} runs", "agrees" if low >= 0.9 and high <= 1.1 else "disagrees"))
+                    f"{low:.2f} – {high:.2f} over {len(a)} runs",
+                    within([(v - 1, e) for x, xe in zip(a, a_err) for v, e in zip(x, xe)], 0.1)))
         ordered = sum(x[0] > max(x[1:3]) and x[5] > max(x[3:5]) for x in a)
         out.append((f"most translational energy along the flow, most rotational along the vorticity ({who}; Fig. 15)",
                     "u_x and ω_z the largest", f"in {ordered} of {len(a)} runs",
@@ -412,7 +432,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                         "B_yy: " + ", ".join(f"{100 * c:+.0f} ± {100 * e:.0f} %" for c, e in changes) + " between k = "
                         + ", ".join(f"{float(r['k_n']):g}" for r in rows) + " (" + "; ".join(state(r) for r in rows) + ")"
                         + ("; left out: " + "; ".join(f"{float(r['k_n']):g} ({state(r)})" for r in left) if left else ""),
-                        bound_verdict(changes, 0.1)))
+                        within(changes, 0.1)))
     # phi at 23 deg, e_n = 0.8, 2e8.
     for r in de:
         if math.isclose(float(r["theta_deg"]), 23) and math.isclose(float(r["e_n"]), 0.8) and float(r["k_n"]) >= 2e8:
@@ -431,19 +451,21 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                         "quantitative agreement", f"the shear box: {e['flow_state']} (no sheared hard-sphere state); "
                         f"the chute: coordination {fmt(get(chute, 'coordination')[0], None, 3)}", "ED fails"))
             continue
-        ratios = {key: get(chute, key)[0] / get(e, key)[0] for key in ("T_star", "B_yy", "B_xy", "nu_star")}
+        ratios = {key: ratio(get(chute, key), get(e, key)) for key in ("T_star", "B_yy", "B_xy", "nu_star")}
         # The chute's T* holds the motion of each bin as a whole from sample to sample, which
         # grows as the chute shrinks (finite_size/README.md); T*_own leaves it out, and the box's
         # T*_own the same motion of its layers. Judged on T*_own where the chute has it: against
         # the box's own where the box has it too, else against the box's T*; T* shown beside it.
         m = next((m for m in matched if same_row(m, e)), {})
-        own, box_own = number(m, "de.T_star_own"), number(m, "ed.T_star_own")
-        if math.isfinite(own):
-            ratios = {"T_star_own": own / (box_own if math.isfinite(box_own) else get(e, "T_star")[0]), **ratios}
-        judged = [v for k, v in ratios.items() if k != "T_star" or not math.isfinite(own)]
+        own = number(m, "de.T_star_own"), number(m, "de.T_star_own.err")
+        box_own = number(m, "ed.T_star_own"), number(m, "ed.T_star_own.err")
+        if math.isfinite(own[0]):
+            ratios = {"T_star_own": ratio(own, box_own if math.isfinite(box_own[0]) else get(e, "T_star")), **ratios}
+        judged = [(v - 1, err) for k, (v, err) in ratios.items() if k != "T_star" or not math.isfinite(own[0])]
         out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
-                    "quantitative agreement", "DE/ED: " + ", ".join(f"{k} {v:.2f}" for k, v in ratios.items()),
-                    "agrees" if all(abs(v - 1) < 0.1 for v in judged) else "disagrees"))
+                    "quantitative agreement (within 10 %)",
+                    "DE/ED: " + ", ".join(f"{k} {v:.2f} ± {err:.2f}" for k, (v, err) in ratios.items()),
+                    within(judged, 0.1)))
     # The paper's question: do the soft chutes tend to the hard-particle flow as k grows? The
     # k-series' x_inf against the hard-particle chute (the shear box where mu = tan(theta)).
     limits = limit_table(de, ed, scan)
@@ -512,7 +534,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                         f"{k} {100 * c:+.0f} ± {100 * e:.0f} %" for k, (c, e) in change.items() if k != "phi")
                     + (f" (errors with the scatter over {f['chain_windows']} windows)" if windows
                        else " (errors from the bins alone: lower bounds)")
-                    + f"; φ {change['phi'][0]:+.4f} ({state(r)})", bound_verdict([change["T_star"], change["D_star"]], 0.1)))
+                    + f"; φ {change['phi'][0]:+.4f} ({state(r)})", within([change["T_star"], change["D_star"]], 0.1)))
         # "The coordination number within the bulk ... varies by about 15 %" (Sec. III A), read as: its
         # line changes by at most twice that across the bulk. Beside it, its two factors: the
         # collision frequency and the mean contact time (coordination / collision frequency).
@@ -523,7 +545,7 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
                         f"{100 * c:+.0f} ± {100 * c_err:.0f} %; collision frequency "
                         f"{100 * number(f, 'collision_frequency.change'):+.0f} %, contact time "
                         f"{100 * number(f, 'contact_time.change'):+.0f} ± {100 * number(f, 'contact_time.change_err'):.0f} %",
-                        bound_verdict([(c, c_err)], 0.3)))
+                        within([(c, c_err)], 0.3)))
     # e_n = 0.9 without friction accelerates without bound (Sec. II): every segment after the
     # start-up accelerating.
     for series in sorted({r["series"] for r in accelerating}):
@@ -551,10 +573,10 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
            for r in list(de) + list(frictional) for t in [math.tan(math.radians(number(r, "theta_deg")))]]
     mom = [m for m in mom if math.isfinite(m[0]) and m[1] > 0]
     if mom:
-        within = sum(abs(d) <= 2 * e for d, e in mom)
+        in_2sigma = sum(abs(d) <= 2 * e for d, e in mom)
         out.append(("momentum balance of the bulk (−σ_xy/σ_yy = tan θ)", "(Eqs. 1–2)",
                     f"{100 * min(d for d, _ in mom):+.2f} % – {100 * max(d for d, _ in mom):+.2f} % of tan θ over "
-                    f"{len(mom)} rows, {within} within 2σ, largest {max(abs(d) / e for d, e in mom):.1f}σ",
+                    f"{len(mom)} rows, {in_2sigma} within 2σ, largest {max(abs(d) / e for d, e in mom):.1f}σ",
                     "holds within 1 % + 2σ" if all(abs(d) < 0.01 + 2 * e for d, e in mom) else "does not hold"))
     return out
 

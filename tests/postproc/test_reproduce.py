@@ -5,7 +5,8 @@ comes back from four exact points, the claims table is written between the docum
 nowhere else, the force ratio is judged both as defined and over all particles, and the chute's
 tan(theta) is judged against a shear-box mu(phi) line of known slope; the momentum balance fires on a
 row 3 % off and not on rows within their errors; the bounds on changes (flatness, coordination,
-Bagnold coefficients per decade) agree, agree within 2σ or disagree by the change and its error."""
+Bagnold coefficients per decade, DE/ED at matched φ, Z_2+, Q6, the coordination at 2e8, the energy
+components) agree, agree within 2σ or disagree by the value and its error."""
 import math
 import os
 import sys
@@ -115,12 +116,14 @@ class Reproduce(unittest.TestCase):
         claim = lambda matched: next(c for c in reproduce.claims(de, [box], matched=matched)  # noqa: E731
                                      if c[0].startswith("DE = ED"))
         self.assertEqual(claim([])[3], "agrees")
-        own = {"series": de[0]["series"], "k_n": "200000000.0", "de.T_star_own": "0.74", "de.T_star_own.err": "0.01"}
+        own = {"series": de[0]["series"], "k_n": "200000000.0", "de.T_star_own": "0.70", "de.T_star_own.err": "0.01"}
         judged = claim([own])
-        self.assertIn("T_star_own 0.88, T_star 1.01", judged[2])
-        self.assertEqual(judged[3], "disagrees")  # T*_own 12 % below the box's T*; T* 1 % above it
+        self.assertIn("T_star_own 0.83 ± 0.02, T_star 1.01 ± 0.03,", judged[2])
+        self.assertEqual(judged[3], "disagrees")  # T*_own 17 ± 2 % below the box's T*; T* 1 % above it
+        # 12 ± 1.4 % below: beyond 10 % by less than twice its error
+        self.assertEqual(claim([dict(own, **{"de.T_star_own": "0.74"})])[3], "agrees within 2σ")
         # Where the box has its own T*_own too, like is compared with like.
-        self.assertIn("T_star_own 0.90,", claim([dict(own, **{"ed.T_star_own": "0.82"})])[2])
+        self.assertIn("T_star_own 0.85 ± 0.01,", claim([dict(own, **{"ed.T_star_own": "0.82"})])[2])
         # A box with no sheared state at that phi is no comparison: it says so.
         collapsed = {"series": de[0]["series"], "stage": "k2e8_ed", "k_n": "200000000.0", "phi": "0.5781",
                      "flow_state": "inelastic_collapse", "failure": "inelastic collapse: the clock advanced ..."}
@@ -252,6 +255,33 @@ class Reproduce(unittest.TestCase):
         rows[1] = row(2e8, **{"Z.2": (0.12, 0.001), "Z.3": (0.05, 0.001)})
         lines = [c for c in reproduce.claims(rows, []) if c[0].startswith("two or more contacts")]
         self.assertEqual(lines[0][3], "disagrees")
+
+    def test_bounds_judged_with_the_errors(self):
+        """below() and within() on constructed values, and the claims that use them where a value
+        sits beyond its bound by less than twice its error, by more, and below it."""
+        self.assertEqual(reproduce.below([(0.14, 0.01)], 0.15), "agrees")
+        self.assertEqual(reproduce.below([(0.16, 0.01)], 0.15), "agrees within 2σ")
+        self.assertEqual(reproduce.below([(0.18, 0.01)], 0.15), "disagrees")
+        self.assertEqual(reproduce.below([(0.16, float("nan"))], 0.15), "disagrees")  # no error: none counts
+        self.assertEqual(reproduce.within([(-0.11, 0.01), (0.05, 0.0)], 0.1), "agrees within 2σ")
+        self.assertEqual(reproduce.within([(-0.13, 0.01)], 0.1), "disagrees")
+        claim = lambda rows, start: [c for c in reproduce.claims(rows, []) if c[0].startswith(start)]  # noqa: E731
+        z = lambda z2: row(2e8, **{"Z.2": (z2, 0.01), "Z.3": (0.0, 0.0)})  # noqa: E731
+        self.assertEqual(claim([z(0.16)], "two or more contacts")[0][3], "agrees within 2σ")
+        # coordination below 1 at 2e8 from 22 deg, not at 21 deg
+        c = lambda v, theta="23": dict(row(2e8, coordination=(v, 0.02)), theta_deg=theta)  # noqa: E731
+        self.assertEqual(claim([c(1.03)], "coordination < 1")[0][2:], ("1.03 ± 0.02", "agrees within 2σ"))
+        self.assertEqual(claim([c(1.10)], "coordination < 1")[0][3], "disagrees")
+        self.assertEqual([claim([c(v, "21")], "coordination < 1")[0][3] for v in (3.5, 0.97, 0.5)],
+                         ["agrees", "agrees within 2σ", "disagrees"])
+        # Q6 of each run against 0.025: runs beyond by more than 2 errors counted
+        q = lambda *v: [row(k, q6=(x, 0.001)) for k, x in zip(KS, v)]  # noqa: E731
+        self.assertEqual(claim(q(0.02, 0.026), "Q6 < 0.025")[0][3], "agrees within 2σ")
+        self.assertEqual(claim(q(0.02, 0.026, 0.03, 0.04), "Q6 < 0.025")[0][3], "disagrees in 2 runs")
+        # energy components: 1.11 ± 0.01 is within 2 errors of 1.1
+        parts = ("u_x", "u_y", "u_z", "omega_x", "omega_y", "omega_z")
+        de = [row(2e5, **{f"anisotropy.{p}": (x, 0.01) for p, x in zip(parts, (1.11, 1.0, 0.92, 0.95, 0.96, 1.07))})]
+        self.assertEqual(claim(de, "energy components")[0][3], "agrees within 2σ")
 
     def test_figures_keep_to_one_chute_size(self):
         chute = self.rows()[0]
