@@ -360,18 +360,23 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
     # Force ratio and cosine, as defined and as the paper's magnitudes read (Figs. 5-10: every model).
     for r in list(de) + list(frictional):
         fr, fr_err = get(r, "force_ratio")
-        multi = get(r, "Z.2")[0] + get(r, "Z.3")[0]
-        cos = get(r, "force_cosine")[0]
+        (z2, e2), (z3, e3) = get(r, "Z.2"), get(r, "Z.3")
+        multi, multi_err = z2 + z3, math.hypot(e2, e3)
+        cos, cos_err = get(r, "force_cosine")
+        over_all = lambda x, x_err: (x * multi, math.hypot(x_err * multi, x * multi_err))  # noqa: E731
         label = f"{series_label(r)}, k = {float(r['k_n']):g}"
         paper = "≤ 0.4 (softest), < 0.2 above 21°"
         bound = 0.4 if float(r["k_n"]) <= 2e5 or float(r["theta_deg"]) <= 21 else 0.2
+        verdict, defined = below([over_all(fr, fr_err)], bound), below([(fr, fr_err)], bound)
         out.append((f"force ratio ({label})", paper,
-                    f"{fmt(fr, fr_err, 3)} over particles with ≥ 2 contacts; {fmt(fr * multi, None, 3)} over all",
-                    ("agrees over all particles" if fr * multi < bound else "disagrees") + (
-                        "; disagrees as defined" if fr >= bound else "")))
+                    f"{fmt(fr, fr_err, 3)} over particles with ≥ 2 contacts; {fmt(*over_all(fr, fr_err), 3)} over all",
+                    (f"{verdict} over all particles" if verdict != "disagrees" else verdict)
+                    + ("" if defined == "agrees" else f"; {defined} as defined")))
+        # -0.25 < cos < 0: within 0.125 of -0.125
+        verdict = within([(over_all(cos, cos_err)[0] + 0.125, over_all(cos, cos_err)[1])], 0.125)
         out.append((f"force cosine ({label})", "negative, numerically small",
-                    f"{fmt(cos, None, 3)} over ≥ 2 contacts; {fmt(cos * multi, None, 3)} over all",
-                    "agrees over all particles" if -0.25 < cos * multi < 0 else "disagrees"))
+                    f"{fmt(cos, cos_err, 3)} over ≥ 2 contacts; {fmt(*over_all(cos, cos_err), 3)} over all",
+                    f"{verdict} over all particles" if verdict != "disagrees" else verdict))
     # Q6, spin, normal stresses.
     q6 = [get(r, "q6") for r in de]
     if q6:

@@ -165,8 +165,20 @@ class Reproduce(unittest.TestCase):
         self.assertNotIn("old table", text)
         # 0.6 over particles with >= 2 contacts is 0.09 over all (15 % of them have two or more).
         ratio = [line for line in text.splitlines() if line.startswith("| force ratio") and "2e+08" in line][0]
-        self.assertIn("0.09 over all", ratio)
+        self.assertIn("0.09 ± 0.0015 over all", ratio)
         self.assertIn("agrees over all particles; disagrees as defined", ratio)
+        # the force ratio and cosine over all particles against their bounds, with their errors
+        line = lambda start, **bulk: next(c for c in reproduce.claims([row(2e8, **bulk)], [])  # noqa: E731
+                                          if c[0].startswith(start))
+        multi = {"Z.2": (0.2, 0.01), "Z.3": (0.0, 0.0)}
+        self.assertEqual(line("force ratio", force_ratio=(1.05, 0.05), **multi)[3],
+                         "agrees within 2σ over all particles; disagrees as defined")  # 0.21 ± 0.015
+        self.assertEqual(line("force ratio", force_ratio=(1.25, 0.05), **multi)[3], "disagrees; disagrees as defined")
+        self.assertEqual(line("force ratio", force_ratio=(0.21, 0.01), **multi)[3],
+                         "agrees over all particles; agrees within 2σ as defined")
+        self.assertEqual(line("force cosine", force_cosine=(-0.5, 0.01), **multi)[3], "agrees over all particles")
+        self.assertEqual(line("force cosine", force_cosine=(0.02, 0.1), **multi)[3], "agrees within 2σ over all particles")
+        self.assertEqual(line("force cosine", force_cosine=(-1.5, 0.01), **multi)[3], "disagrees")
         # A coordination slope of exactly -1/2.
         slope = [line for line in text.splitlines() if line.startswith("| coordination ∝")][0]
         self.assertIn("-0.50, -0.50, -0.50", slope)
