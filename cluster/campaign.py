@@ -472,7 +472,7 @@ class Campaign:
         source = series.develop_source(self.root)
         develop = self.chute_stage(series, "develop", "develop", series.stiffness[0], -1, spec["develop"],
                                    source and os.path.join(source, "checkpoint.h5"))
-        if source and develop.state in RUN_STATES and not finished(source):
+        if source and develop.state in RUN_STATES and not chain_drift.finished(source):
             develop.state, develop.note = "waiting", f"for {source} to finish"
         stages = [develop]
         if develop.state != "done":
@@ -781,15 +781,6 @@ def slow_enough(summary, relax, produce):
         if slope is None or err is None or abs(slope) + 2 * err > bound * scale:
             return False
     return True
-
-
-def finished(out):
-    """Whether the chute run in OUT has reached its own run.steps without a failure."""
-    summary = read_json(os.path.join(out, "summary.json"))
-    if not summary or "failure" in summary:
-        return False
-    run = summary.get("scene", {}).get("run", {})
-    return summary.get("steps", 0) >= run.get("steps", 0) + run.get("equilibrate_steps", 0)
 
 
 def failed_launch(end):

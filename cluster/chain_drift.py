@@ -16,18 +16,37 @@ import os
 import numpy as np
 
 
+def summary_of(run_dir):
+    """The run's summary.json, or None where there is none (or it does not parse)."""
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def finished(run_dir, summary=None):
+    """Whether the chute run in run_dir reached its own run.equilibrate_steps + run.steps without
+    a failure (a run stopped before, resumable, holds part of a window). The one rule for the
+    campaign (campaign.py) and the tables made from its root."""
+    summary = summary or summary_of(run_dir)
+    if not summary or "failure" in summary:
+        return False
+    run = summary.get("scene", {}).get("run", {})
+    return summary.get("steps", 0) >= run.get("steps", 0) + run.get("equilibrate_steps", 0)
+
+
 def window(run_dir):
     """(drift of the kinetic energy from summary.json, times, kinetic energies) of a finished
-    window; None without h5py, profiles.h5 or a drift, or for a run stopped before its end."""
+    window; None without h5py, profiles.h5 or a drift, or for a run not finished."""
     try:
         import h5py
     except ImportError:
         return None
     try:
-        with open(os.path.join(run_dir, "summary.json")) as f:
-            summary = json.load(f)
-        if summary["steps"] < summary["scene"]["run"]["steps"]:
-            return None  # resumable, not finished
+        summary = summary_of(run_dir)
+        if not finished(run_dir, summary):
+            return None
         drift = summary["drifts"]["kinetic_energy"]
         with h5py.File(os.path.join(run_dir, "profiles.h5"), "r") as f:
             return drift, f["series/time"][()], f["series/kinetic_energy"][()]

@@ -9,9 +9,11 @@ approximate), and the verdict is steady for 276 of them; a real rise of 5 % per 
 is found at more than 3 errors in 80 of 100 and its size within 2 errors in 92, its verdict a
 slow drift (bounded by a tolerance of 10 % per 100) in 88; a rise of 20 % is accelerating in all
 100. The asserted bounds sit below those measured rates. Windows too short for their own error
-count as unknown."""
+count as unknown. A window is finished at its own equilibrate_steps + steps, without a failure."""
+import json
 import os
 import sys
+import tempfile
 import unittest
 
 import numpy as np
@@ -93,6 +95,21 @@ class ChainDrift(unittest.TestCase):
         c = chain_drift.chain_stats(windows)
         self.assertIsNone(c["z"][2])
         self.assertEqual(len([z for z in c["z"] if z is not None]), WINDOWS - 1)
+
+    def test_a_window_is_finished_at_its_own_steps_and_without_a_failure(self):
+        with tempfile.TemporaryDirectory() as d:
+            def summary(**kw):
+                run = {"steps": 1000, "equilibrate_steps": 200}
+                with open(os.path.join(d, "summary.json"), "w") as f:
+                    json.dump({"scene": {"run": run}, **kw}, f)
+            self.assertFalse(chain_drift.finished(d))  # no summary
+            summary(steps=1000)  # short of equilibrate_steps + steps
+            self.assertFalse(chain_drift.finished(d))
+            summary(steps=1200)
+            self.assertTrue(chain_drift.finished(d))
+            summary(steps=1200, failure="overlap beyond 5 % of d")
+            self.assertFalse(chain_drift.finished(d))
+            self.assertIsNone(chain_drift.window(d))
 
 
 if __name__ == "__main__":

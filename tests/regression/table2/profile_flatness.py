@@ -25,7 +25,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "cluster"))
-from campaign import finished  # noqa: E402  (the campaign's own rule: a run that reached its steps)
+from chain_drift import finished  # noqa: E402  (the campaign's own rule: a run that reached its steps)
 from verdict_noise import judged  # noqa: E402
 
 PROFILES = ("T", "D", "gammadot", "phi", "coordination", "collision_frequency")

@@ -19,7 +19,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "cluster"))
-from campaign import finished  # noqa: E402  (the campaign's own rule: a run that reached its steps)
+from chain_drift import finished  # noqa: E402  (the campaign's own rule: a run that reached its steps)
 
 
 def read(path):
