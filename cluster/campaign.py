@@ -125,7 +125,6 @@ copied there.
 
 Exit: 0 done or stopped, 1 some stage failed, 2 bad list or command line."""
 import argparse
-import csv
 import datetime
 import fcntl
 import fnmatch
@@ -992,7 +991,6 @@ def cmd_status(args, lists):
             steps = f"{s.steps} collisions" if s.kind == "ed" else f"{s.steps}/{s.target}"
             print(f"{series.name:40s} {s.name:16s} {s.state:12s} {steps:>21s} {cpu:>9s}  "
                   f"{flow} {s.note}".rstrip())
-        last = stages[-1]
         main = [s for s in stages if s.kind != "ed"][-1]
         left = series.stiffness[series.stiffness.index(main.k) + (main.kind == "produce"):]
         if main.kind == "develop":

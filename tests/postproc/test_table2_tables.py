@@ -25,7 +25,6 @@ Usage: test_table2_tables.py"""
 import csv
 import filecmp
 import io
-import json
 import os
 import shutil
 import subprocess
@@ -35,6 +34,7 @@ import unittest
 
 import h5py
 import numpy as np
+from synthetic_root import value, write_json
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 TABLE2 = os.path.join("tests", "regression", "table2")
@@ -50,16 +50,6 @@ def copy_checkout(source, dest):
     for part in ("cluster", "postproc", TABLE2, os.path.join("docs", "figures", "table2")):
         shutil.copytree(os.path.join(source, part), os.path.join(dest, part))
     shutil.copy(os.path.join(source, "docs", "reproduction.md"), os.path.join(dest, "docs"))
-
-
-def write_json(path, value):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as f:
-        json.dump(value, f)
-
-
-def value(mean, err):
-    return {"mean": mean, "err": err}
 
 
 def summary(k_n, steps=1000, run_steps=1000, start="", flow_state="steady", bulk=None, **extra):

@@ -38,7 +38,8 @@ def case_row(root, case):
     if case.startswith("box"):
         files = box_states(out + ".states")
         states = [pc.read_box(p) for p in files]
-        rate = bulk["collision_rate"]["mean"], bulk["collision_rate"]["err"]  # γ̇ = 1
+        shear_rate = summary["scene"]["shear_box"]["shear_rate"]  # collision_rate is per unit time
+        rate = bulk["collision_rate"]["mean"] / shear_rate, bulk["collision_rate"]["err"] / shear_rate
     else:
         files = [os.path.join(out, "snapshots.h5")]
         states = pc.read_chute(files[0], tuple(summary["scene"]["diagnostics"]["bulk"]))

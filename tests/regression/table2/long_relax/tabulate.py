@@ -11,6 +11,10 @@ import argparse
 import glob
 import json
 import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "..", "cluster"))
+from chain_drift import finished  # noqa: E402  (the campaign's rule: its steps reached, no failure)
 
 COLUMNS = ["series", "k_n", "segment", "t_start", "t_end", "flow_state", "drift.kinetic_energy.slope",
            "drift.kinetic_energy.err", "drift.mass_flux.slope", "drift.mass_flux.err", "phi", "phi.err",
@@ -55,13 +59,10 @@ def main():
         print(",".join(COLUMNS))
     t = 0.0
     for d in dirs:
-        path = os.path.join(d, "summary.json")
-        if not os.path.exists(path):
-            continue
-        with open(path) as f:
+        if not finished(d):  # not run, stopped before its end (it continues by --restart) or failed:
+            break            # the history ends there, its clock would miss the segment's length
+        with open(os.path.join(d, "summary.json")) as f:
             s = json.load(f)
-        if s["steps"] < s["scene"]["run"]["equilibrate_steps"] + s["scene"]["run"]["steps"]:
-            break  # stopped before its end (it continues by --restart): not a segment yet
         out = row(series, k, os.path.basename(d), s)
         length = s["steps"] * float(s["scene"]["resolved"]["dt"])
         out["t_start"], out["t_end"] = round(t, 3), round(t + length, 3)
