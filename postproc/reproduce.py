@@ -308,16 +308,20 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
     def get(r, key):
         return number(r, f"bulk.{key}.mean"), number(r, f"bulk.{key}.err")
 
-    # Coordination against k.
+    # Coordination against k: the local slopes d ln c / d ln k between neighbouring stiffnesses,
+    # their errors from the two rows'. The stiffest within 0.05 + 2 sigma of -1/2 agrees (the
+    # paper's "proportional to k^-1/2" read to 0.05 in the exponent); else the trend towards it.
     for rows in by_series.values():
-        c = [(float(r["k_n"]), get(r, "coordination")[0]) for r in rows]
-        slopes = [math.log(c2 / c1) / math.log(k2 / k1) for (k1, c1), (k2, c2) in zip(c, c[1:]) if c1 > 0 and c2 > 0]
+        c = [(float(r["k_n"]), *get(r, "coordination")) for r in rows]
+        slopes = [(math.log(c2 / c1) / math.log(k2 / k1), math.hypot(e1 / c1, e2 / c2) / math.log(k2 / k1))
+                  for (k1, c1, e1), (k2, c2, e2) in zip(c, c[1:]) if c1 > 0 and c2 > 0]
         if slopes:
-            trend = "–" if len(slopes) < 2 else (
-                "approaching" if abs(slopes[-1] + 0.5) < abs(slopes[0] + 0.5) else "not approaching")
+            (last, err), first = slopes[-1], slopes[0][0]
+            trend = "agrees" if abs(last + 0.5) < 0.05 + 2 * err else "–" if len(slopes) < 2 else (
+                "approaching" if abs(last + 0.5) < abs(first + 0.5) else "not approaching")
             out.append((f"coordination ∝ k^−1/2 for θ ≥ 22° ({series_label(rows[0])})", "slope −1/2",
-                        "local slopes " + ", ".join(f"{s:.2f}" for s in slopes) + f" (k = {c[0][0]:g}…{c[-1][0]:g})",
-                        trend))
+                        "local slopes " + ", ".join(f"{s:.2f} ± {e:.2f}" for s, e in slopes)
+                        + f" (k = {c[0][0]:g}…{c[-1][0]:g})", trend))
         last = rows[-1]
         if float(last["k_n"]) >= 2e8:
             value, err = get(last, "coordination")

@@ -179,9 +179,16 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(line("force cosine", force_cosine=(-0.5, 0.01), **multi)[3], "agrees over all particles")
         self.assertEqual(line("force cosine", force_cosine=(0.02, 0.1), **multi)[3], "agrees within 2σ over all particles")
         self.assertEqual(line("force cosine", force_cosine=(-1.5, 0.01), **multi)[3], "disagrees")
-        # A coordination slope of exactly -1/2.
+        # A coordination slope of exactly -1/2 agrees; one that steepens towards it approaches; one
+        # that steepens past it does not
         slope = [line for line in text.splitlines() if line.startswith("| coordination ∝")][0]
-        self.assertIn("-0.50, -0.50, -0.50", slope)
+        self.assertIn("-0.50 ± 0.21, -0.50 ± 0.68, -0.50 ± 2.15", slope)  # errors 0.01 on 0.067 ... 0.0021
+        self.assertTrue(slope.endswith("| agrees |"), slope)
+        claim = lambda *c: next(x for x in reproduce.claims([row(k, coordination=(v, 0.001)) for k, v in zip(KS, c)], [])  # noqa: E731
+                                if x[0].startswith("coordination ∝"))
+        self.assertEqual(claim(4.0, 3.0, 2.0, 1.2)[3], "approaching")  # -0.12, -0.18, -0.22
+        self.assertEqual(claim(4.0, 3.0, 1.0, 0.1)[3], "not approaching")  # -0.12, -0.48, -1.0
+        self.assertEqual(claim(4.0, 1.3)[3], "agrees")  # -0.488 ± 0.0004
 
     def test_coordination_rises_as_e_n_falls_without_friction_at_the_same_size(self):
         e08 = dict(row(2e5, coordination=(1.46, 0.02)), particles="2000")
