@@ -417,15 +417,16 @@ def claims(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(
         worst = max(om, key=lambda m: abs(m[0] + 0.5))
         out.append(("Ω_z/γ̇ = −1/2", "−0.5", f"{min(m[0] for m in om):.3f} – {max(m[0] for m in om):.3f}",
                     "agrees" if abs(worst[0] + 0.5) < 3 * max(worst[1], 0.005) else "disagrees"))
+    # B_xx/B_yy - 1 with the two errors in quadrature, as if independent: an upper estimate, the
+    # two stresses share their gammadot and move together from block to block.
     for r in de:
         bxx, bxx_err = get(r, "B_xx")
         byy, byy_err = get(r, "B_yy")
         bzz = get(r, "B_zz")[0]
         diff = bxx / byy - 1
         out.append((f"B_xx ≈ B_yy within 1 %, B_zz < B_xx ({series_label(r)}, k = {float(r['k_n']):g})",
-                    "|B_xx/B_yy − 1| < 0.01; B_zz < B_xx", f"B_xx/B_yy − 1 = {diff:+.3f}; B_zz/B_xx = {bzz / bxx:.3f}",
-                    "agrees" if abs(diff) < 0.01 + 2 * math.hypot(bxx_err / bxx, byy_err / byy) and bzz < bxx
-                    else "disagrees"))
+                    "|B_xx/B_yy − 1| < 0.01; B_zz < B_xx", f"B_xx/B_yy − 1 = {diff:+.3f} ± {math.hypot(bxx_err / bxx, byy_err / byy):.3f}; B_zz/B_xx = {bzz / bxx:.3f}",
+                    within([(diff, math.hypot(bxx_err / bxx, byy_err / byy))], 0.01) if bzz < bxx else "disagrees"))
     # Bagnold coefficients per decade of k, between the stiffnesses whose chain stands for the
     # flow (a drifting production's B is the flow's at that moment only).
     for every in by_series.values():

@@ -356,6 +356,16 @@ class Reproduce(unittest.TestCase):
         self.assertEqual([c[3] for c in lines], ["agrees", "disagrees"])
         self.assertEqual(lines[1][2], "-75 ± 5 %; collision frequency -50 %, contact time -30 ± 2 %")
 
+    def test_normal_stress_differences_judged_within_their_errors(self):
+        def line(b_xx, b_zz=250.0):
+            r = row(2e5, B_xx=(b_xx, 3.0), B_yy=(300.0, 3.0), B_zz=(b_zz, 3.0))
+            return next(c for c in reproduce.claims([r], []) if c[0].startswith("B_xx ≈ B_yy"))
+        self.assertEqual(line(301.5)[3], "agrees")
+        c = line(304.2)  # +1.4 ± 1.4 %
+        self.assertEqual((c[2], c[3]), ("B_xx/B_yy − 1 = +0.014 ± 0.014; B_zz/B_xx = 0.822", "agrees within 2σ"))
+        self.assertEqual(line(312.0)[3], "disagrees")
+        self.assertEqual(line(301.5, b_zz=310.0)[3], "disagrees")
+
     def test_bagnold_coefficients_per_decade_judged_within_their_errors(self):
         def line(b_yy, err):
             rows = [row(k, B_yy=(b, err)) for k, b in zip(KS[:3], b_yy)]
