@@ -148,9 +148,9 @@ def contacts(by_series, de, frictional):
         slopes = [(math.log(c2 / c1) / math.log(k2 / k1), math.hypot(e1 / c1, e2 / c2) / math.log(k2 / k1))
                   for (k1, c1, e1), (k2, c2, e2) in zip(c, c[1:]) if c1 > 0 and c2 > 0]
         if slopes:
-            (last, err), first = slopes[-1], slopes[0][0]
-            trend = "agrees" if abs(last + 0.5) < 0.05 + 2 * err else "–" if len(slopes) < 2 else (
-                "approaching" if abs(last + 0.5) < abs(first + 0.5) else "not approaching")
+            (stiff, err), soft = slopes[-1], slopes[0][0]
+            trend = "agrees" if abs(stiff + 0.5) < 0.05 + 2 * err else "–" if len(slopes) < 2 else (
+                "approaching" if abs(stiff + 0.5) < abs(soft + 0.5) else "not approaching")
             out.append((f"coordination ∝ k^−1/2 for θ ≥ 22° ({series_label(rows[0])})", "slope −1/2",
                         "local slopes " + ", ".join(f"{s:.2f} ± {e:.2f}" for s, e in slopes)
                         + f" (k = {c[0][0]:g}…{c[-1][0]:g})", trend))
