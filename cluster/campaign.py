@@ -25,6 +25,9 @@ and writes each result with its provenance as it finishes.
              spend hours on one series' 2e8 gives every series its 2e5 row, and a later run
              without it continues each series from where it stopped
   --dry-run  print what would be launched now, launch nothing
+  status     each series' stages with their state, steps, CPU and verdicts; where a series stands
+             in a relaxation, the segments left to the cap and their CPU at the cost measured at
+             that stiffness, with its produce
   merge      RESULTS, a `run --results` folder (its series' json and its CSVs) or a CSV that a
              script of tests/regression/table2 made from a root, into DIR (default
              tests/regression/table2 of this checkout): for each (series, stiffness) RESULTS has,
@@ -992,12 +995,35 @@ def cmd_status(args, lists):
             print(f"{series.name:40s} {s.name:16s} {s.state:12s} {steps:>21s} {cpu:>9s}  "
                   f"{flow} {s.note}".rstrip())
         main = [s for s in stages if s.kind != "ed"][-1]
+        cost = relaxation_left(series.spec, stages, main, times)
+        if cost:
+            print(f"{series.name:40s} {'left':16s} k = {main.k}: at most {cost[0]} relax segments and a produce, "
+                  f"{cost[2] / 3600:.2g} core-hours at the {cost[1]:.0f} CPU s a segment measured at this k")
         left = series.stiffness[series.stiffness.index(main.k) + (main.kind == "produce"):]
         if main.kind == "develop":
             left = series.stiffness
         if left and main.state not in ("arrested", "failed"):
             print(f"{series.name:40s} {'then':16s} relax + produce at k = {', '.join(left)}")
     return 0
+
+
+def relaxation_left(spec, stages, main, times):
+    """(relax segments left to the cap at most, CPU s per segment, CPU s with the produce) of a
+    series that stands in a relaxation (`main`, its last stage, a relax segment not done), from
+    the CPU its done segments of this stiffness took (the journal's, `times`); None where it does
+    not stand in one or no segment of this stiffness is done yet. A measurement, not a model: the
+    softer stiffnesses' costs say nothing of this one's."""
+    if main.kind != "relax" or main.state not in RUN_STATES + ("running",):
+        return None
+    at_k = [s for s in stages if s.k == main.k and s.kind in ("relax", "produce")]
+    produced = [i for i, s in enumerate(at_k) if s.kind == "produce"]
+    this_try = [s for s in at_k[produced[-1] + 1 if produced else 0:] if s.kind == "relax" and s.state == "done"]
+    measured = [times[s.name] for s in at_k if s.kind == "relax" and s.state == "done" and s.name in times]
+    if not measured:
+        return None
+    relax, per = spec["relax"], sum(measured) / len(measured)
+    left = round(relax["cap"] / relax["segment"]) - len(this_try)
+    return left, per, per * (left + spec["produce"]["length"] / relax["segment"])
 
 
 def cmd_stop(args):

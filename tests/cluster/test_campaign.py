@@ -9,7 +9,8 @@ that develops from the small series' develop (develop.from), waiting for it;
 a larger shear box then makes the ED stage stale, and a longer relax cap the produce; then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
 and interrupted, taken over by a background queue, stopped mid-produce with `campaign.py stop`
 and resumed: finished stages untouched, the interrupted ones continued from their checkpoints,
-a results row with provenance. About 30-60 s on one core.
+a results row with provenance; what `status` says a relaxation may still cost. About 30-60 s on one
+core.
 Usage: test_campaign.py BAGNOLD SOURCE_DIR"""
 import csv
 import json
@@ -89,6 +90,35 @@ class RelaxAcceptance(unittest.TestCase):
         self.assertFalse(campaign.slow_enough(drifts({"slope": 0.04, "err": 0.01}, calm), relax, produce))
         self.assertFalse(campaign.slow_enough(drifts(calm, {"slope": 0.0, "err": None}), relax, produce))
         self.assertTrue(campaign.slow_enough(drifts({"slope": 0.9, "err": 0.5}, calm), {"segment": 50.0}, produce))
+
+
+class RelaxationLeft(unittest.TestCase):
+    """What `status` says the current stiffness may still cost: the segments left to the cap in
+    this try, at the CPU its done segments at this stiffness took, and a produce."""
+
+    def test_segments_to_the_cap_at_the_measured_cost(self):
+        sys.path.insert(0, os.path.dirname(CAMPAIGN))
+        import campaign  # noqa: E402
+        spec = {"relax": {"segment": 50.0, "cap": 250.0}, "produce": {"length": 100.0}}
+
+        def stage(name, kind, k, state="done"):
+            s = campaign.Stage(None, name, kind, k, 0, "", [], "")
+            s.state = state
+            return s
+        soft = [stage("k2e5_relax01", "relax", "2e5"), stage("k2e5_produce", "produce", "2e5")]
+        times = {"k2e5_relax01": 10.0, "k2e6_relax01": 100.0, "k2e6_relax02": 200.0, "k2e6_relax03": 90.0}
+        at_k = [stage("k2e6_relax01", "relax", "2e6"), stage("k2e6_relax02", "relax", "2e6"),
+                stage("k2e6_relax03", "relax", "2e6", "resumable")]
+        # 2 of 5 done: 3 left (the running one too), 150 s each, then a produce of two segments
+        self.assertEqual(campaign.relaxation_left(spec, soft + at_k, at_k[-1], times), (3, 150.0, 750.0))
+        # a second try counts its own segments to the cap, at the cost of every segment at this k
+        again = at_k[:2] + [stage("k2e6_produce", "produce", "2e6"), stage("k2e6_relax03", "relax", "2e6"),
+                            stage("k2e6_relax04", "relax", "2e6", "running")]
+        self.assertEqual(campaign.relaxation_left(spec, soft + again, again[-1], times), (4, 130.0, 780.0))
+        # not in a relaxation, or none of its segments done yet: nothing to say
+        self.assertIsNone(campaign.relaxation_left(spec, soft, soft[-1], times))
+        first = [stage("k2e6_relax01", "relax", "2e6", "running")]
+        self.assertIsNone(campaign.relaxation_left(spec, soft + first, first[0], times))
 
 
 class Campaign(unittest.TestCase):
