@@ -37,6 +37,12 @@ def bulk(r, key):
     return number(r, f"bulk.{key}.mean"), number(r, f"bulk.{key}.err")
 
 
+def multibody(r):
+    """(Z_2 + Z_3+, its error): the fraction of particles with two or more contacts."""
+    (z2, e2), (z3, e3) = bulk(r, "Z.2"), bulk(r, "Z.3")
+    return z2 + z3, math.hypot(e2, e3)
+
+
 def table(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(), frictional=()):
     """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
     the phi scan (mu = -B_xy/B_yy against phi); flatness: the profiles' changes across the bulk
@@ -190,29 +196,26 @@ def contacts(by_series, de, frictional):
     # theta > 21" (Sec. V), at the stiffnesses of real materials: the stiffest rows, 2e8.
     for r in list(de) + list(frictional):
         if float(r["k_n"]) >= 2e8 and float(r["theta_deg"]) > 21:
-            (z2, e2), (z3, e3) = bulk(r, "Z.2"), bulk(r, "Z.3")
             out.append((f"two or more contacts < 0.15 at 2e8 ({series_label(r)})", "< 0.15 (θ > 21°)",
-                        fmt(z2 + z3, math.hypot(e2, e3), 3), below([(z2 + z3, math.hypot(e2, e3))], 0.15)))
+                        fmt(*multibody(r), 3), below([multibody(r)], 0.15)))
     # Force ratio and cosine, as defined and as the paper's magnitudes read (Figs. 5-10: every model).
     for r in list(de) + list(frictional):
-        fr, fr_err = bulk(r, "force_ratio")
-        (z2, e2), (z3, e3) = bulk(r, "Z.2"), bulk(r, "Z.3")
-        multi, multi_err = z2 + z3, math.hypot(e2, e3)
-        cos, cos_err = bulk(r, "force_cosine")
-        over_all = lambda x, x_err: (x * multi, math.hypot(x_err * multi, x * multi_err))  # noqa: E731
+        (fr, fr_err), (cos, cos_err), (multi, multi_err) = bulk(r, "force_ratio"), bulk(r, "force_cosine"), multibody(r)
+        # over all particles: times the fraction with two or more contacts, errors in quadrature
+        fr_all = fr * multi, math.hypot(fr_err * multi, fr * multi_err)
+        cos_all = cos * multi, math.hypot(cos_err * multi, cos * multi_err)
+        said = lambda verdict: verdict if verdict == "disagrees" else f"{verdict} over all particles"  # noqa: E731
         label = f"{series_label(r)}, k = {float(r['k_n']):g}"
         paper = "≤ 0.4 (softest), < 0.2 above 21°"
         bound = 0.4 if float(r["k_n"]) <= 2e5 or float(r["theta_deg"]) <= 21 else 0.2
-        verdict, defined = below([over_all(fr, fr_err)], bound), below([(fr, fr_err)], bound)
+        defined = below([(fr, fr_err)], bound)
         out.append((f"force ratio ({label})", paper,
-                    f"{fmt(fr, fr_err, 3)} over particles with ≥ 2 contacts; {fmt(*over_all(fr, fr_err), 3)} over all",
-                    (f"{verdict} over all particles" if verdict != "disagrees" else verdict)
-                    + ("" if defined == "agrees" else f"; {defined} as defined")))
+                    f"{fmt(fr, fr_err, 3)} over particles with ≥ 2 contacts; {fmt(*fr_all, 3)} over all",
+                    said(below([fr_all], bound)) + ("" if defined == "agrees" else f"; {defined} as defined")))
         # -0.25 < cos < 0: within 0.125 of -0.125
-        verdict = within([(over_all(cos, cos_err)[0] + 0.125, over_all(cos, cos_err)[1])], 0.125)
         out.append((f"force cosine ({label})", "negative, numerically small",
-                    f"{fmt(cos, cos_err, 3)} over ≥ 2 contacts; {fmt(*over_all(cos, cos_err), 3)} over all",
-                    f"{verdict} over all particles" if verdict != "disagrees" else verdict))
+                    f"{fmt(cos, cos_err, 3)} over ≥ 2 contacts; {fmt(*cos_all, 3)} over all",
+                    said(within([(cos_all[0] + 0.125, cos_all[1])], 0.125))))
     return out
 
 
