@@ -16,6 +16,7 @@ an upper estimate where the windows are independent). One CSV row per produce on
   profile_flatness.py [ROOT] [--bulk LO HI] > profile_flatness.csv      (ROOT: /work/campaign)"""
 import argparse
 import csv
+import functools
 import glob
 import os
 import re
@@ -51,6 +52,7 @@ def bulk_profiles(path, bulk):
     return y[inside], prof["T"] / prof["gammadot"]**2, prof["D"] / prof["T"]**1.5, prof
 
 
+@functools.cache  # a produce and its extension share their chain: its windows are read once
 def scatter(series_dir, k, bulk):
     """(number of windows, standard deviation of the T* change, of the D* change) over the
     stiffness's chain; None for the deviations under three windows."""
@@ -84,7 +86,7 @@ def main():
         c, nu = prof["coordination"], prof["collision_frequency"]
         stage = os.path.basename(os.path.dirname(path))
         series_dir = os.path.dirname(os.path.dirname(path))
-        windows, t_scatter, d_scatter = scatter(series_dir, re.match(r"k(.+?)_", stage)[1], a.bulk)
+        windows, t_scatter, d_scatter = scatter(series_dir, re.match(r"k(.+?)_", stage)[1], tuple(a.bulk))
         w.writerow([os.path.basename(series_dir), stage, len(y), t_star.mean(), *line_change(y, t_star), d_star.mean(),
                     *line_change(y, d_star), prof["phi"].mean(), *line_change(y, prof["phi"]), c.mean(), *line_change(y, c),
                     *line_change(y, nu), *line_change(y, c / nu), windows,
