@@ -678,6 +678,7 @@ class Campaign:
                         "failure": s.get("failure")})
             for name in ("phi", "T_star", "nu_star", "coordination"):
                 collect.flatten(produce.summary["bulk"].get(name), f"chute.{name}", row)
+            row.update(box_drifts(s))
         row.update({"wall_s": p["wall_s"], "cpu_s": p["cpu_s"], "chain_cpu_s": p["chain"]["cpu_s"],
                     "series_cpu_s": p["series_so_far"]["cpu_s"],
                     "unmeasured": " ".join(p["series_so_far"]["unmeasured_launches"]),
@@ -838,6 +839,17 @@ def running_elsewhere(out):
             if word == "--out" and os.path.realpath(os.path.join(cwd, words[i + 1])) == target:
                 return int(entry)
     return None
+
+
+def box_drifts(summary):
+    """The shear box's relative drifts over its production (src/ed/box_state.cpp: the change from
+    its start to its end, over the mean), as ed_matched.csv columns: a drifting box's means are
+    not a steady state, and postproc/claims.py judges DE against ED over that range."""
+    row = {}
+    for name in ("temperature", "pressure", "collision_rate"):
+        drift = (summary.get("drifts") or {}).get(name) or {}
+        row[f"drift.{name}.slope"], row[f"drift.{name}.err"] = drift.get("slope"), drift.get("err")
+    return row
 
 
 def replace_row(path, row):

@@ -301,6 +301,28 @@ def stresses(by_series, de):
     return out
 
 
+# The box's quantity whose drift over its production (ed_matched.csv drift.*) moves each DE/ED ratio.
+DRIFT_OF = {"T_star_own": "temperature", "T_star": "temperature", "B_yy": "pressure", "B_xy": "pressure",
+            "nu_star": "collision_rate"}
+
+
+def nearest_over_drift(value, slope):
+    """(DE/ED − 1, its error) at the end of a drifting box's production nearer to 1, from the ratio
+    to the box's mean: the box went from 1 − |s|/2 to 1 + |s|/2 times its mean over it (s its
+    relative drift, src/ed/box_state.cpp), so the ratio went from value/(1 + |s|/2) to
+    value/(1 − |s|/2). 0 where that range holds 1, or where the drift is unknown."""
+    r, err = value
+    half = abs(slope)
+    if not math.isfinite(half):
+        return 0.0, err
+    half /= 2
+    ends = [r / (1 + half), r / (1 - half) if half < 1 else math.inf]
+    if ends[0] <= 1 <= ends[1]:
+        return 0.0, err
+    end = min(ends, key=lambda x: abs(x - 1))
+    return end - 1, err * end / r
+
+
 def hard_particle(de, ed, scan, matched):
     """DE against ED at matched phi, the k-series against the hard-particle chute, the angle the box
     supports (Fig. 21), and the box against Eq. 6."""
@@ -325,11 +347,20 @@ def hard_particle(de, ed, scan, matched):
         box_own = number(m, "ed.T_star_own"), number(m, "ed.T_star_own.err")
         if math.isfinite(own[0]):
             ratios = {"T_star_own": ratio(own, box_own if math.isfinite(box_own[0]) else bulk(e, "T_star")), **ratios}
-        judged = [(v - 1, err) for k, (v, err) in ratios.items() if k != "T_star" or not math.isfinite(own[0])]
+        keys = [k for k in ratios if k != "T_star" or not math.isfinite(own[0])]
+        text = "DE/ED: " + ", ".join(f"{k} {v:.2f} ± {err:.2f}" for k, (v, err) in ratios.items())
+        if e.get("flow_state") == "drifting":
+            # Its means are not a steady state: a disagreement stands only at the end of the
+            # box's production nearer to DE, and no agreement can be read from it.
+            drifts = {q: number(e, f"drift.{q}.slope") for q in sorted(set(DRIFT_OF.values()))}
+            verdict = within([nearest_over_drift(ratios[k], drifts[DRIFT_OF[k]]) for k in keys], 0.1)
+            verdict = "disagrees" if verdict == "disagrees" else "undecided: the shear box drifts"
+            text += ("; the box drifting (" + ", ".join(f"{q.replace('_', ' ')} {100 * v:+.0f} %" for q, v in drifts.items())
+                     + " over its production), judged at its end nearer to DE")
+        else:
+            verdict = within([(ratios[k][0] - 1, ratios[k][1]) for k in keys], 0.1)
         out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
-                    "quantitative agreement (within 10 %)",
-                    "DE/ED: " + ", ".join(f"{k} {v:.2f} ± {err:.2f}" for k, (v, err) in ratios.items()),
-                    within(judged, 0.1)))
+                    "quantitative agreement (within 10 %)", text, verdict))
     # The paper's question: do the soft chutes tend to the hard-particle flow as k grows? The
     # k-series' x_inf against the hard-particle chute (the shear box where mu = tan(theta)).
     limits = limit_table(de, ed, scan)

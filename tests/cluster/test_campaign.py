@@ -174,6 +174,7 @@ class Campaign(unittest.TestCase):
         with open(os.path.join(self.results, "ed_matched.csv")) as f:
             ed_rows = list(csv.DictReader(f))
         self.assertEqual([(r["stage"], float(r["phi"])) for r in ed_rows], [("k2e5_ed", produce["bulk"]["phi"]["mean"])])
+        self.assertEqual(float(ed_rows[0]["drift.pressure.slope"]), ed["drifts"]["pressure"]["slope"])  # claims' range
         with open(os.path.join(self.results, "linear_frictionless_e0.8_theta23", "k2e5_produce.json")) as f:
             record = json.load(f)
         p = record["provenance"]

@@ -134,6 +134,29 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(failed[3], "ED fails")
         self.assertIn("inelastic_collapse", failed[2])
 
+    def test_a_drifting_box_can_refute_de_equals_ed_but_not_confirm_it(self):
+        de = [row(2e8, T_star=(0.85, 0.02), B_yy=(300.0, 5.0), B_xy=(-120.0, 2.0), nu_star=(500.0, 10.0))]
+        box = {"series": de[0]["series"], "stage": "k2e8_ed", "k_n": "200000000.0", "phi": "0.5676",
+               "flow_state": "drifting", "bulk.T_star.mean": "0.84", "bulk.T_star.err": "0.01",
+               "bulk.B_yy.mean": "290.0", "bulk.B_yy.err": "3.0", "bulk.B_xy.mean": "-118.0", "bulk.B_xy.err": "2.0",
+               "bulk.nu_star.mean": "490.0", "bulk.nu_star.err": "9.0", "drift.temperature.slope": "0.02",
+               "drift.pressure.slope": "0.2", "drift.collision_rate.slope": "0.2"}
+        claim = lambda b: next(c for c in claims.table(de, [b]) if c[0].startswith("DE = ED"))  # noqa: E731
+        self.assertEqual(claim(dict(box, flow_state="unknown"))[3], "agrees")
+        within = claim(box)  # within 10 % at its mean, but the box is not steady
+        self.assertEqual(within[3], "undecided: the shear box drifts")
+        self.assertIn("pressure +20 %", within[2])
+        # B_yy 4 times the box's: outside the box's range over its production by far.
+        self.assertEqual(claim(dict(box, **{"bulk.B_yy.mean": "75.0"}))[3], "disagrees")
+        # Half the box's mean, but the box doubled over its production (+160 %): the ratio went
+        # from 0.28 to 2.5 and held 1. Judged at its mean, it would disagree.
+        doubled = dict(box, **{"bulk.B_yy.mean": "600.0", "drift.pressure.slope": "1.6"})
+        self.assertEqual(claim(dict(doubled, flow_state="unknown"))[3], "disagrees")
+        self.assertEqual(claim(doubled)[3], "undecided: the shear box drifts")
+        # The nearer end: 0.5 against a box from 0.8 to 1.2 times its mean is 0.625 at best.
+        self.assertEqual(claims.nearest_over_drift((0.5, 0.05), -0.4), (0.625 - 1, 0.05 * 0.625 / 0.5))
+        self.assertEqual(claims.nearest_over_drift((0.5, 0.05), math.nan), (0.0, 0.05))
+
     def test_an_arrested_bed_is_a_claim_of_its_own_and_no_flow(self):
         rows = self.rows()
         stopped = row(2e5, phi=(0.59, 2e-4), coordination=(4.09, 0.2), q6=(0.0387, 5e-4), omega_ratio=(25.2, 2.1))
