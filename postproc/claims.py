@@ -355,8 +355,9 @@ def hard_particle(de, ed, scan, matched):
             drifts = {q: number(e, f"drift.{q}.slope") for q in sorted(set(DRIFT_OF.values()))}
             verdict = within([nearest_over_drift(ratios[k], drifts[DRIFT_OF[k]]) for k in keys], 0.1)
             verdict = "disagrees" if verdict == "disagrees" else "undecided: the shear box drifts"
-            text += ("; the box drifting (" + ", ".join(f"{q.replace('_', ' ')} {100 * v:+.0f} %" for q, v in drifts.items())
-                     + " over its production), judged at its end nearer to DE")
+            shown = (q.replace("_", " ") + (f" {100 * v:+.0f} %" if math.isfinite(v) else " unrecorded")
+                     for q, v in drifts.items())
+            text += f"; the box drifting ({', '.join(shown)} over its production), judged at its end nearer to DE"
         else:
             verdict = within([(ratios[k][0] - 1, ratios[k][1]) for k in keys], 0.1)
         out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",

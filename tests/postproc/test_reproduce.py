@@ -156,6 +156,10 @@ class Reproduce(unittest.TestCase):
         # The nearer end: 0.5 against a box from 0.8 to 1.2 times its mean is 0.625 at best.
         self.assertEqual(claims.nearest_over_drift((0.5, 0.05), -0.4), (0.625 - 1, 0.05 * 0.625 / 0.5))
         self.assertEqual(claims.nearest_over_drift((0.5, 0.05), math.nan), (0.0, 0.05))
+        # A row written before the drifts were recorded: the box drifts by an unknown amount.
+        unrecorded = claim({k: v for k, v in doubled.items() if k != "drift.pressure.slope"})
+        self.assertEqual(unrecorded[3], "undecided: the shear box drifts")
+        self.assertIn("pressure unrecorded", unrecorded[2])
 
     def test_an_arrested_bed_is_a_claim_of_its_own_and_no_flow(self):
         rows = self.rows()
