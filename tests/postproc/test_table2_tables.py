@@ -72,11 +72,14 @@ def write_profiles(run_dir, y, profiles=None, series=None, wn=None):
 def flat_bed(noise=0.0):
     """Bins 0.5 ... 39.5 (26 in the bulk 5-31, mean height 18, span 25): T = 1 + 0.004 (y - 18),
     so T* = T / 0.5^2 changes by 0.004 x 25 = 0.1 of its mean 4; D = 3 T^1.5 (D* = 3 flat);
-    the coordination changes by 0.2 at a flat collision frequency (contact time: 0.2)."""
+    the coordination changes by 0.2 at a flat collision frequency (contact time: 0.2); the spin is
+    the material rotation -gammadot/2."""
     y = np.arange(40) + 0.5
     t = 1.0 + 0.004 * (y - 18.0) + noise * (-1.0) ** np.arange(40)
+    spin = np.zeros((40, 3))
+    spin[:, 2] = -0.25
     return y, {"T": t, "D": 3.0 * t ** 1.5, "gammadot": np.full(40, 0.5), "phi": np.full(40, 0.58),
-               "coordination": 0.5 * (1.0 + 0.008 * (y - 18.0)), "collision_frequency": np.full(40, 2.0)}
+               "coordination": 0.5 * (1.0 + 0.008 * (y - 18.0)), "collision_frequency": np.full(40, 2.0), "spin": spin}
 
 
 def table(script, root, *args, checkout):
@@ -125,6 +128,25 @@ class Tables(unittest.TestCase):
                 self.assertLess(float(r[f"{name}.change_err"]), 1e-12)
             self.assertAlmostEqual(float(r["collision_frequency.change"]), 0.0, delta=1e-12)
             self.assertAlmostEqual(float(r["contact_time.change"]), 0.2, delta=1e-12)
+
+    def test_a_spin_in_excess_of_the_material_rotation_is_an_excess_not_a_slope(self):
+        y, profiles = flat_bed()
+        gammadot = 0.1 + 0.004 * y  # from 0.12 to 0.22 across the bulk
+        profiles["gammadot"] = gammadot
+        profiles["spin"][:, 2] = -gammadot / 2 - 0.001 + 1e-4 * (-1.0) ** np.arange(40)
+        write_profiles(os.path.join(self.series, "k2e6_produce"), y, profiles)
+        write_json(os.path.join(self.series, "k2e6_produce", "summary.json"), summary(2e6))
+        r = self.run_table("profile_flatness.py")[0]
+        self.assertAlmostEqual(float(r["spin.slope"]), -0.5, delta=2 * float(r["spin.slope_err"]))
+        self.assertLess(float(r["spin.slope_err"]), 0.01)
+        self.assertAlmostEqual(float(r["spin.excess"]), -0.001, delta=1e-12)  # 13 + and 13 − in the bulk
+        self.assertAlmostEqual(float(r["spin.excess_err"]), 1e-4 * np.sqrt(26 / 25) / np.sqrt(26), delta=1e-12)
+        # A ratio Omega_z/gammadot of -0.48 made by a slope, not an excess: none.
+        profiles["spin"][:, 2] = -0.48 * gammadot
+        write_profiles(os.path.join(self.series, "k2e6_produce"), y, profiles)
+        r = self.run_table("profile_flatness.py")[0]
+        self.assertAlmostEqual(float(r["spin.slope"]), -0.48, delta=1e-12)
+        self.assertAlmostEqual(float(r["spin.excess"]), 0.02 * gammadot[(y >= 5) & (y <= 31)].mean(), delta=1e-12)
 
     def test_the_change_error_is_the_least_squares_one_from_the_scatter(self):
         y, profiles = flat_bed(noise=0.01)

@@ -12,7 +12,13 @@ it, where the root holds the stiffness's chain (verdict_noise.judged: its relax 
 and extension, three or more), the scatter of the T* and D* changes from window to window (their
 standard deviation): what one window's change varies by in the flow, an error of the row's change
 that the bins' scatter does not see (its windows are half the produce's length or equal to it:
-an upper estimate where the windows are independent). One CSV row per produce on stdout.
+an upper estimate where the windows are independent). And does the spin follow the vorticity
+across the bulk (Fig. 16: Omega_z = -gammadot/2)? The slope a of Omega_z = a gammadot + c fitted
+over the same bins, and the spin in excess of the material rotation, Omega_z + gammadot/2, its
+mean over the bins with the error of that mean (both lower bounds too): a ratio Omega_z/gammadot
+away from -1/2 with a = -1/2 is an excess the same at every shear rate, which shows most in the
+ratio where gammadot is smallest.
+One CSV row per produce on stdout.
   profile_flatness.py [ROOT] [--bulk LO HI] > profile_flatness.csv      (ROOT: /work/campaign)"""
 import argparse
 import csv
@@ -43,12 +49,27 @@ def line_change(y, x):
     return coef[1] * span / coef[0], slope_err * span / abs(coef[0])
 
 
+def spin_follows(gammadot, spin):
+    """(a, its error) of spin = a gammadot + c by least squares (NaN where gammadot is the same
+    in every bin), and (mean, error of the mean) of spin + gammadot/2."""
+    g = gammadot - gammadot.mean()
+    sxx = g @ g
+    excess = spin + gammadot / 2
+    excess_of_mean = (excess.mean(), excess.std(ddof=1) / np.sqrt(len(excess)))
+    if not sxx > 0:
+        return np.nan, np.nan, *excess_of_mean
+    a = (g @ (spin - spin.mean())) / sxx
+    resid = spin - spin.mean() - a * g
+    return a, np.sqrt(resid @ resid / (len(spin) - 2) / sxx), *excess_of_mean
+
+
 def bulk_profiles(path, bulk):
     """(heights, T*, D* and the other profiles in the bulk) of a profiles.h5 (m = d = 1)."""
     with h5py.File(path, "r") as f:
         y = f["y"][:]
         inside = (y >= bulk[0]) & (y <= bulk[1])
         prof = {name: f[name][:][inside] for name in PROFILES}
+        prof["spin_z"] = f["spin"][:, 2][inside]
     return y[inside], prof["T"] / prof["gammadot"]**2, prof["D"] / prof["T"]**1.5, prof
 
 
@@ -76,7 +97,8 @@ def main():
                 "D_star.mean", "D_star.change", "D_star.change_err", "phi.mean", "phi.change", "phi.change_err",
                 "coordination.mean", "coordination.change", "coordination.change_err", "collision_frequency.change",
                 "collision_frequency.change_err", "contact_time.change", "contact_time.change_err",
-                "chain_windows", "T_star.change_scatter", "D_star.change_scatter"])
+                "chain_windows", "T_star.change_scatter", "D_star.change_scatter",
+                "spin.slope", "spin.slope_err", "spin.excess", "spin.excess_err"])
     for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_*", "profiles.h5"))):
         if not re.search(r"_(produce([0-9][0-9])?|extend)$", os.path.dirname(path)):  # not a folder moved aside
             continue
@@ -90,7 +112,8 @@ def main():
         w.writerow([os.path.basename(series_dir), stage, len(y), t_star.mean(), *line_change(y, t_star), d_star.mean(),
                     *line_change(y, d_star), prof["phi"].mean(), *line_change(y, prof["phi"]), c.mean(), *line_change(y, c),
                     *line_change(y, nu), *line_change(y, c / nu), windows,
-                    *("" if x is None else x for x in (t_scatter, d_scatter))])
+                    *("" if x is None else x for x in (t_scatter, d_scatter)),
+                    *spin_follows(prof["gammadot"], prof["spin_z"])])
 
 
 if __name__ == "__main__":

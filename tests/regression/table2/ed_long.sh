@@ -1,0 +1,38 @@
+#!/bin/bash
+# SPDX-License-Identifier: MIT
+# The e_n = 0.6 shear boxes at the 22 deg chutes' phi (0.5750, 0.5774, 0.5788: the 2000-sphere
+# 2e5 and 2e7 rows, the 8000-sphere 2e7 row), averaged over 10 times the campaign's collisions
+# (2e4 per particle to equilibrate, 2e5 to average; N = 2000, e_t = 1), two seeds: does the drift
+# the campaign's boxes show end in a steady state or in inelastic collapse?
+#   tests/regression/table2/ed_long.sh BAGNOLD WORKDIR > tests/regression/table2/ed_long.csv
+set -euo pipefail
+bagnold=$1; work=$2; here=$(cd "$(dirname "$0")" && pwd)
+mkdir -p "$work"
+for phi in 0.5750 0.5774 0.5788; do
+  for seed in 1 2; do
+    out=$work/phi${phi}_s$seed; [[ -f $out/summary.json ]] && continue
+    "$bagnold" run "$here/../../../input/shear_box.toml" --out "$out" --set shear_box.phi=$phi --set shear_box.e_n=0.6 \
+      --set shear_box.e_t=1.0 --set shear_box.count=2000 --set shear_box.collisions_per_particle=200000 \
+      --set shear_box.equilibrate_collisions_per_particle=20000 --set run.seed=$seed > "$out.log" 2>&1 || true
+  done
+done
+echo "# e_n = 0.6 shear boxes (N = 2000, e_t = 1, 2e4 + 2e5 collisions per particle) at the 22 deg chutes' phi, two seeds;"
+echo "# $("$bagnold" --version | head -1), $(date -u +%F), tests/regression/table2/ed_long.sh. strain: the sheared time reached"
+echo "# (shear rate 1; at the collapse where there was one). err = one standard deviation of the 4 block means; drifts relative, over the production."
+/usr/bin/python3 - "$work" <<'PY'
+import glob, json, os, re, sys
+keys = ("T_star", "B_yy", "B_xy", "nu_star", "q6")
+drifts = ("temperature", "pressure", "collision_rate")
+print(",".join(["phi", "seed", "flow_state", "strain"] + [f"{k}.{m}" for k in keys for m in ("mean", "err")]
+               + [f"drift.{d}.slope" for d in drifts]))
+for path in sorted(glob.glob(os.path.join(sys.argv[1], "phi*_s*/summary.json"))):
+    phi, seed = re.search(r"phi([0-9.]+)_s(\d+)", path).groups()
+    s = json.load(open(path))
+    failure = s.get("failure") or ""
+    strain = float(re.search(r"\(t = ([0-9.e+-]+)\)", failure).group(1)) if failure else s["sim_time"]
+    bulk, drift = s.get("bulk") or {}, s.get("drifts") or {}
+    row = [phi, seed, s["flow_state"], f"{strain:.4g}"]
+    row += [f"{bulk[k][m]:.6g}" if k in bulk else "" for k in keys for m in ("mean", "err")]
+    row += [f"{drift[d]['slope']:.4g}" if d in drift else "" for d in drifts]
+    print(",".join(row))
+PY
