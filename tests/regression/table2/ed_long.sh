@@ -17,21 +17,23 @@ for phi in 0.5750 0.5774 0.5788; do
   done
 done
 echo "# e_n = 0.6 shear boxes (N = 2000, e_t = 1, 2e4 + 2e5 collisions per particle) at the 22 deg chutes' phi, two seeds;"
-echo "# $("$bagnold" --version | head -1), $(date -u +%F), tests/regression/table2/ed_long.sh. strain: the sheared time reached"
-echo "# (shear rate 1; at the collapse where there was one). err = one standard deviation of the 4 block means; drifts relative, over the production."
+echo "# $(basename "$bagnold") (sha256 $(sha256sum "$bagnold" | cut -c1-12)), $(date -u +%F), tests/regression/table2/ed_long.sh."
+echo "# production_strain: the production's sheared time (shear rate 1); collapse_strain: the time from the start at which the"
+echo "# box collapsed inelastically. err = one standard deviation of the 4 block means; drifts relative, over the production."
 /usr/bin/python3 - "$work" <<'PY'
 import glob, json, os, re, sys
 keys = ("T_star", "B_yy", "B_xy", "nu_star", "q6")
 drifts = ("temperature", "pressure", "collision_rate")
-print(",".join(["phi", "seed", "flow_state", "strain"] + [f"{k}.{m}" for k in keys for m in ("mean", "err")]
+print(",".join(["phi", "seed", "flow_state", "production_strain", "collapse_strain"]
+               + [f"{k}.{m}" for k in keys for m in ("mean", "err")]
                + [f"drift.{d}.slope" for d in drifts]))
 for path in sorted(glob.glob(os.path.join(sys.argv[1], "phi*_s*/summary.json"))):
     phi, seed = re.search(r"phi([0-9.]+)_s(\d+)", path).groups()
     s = json.load(open(path))
     failure = s.get("failure") or ""
-    strain = float(re.search(r"\(t = ([0-9.e+-]+)\)", failure).group(1)) if failure else s["sim_time"]
+    collapse = re.search(r"\(t = ([0-9.e+-]+)\)", failure).group(1) if failure else ""
     bulk, drift = s.get("bulk") or {}, s.get("drifts") or {}
-    row = [phi, seed, s["flow_state"], f"{strain:.4g}"]
+    row = [phi, seed, s["flow_state"], "" if failure else f"{s['sim_time']:.4g}", collapse]
     row += [f"{bulk[k][m]:.6g}" if k in bulk else "" for k in keys for m in ("mean", "err")]
     row += [f"{drift[d]['slope']:.4g}" if d in drift else "" for d in drifts]
     print(",".join(row))
