@@ -57,7 +57,7 @@ def table(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=()
     for rows in by_series.values():
         rows.sort(key=lambda r: float(r["k_n"]))
     return (coordination_claims(frictional, de) + arrested_beds(arrested) + softest_coordination(de, arrested, frictional)
-            + contacts(by_series, de, frictional) + structure(de, ed) + stresses(by_series, de)
+            + contacts(by_series, de, frictional) + structure(de, ed, flatness) + stresses(by_series, de)
             + hard_particle(de, ed, scan, matched) + profiles(de, flatness) + balances(de, frictional, accelerating))
 
 
@@ -219,7 +219,7 @@ def contacts(by_series, de, frictional):
     return out
 
 
-def structure(de, ed):
+def structure(de, ed, flatness):
     """Q6, the energy components and the spin."""
     out = []
     q6 = [bulk(r, "q6") for r in de]
@@ -255,7 +255,17 @@ def structure(de, ed):
     om = [(bulk(r, "omega_ratio")) for r in de]
     if om:
         worst = max(om, key=lambda m: abs(m[0] + 0.5))
-        out.append(("Ω_z/γ̇ = −1/2", "−0.5", f"{min(m[0] for m in om):.3f} – {max(m[0] for m in om):.3f}",
+        # Beside it, from the rows' profiles (profile_flatness.py): where the spin resolves an
+        # excess over the material rotation, Omega_z + gammadot/2, and the slope of Omega_z on
+        # gammadot there; an excess the same at every shear rate shows most where gammadot is small.
+        spins = [[number(f, f"spin.{k}") for k in ("slope", "slope_err", "excess", "excess_err")] for f in flatness
+                 if any(r["series"] == f["series"] and r["stage"] == f["stage"] for r in de)]
+        spins = [x for x in spins if all(math.isfinite(v) for v in x)]
+        resolved = [x for x in spins if abs(x[2]) > 3 * x[3]]
+        beside = (f"; Ω_z + γ̇/2 beyond 3σ in {len(resolved)} of {len(spins)} rows' profiles, "
+                  f"{min(x[2] for x in resolved):+.4f} to {max(x[2] for x in resolved):+.4f} √(g/d), at slopes on γ̇ "
+                  f"within {max(abs(x[0] + 0.5) / x[1] for x in resolved):.1f}σ of −1/2" if resolved else "")
+        out.append(("Ω_z/γ̇ = −1/2", "−0.5", f"{min(m[0] for m in om):.3f} – {max(m[0] for m in om):.3f}" + beside,
                     "agrees" if abs(worst[0] + 0.5) < 3 * max(worst[1], 0.005) else "disagrees"))
     return out
 

@@ -161,6 +161,19 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(unrecorded[3], "undecided: the shear box drifts")
         self.assertIn("pressure unrecorded", unrecorded[2])
 
+    def test_the_spin_claim_says_where_the_profiles_resolve_an_excess_spin(self):
+        de = [row(2e7, omega_ratio=(-0.517, 0.003))]
+        claim = lambda flatness: next(c for c in claims.table(de, [], flatness=flatness)  # noqa: E731
+                                      if c[0].startswith("Ω_z"))
+        self.assertEqual(claim([])[2:], ("-0.517 – -0.517", "disagrees"))
+        profile = {"series": de[0]["series"], "stage": de[0]["stage"], "spin.slope": "-0.48", "spin.slope_err": "0.01",
+                   "spin.excess": "-0.0013", "spin.excess_err": "0.0002"}
+        self.assertIn("Ω_z + γ̇/2 beyond 3σ in 1 of 1 rows' profiles, -0.0013 to -0.0013 √(g/d), "
+                      "at slopes on γ̇ within 2.0σ of −1/2", claim([profile])[2])
+        # Within 3σ of none, or another run's profile: nothing beside the range.
+        self.assertEqual(claim([dict(profile, **{"spin.excess_err": "0.0005"})])[2], "-0.517 – -0.517")
+        self.assertEqual(claim([dict(profile, stage="k2e7_extend")])[2], "-0.517 – -0.517")
+
     def test_an_arrested_bed_is_a_claim_of_its_own_and_no_flow(self):
         rows = self.rows()
         stopped = row(2e5, phi=(0.59, 2e-4), coordination=(4.09, 0.2), q6=(0.0387, 5e-4), omega_ratio=(25.2, 2.1))
