@@ -47,7 +47,7 @@ ED_DEFINED = {"q6", "T_star", "B_xx", "B_yy", "B_zz", "B_xy", "nu_star", "omega_
 
 def limit_table(de, ed, scan=()):
     """Per series and observable: the fit's x_inf, the stiffest standing run, the shear box at its
-    phi, and the hard-particle chute: the shear box of the phi scan where its mu = -B_xy/B_yy is
+    phi (with its flow_state), and the hard-particle chute: the shear box of the phi scan where its mu = -B_xy/B_yy is
     tan(theta) (a steady chute's bulk has -sigma_xy/sigma_yy = tan(theta), Eq. 1-2), hard_phi,
     with the scan's values interpolated there (phi itself: hard_phi)."""
     mu = scan_curves(scan)
@@ -72,6 +72,8 @@ def limit_table(de, ed, scan=()):
                      "stiffest_err": number(stiffest, f"bulk.{name}.err"),
                      "ed": number(ed_row, f"bulk.{name}.mean") if ed_row and name in ED_DEFINED else math.nan,
                      "ed_err": number(ed_row, f"bulk.{name}.err") if ed_row and name in ED_DEFINED else math.nan,
+                     # a drifting box's mean is no steady reference; a failed one has no values
+                     "ed_flow_state": ed_row.get("flow_state", "") if ed_row and name in ED_DEFINED else "",
                      "hard_phi": hard_phi, "ed_hard": math.nan, "ed_hard_err": math.nan}
             if name == "phi":
                 entry["ed_hard"] = hard_phi

@@ -103,9 +103,9 @@ class Reproduce(unittest.TestCase):
         rows = self.rows()
         rows[-1]["stage"] = "k2e8_produce02"  # campaign.py produced 2e8 again after a chain not bounded
         box = {"series": rows[-1]["series"], "stage": "k2e8_ed", "k_n": "200000000.0",
-               "bulk.B_yy.mean": "290.0", "bulk.B_yy.err": "3.0"}
+               "bulk.B_yy.mean": "290.0", "bulk.B_yy.err": "3.0", "flow_state": "drifting"}
         b_yy = next(r for r in limit.limit_table(rows, [box]) if r["observable"] == "B_yy")
-        self.assertEqual((b_yy["ed"], b_yy["ed_err"]), (290.0, 3.0))
+        self.assertEqual((b_yy["ed"], b_yy["ed_err"], b_yy["ed_flow_state"]), (290.0, 3.0, "drifting"))
         other = dict(box, series="linear_frictionless_e0.8_theta24")
         b_yy = next(r for r in limit.limit_table(rows, [other]) if r["observable"] == "B_yy")
         self.assertTrue(math.isnan(b_yy["ed"]))
