@@ -43,14 +43,15 @@ def multibody(r):
     return z2 + z3, math.hypot(e2, e3)
 
 
-def table(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(), frictional=()):
+def table(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(), frictional=(), long_boxes=()):
     """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
     the phi scan (mu = -B_xy/B_yy against phi); flatness: the profiles' changes across the bulk
     (RESULTS/profile_flatness.csv); accelerating: the segments of the e_n = 0.9 chute (RESULTS/en09.csv);
     arrested: the campaign's rows of beds that stopped (flow_state arrested), kept out of de;
     matched: RESULTS/matched.csv, for the chute's T*_own (a rerun's where the produce predates it);
     frictional: the rows of the linear model with friction (RESULTS/linear_friction.csv), for the
-    contact statistics the paper reports for every model."""
+    contact statistics the paper reports for every model; long_boxes: the drifting shear boxes run
+    ten times longer (RESULTS/ed_long.csv)."""
     by_series = {}
     for r in de:
         by_series.setdefault(r["series"], []).append(r)
@@ -58,7 +59,7 @@ def table(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=()
         rows.sort(key=lambda r: float(r["k_n"]))
     return (coordination_claims(frictional, de) + arrested_beds(arrested) + softest_coordination(de, arrested, frictional)
             + contacts(by_series, de, frictional) + structure(de, ed, flatness) + stresses(by_series, de)
-            + hard_particle(de, ed, scan, matched) + profiles(de, flatness) + balances(de, frictional, accelerating))
+            + hard_particle(de, ed, scan, matched, long_boxes) + profiles(de, flatness) + balances(de, frictional, accelerating))
 
 
 def markdown(rows):
@@ -333,45 +334,70 @@ def nearest_over_drift(value, slope):
     return end - 1, err * end / r
 
 
-def hard_particle(de, ed, scan, matched):
-    """DE against ED at matched phi, the k-series against the hard-particle chute, the angle the box
-    supports (Fig. 21), and the box against Eq. 6."""
+def against_box(chute, own, box, box_own):
+    """(text, verdict) of DE = ED for a chute against one shear box at its phi. The chute's T*
+    holds the motion of each bin as a whole from sample to sample, which grows as the chute
+    shrinks (finite_size/README.md); T*_own leaves it out, and the box's T*_own the same motion of
+    its layers. Judged on T*_own where the chute has it (own): against the box's own (box_own)
+    where it has one, else against the box's T*; T* shown beside it."""
+    ratios = {key: ratio(bulk(chute, key), bulk(box, key)) for key in ("T_star", "B_yy", "B_xy", "nu_star")}
+    if math.isfinite(own[0]):
+        ratios = {"T_star_own": ratio(own, box_own if math.isfinite(box_own[0]) else bulk(box, "T_star")), **ratios}
+    keys = [k for k in ratios if k != "T_star" or not math.isfinite(own[0])]
+    text = "DE/ED: " + ", ".join(f"{k} {v:.2f} ± {err:.2f}" for k, (v, err) in ratios.items())
+    if box.get("flow_state") != "drifting":
+        return text, within([(ratios[k][0] - 1, ratios[k][1]) for k in keys], 0.1)
+    # Its means are not a steady state: a disagreement stands only at the end of the box's
+    # production nearer to DE, and no agreement can be read from it.
+    drifts = {q: number(box, f"drift.{q}.slope") for q in sorted(set(DRIFT_OF.values()))}
+    verdict = within([nearest_over_drift(ratios[k], drifts[DRIFT_OF[k]]) for k in keys], 0.1)
+    shown = (q.replace("_", " ") + (f" {100 * v:+.0f} %" if math.isfinite(v) else " unrecorded") for q, v in drifts.items())
+    return (text + f"; the box drifting ({', '.join(shown)} over its production), judged at its end nearer to DE",
+            "disagrees" if verdict == "disagrees" else "undecided: the shear box drifts")
+
+
+def over_seeds(chute, own, seeds):
+    """(text, verdict) of DE = ED against the seeds of one longer box (ed_long.csv): "ED fails"
+    where every seed collapses; otherwise each lasting seed judged as a box of its own, and one
+    verdict where they all give it, else undecided."""
+    lasting = [b for b in seeds if not b.get("collapse_strain")]
+    collapsed = f"{len(seeds) - len(lasting)} of {len(seeds)} seeds collapse" + (
+        " (at strain " + ", ".join(f"{float(b['collapse_strain']):.2f}" for b in seeds if b.get("collapse_strain")) + ")"
+        if len(lasting) < len(seeds) else "")
+    if not lasting:
+        return collapsed + ": no lasting sheared state", "ED fails"
+    judged = [against_box(chute, own, b, bulk(b, "T_star_own")) for b in lasting]
+    verdicts = {v for _, v in judged}
+    text = "; ".join(f"seed {b['seed']} ({b['flow_state']}, {float(b['production_strain']):.0f} strain): {t}"
+                     for b, (t, _) in zip(lasting, judged))
+    return f"{collapsed}; {text}", verdicts.pop() if len(verdicts) == 1 else "undecided: the seeds differ"
+
+
+def hard_particle(de, ed, scan, matched, long_boxes=()):
+    """DE against ED at matched phi (and against the drifting boxes run longer: long_boxes,
+    RESULTS/ed_long.csv), the k-series against the hard-particle chute, the angle the box supports
+    (Fig. 21), and the box against Eq. 6."""
     out = []
     # DE against ED at matched phi.
     for e in ed:
         chute = next((r for r in de if same_row(r, e)), None)
         if not chute:
             continue
+        name = f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})"
         if e.get("failure"):  # the hard-sphere box has no sheared state at the chute's phi
-            out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
-                        "quantitative agreement", f"the shear box: {e['flow_state']} (no sheared hard-sphere state); "
+            out.append((name, "quantitative agreement", f"the shear box: {e['flow_state']} (no sheared hard-sphere state); "
                         f"the chute: coordination {fmt(bulk(chute, 'coordination')[0], None, 3)}", "ED fails"))
             continue
-        ratios = {key: ratio(bulk(chute, key), bulk(e, key)) for key in ("T_star", "B_yy", "B_xy", "nu_star")}
-        # The chute's T* holds the motion of each bin as a whole from sample to sample, which
-        # grows as the chute shrinks (finite_size/README.md); T*_own leaves it out, and the box's
-        # T*_own the same motion of its layers. Judged on T*_own where the chute has it: against
-        # the box's own where the box has it too, else against the box's T*; T* shown beside it.
         m = next((m for m in matched if same_row(m, e)), {})
         own = number(m, "de.T_star_own"), number(m, "de.T_star_own.err")
-        box_own = number(m, "ed.T_star_own"), number(m, "ed.T_star_own.err")
-        if math.isfinite(own[0]):
-            ratios = {"T_star_own": ratio(own, box_own if math.isfinite(box_own[0]) else bulk(e, "T_star")), **ratios}
-        keys = [k for k in ratios if k != "T_star" or not math.isfinite(own[0])]
-        text = "DE/ED: " + ", ".join(f"{k} {v:.2f} ± {err:.2f}" for k, (v, err) in ratios.items())
-        if e.get("flow_state") == "drifting":
-            # Its means are not a steady state: a disagreement stands only at the end of the
-            # box's production nearer to DE, and no agreement can be read from it.
-            drifts = {q: number(e, f"drift.{q}.slope") for q in sorted(set(DRIFT_OF.values()))}
-            verdict = within([nearest_over_drift(ratios[k], drifts[DRIFT_OF[k]]) for k in keys], 0.1)
-            verdict = "disagrees" if verdict == "disagrees" else "undecided: the shear box drifts"
-            shown = (q.replace("_", " ") + (f" {100 * v:+.0f} %" if math.isfinite(v) else " unrecorded")
-                     for q, v in drifts.items())
-            text += f"; the box drifting ({', '.join(shown)} over its production), judged at its end nearer to DE"
-        else:
-            verdict = within([(ratios[k][0] - 1, ratios[k][1]) for k in keys], 0.1)
-        out.append((f"DE = ED at matched φ ({series_label(chute)}, k = {float(chute['k_n']):g}, φ = {float(e['phi']):.4f})",
-                    "quantitative agreement (within 10 %)", text, verdict))
+        text, verdict = against_box(chute, own, e, (number(m, "ed.T_star_own"), number(m, "ed.T_star_own.err")))
+        out.append((name, "quantitative agreement (within 10 %)", text, verdict))
+        # A drifting box again, ten times longer (ed_long.sh): what a box that lasts says, seed by seed.
+        seeds = [b for b in long_boxes if e.get("flow_state") == "drifting" and
+                 math.isclose(float(b["e_n"]), float(e["e_n"])) and round(float(e["phi"]), 4) == float(b["phi"])]
+        if seeds:
+            out.append((name + ", the box run ten times longer", "quantitative agreement (within 10 %)",
+                        *over_seeds(chute, own, seeds)))
     # The paper's question: do the soft chutes tend to the hard-particle flow as k grows? The
     # k-series' x_inf against the hard-particle chute (the shear box where mu = tan(theta)).
     limits = limit_table(de, ed, scan)

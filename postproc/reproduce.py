@@ -134,10 +134,11 @@ def main(argv=None):
           f"DE rows, {len(ed)} ED rows -> {table}; "
           f"{len(limits)} limits -> limit.csv")
     matched = read_rows(os.path.join(a.results, "matched.csv"))
+    long_boxes = read_rows(os.path.join(a.results, "ed_long.csv"))
     if os.path.isfile(a.doc):
         splice(a.doc, "<!-- claims:begin -->", "<!-- claims:end -->",
                claims.markdown(claims.table(de + paper_size, ed, scan, flatness, accelerating,
-                                            arrested + paper_arrested, matched, frictional)))
+                                            arrested + paper_arrested, matched, frictional, long_boxes)))
         if matched:
             splice(a.doc, "<!-- matched:begin -->", "<!-- matched:end -->", matched_markdown(matched))
         print(f"reproduce: claims table -> {a.doc}")

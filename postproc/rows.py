@@ -10,8 +10,8 @@ import os
 def read_rows(path):
     if not os.path.isfile(path):
         return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+    with open(path, newline="") as f:  # a hand-made table's provenance is in its leading '#' lines
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def number(row, key):

@@ -18,7 +18,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "postproc"))
 import claims  # noqa: E402
 import limit  # noqa: E402
 import reproduce  # noqa: E402
-from rows import flows_and_arrested, series_label, state  # noqa: E402
+from rows import flows_and_arrested, read_rows, series_label, state  # noqa: E402
 from table import model  # noqa: E402
 
 KS = [2e5, 2e6, 2e7, 2e8]
@@ -160,6 +160,41 @@ class Reproduce(unittest.TestCase):
         unrecorded = claim({k: v for k, v in doubled.items() if k != "drift.pressure.slope"})
         self.assertEqual(unrecorded[3], "undecided: the shear box drifts")
         self.assertIn("pressure unrecorded", unrecorded[2])
+
+    def test_a_hand_made_table_keeps_its_provenance_in_comment_lines(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "ed_long.csv")
+            with open(path, "w") as f:
+                f.write("# made by hand\n# binary x\ne_n,phi\n0.6,0.5750\n")
+            self.assertEqual(read_rows(path), [{"e_n": "0.6", "phi": "0.5750"}])
+
+    def test_a_drifting_box_run_longer_is_judged_seed_by_seed(self):
+        de = [row(2e7, T_star=(0.85, 0.02), B_yy=(300.0, 5.0), B_xy=(-120.0, 2.0), nu_star=(500.0, 10.0))]
+        box = {"series": de[0]["series"], "stage": "k2e7_ed", "k_n": "20000000.0", "phi": "0.57136", "e_n": "0.8",
+               "flow_state": "drifting", "bulk.T_star.mean": "0.84", "bulk.T_star.err": "0.01",
+               "bulk.B_yy.mean": "290.0", "bulk.B_yy.err": "3.0", "bulk.B_xy.mean": "-118.0", "bulk.B_xy.err": "2.0",
+               "bulk.nu_star.mean": "490.0", "bulk.nu_star.err": "9.0", "drift.temperature.slope": "0.02",
+               "drift.pressure.slope": "0.5", "drift.collision_rate.slope": "0.5"}
+        lasting = {k: v for k, v in box.items() if k.startswith("bulk.")}
+        lasting.update({"e_n": "0.8", "phi": "0.5714", "seed": "1", "flow_state": "unknown", "production_strain": "40",
+                        "collapse_strain": "", "bulk.T_star_own.mean": "0.83", "bulk.T_star_own.err": "0.01"})
+        collapsed = {"e_n": "0.8", "phi": "0.5714", "seed": "2", "flow_state": "inelastic_collapse",
+                     "production_strain": "", "collapse_strain": "0.47"}
+        claim = lambda seeds, b=box: [c for c in claims.table(de, [b], long_boxes=seeds)  # noqa: E731
+                                      if c[0].startswith("DE = ED")]
+        self.assertEqual(len(claim([])), 1)  # no longer box: the campaign's alone
+        self.assertEqual(len(claim([lasting], dict(box, flow_state="unknown"))), 1)  # only a drifting box's is run longer
+        self.assertEqual(len(claim([dict(lasting, phi="0.5715")])), 1)  # another phi
+        longer = claim([lasting, collapsed])[1]
+        self.assertTrue(longer[0].endswith("φ = 0.5714), the box run ten times longer"))
+        self.assertEqual(longer[3], "agrees")  # the lasting seed matches the chute within 10 %
+        self.assertIn("1 of 2 seeds collapse (at strain 0.47); seed 1 (unknown, 40 strain): DE/ED: T_star 1.01", longer[2])
+        self.assertEqual(claim([collapsed, dict(collapsed, seed="1", collapse_strain="0.61")])[1][2:],
+                         ("2 of 2 seeds collapse (at strain 0.47, 0.61): no lasting sheared state", "ED fails"))
+        # Two lasting seeds, one of them with half the chute's B_yy: they differ.
+        other = dict(lasting, seed="2", **{"bulk.B_yy.mean": "600.0"})
+        self.assertEqual(claim([lasting, other])[1][3], "undecided: the seeds differ")
+        self.assertEqual(claim([other, dict(other, seed="3")])[1][3], "disagrees")
 
     def test_the_spin_claim_says_where_the_profiles_resolve_an_excess_spin(self):
         de = [row(2e7, omega_ratio=(-0.517, 0.003))]
