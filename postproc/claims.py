@@ -43,6 +43,12 @@ def multibody(r):
     return z2 + z3, math.hypot(e2, e3)
 
 
+def profiled(de, f):
+    """The row of de whose run a profile_flatness.csv row f was made from (None if none): the
+    same series and stage, so a produce's profile is not taken for its extension's row."""
+    return next((r for r in de if r["series"] == f["series"] and r["stage"] == f["stage"]), None)
+
+
 def table(de, ed, scan=(), flatness=(), accelerating=(), arrested=(), matched=(), frictional=(), long_boxes=()):
     """(claim, the paper, bagnold, verdict) rows from the campaign's rows; scan: the shear boxes of
     the phi scan (mu = -B_xy/B_yy against phi); flatness: the profiles' changes across the bulk
@@ -260,7 +266,7 @@ def structure(de, ed, flatness):
         # excess over the material rotation, Omega_z + gammadot/2, and the slope of Omega_z on
         # gammadot there; an excess the same at every shear rate shows most where gammadot is small.
         spins = [[number(f, f"spin.{k}") for k in ("slope", "slope_err", "excess", "excess_err")] for f in flatness
-                 if any(r["series"] == f["series"] and r["stage"] == f["stage"] for r in de)]
+                 if profiled(de, f)]
         spins = [x for x in spins if all(math.isfinite(v) for v in x)]
         resolved = [x for x in spins if abs(x[2]) > 3 * x[3]]
         beside = (f"; Ω_z + γ̇/2 beyond 3σ in {len(resolved)} of {len(spins)} rows' profiles, "
@@ -323,10 +329,9 @@ def nearest_over_drift(value, slope):
     relative drift, src/ed/box_state.cpp), so the ratio went from value/(1 + |s|/2) to
     value/(1 − |s|/2). 0 where that range holds 1, or where the drift is unknown."""
     r, err = value
-    half = abs(slope)
+    half = abs(slope) / 2
     if not math.isfinite(half):
         return 0.0, err
-    half /= 2
     ends = [r / (1 + half), r / (1 - half) if half < 1 else math.inf]
     if ends[0] <= 1 <= ends[1]:
         return 0.0, err
@@ -460,7 +465,7 @@ def profiles(de, flatness):
     # bins' scatter about the line and, where the root held the stiffness's chain, the change's
     # scatter from window to window (profile_flatness.py); the bins' alone is a lower bound.
     for f in flatness:
-        r = next((r for r in de if r["series"] == f["series"] and r["stage"] == f["stage"]), None)
+        r = profiled(de, f)
         if not r:
             continue
         change = {k: (number(f, f"{k}.change"), max(number(f, f"{k}.change_err"), number(f, f"{k}.change_scatter")
