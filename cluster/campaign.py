@@ -79,6 +79,11 @@ A series is (family, e_n, theta), named <family>_e<e_n>_theta<theta>. Its stages
                      "slow drift");
                      it does not hold up the next stiffness. It has no checkpoint: an
                      interrupted one is run again.
+  k<K>_ed_long_s<N>  (ed_run.long given) after a k<K>_ed whose verdict is one of
+                     ed_run.long.after (default "drifting"), the same box with ed_run.long.set
+                     added (e.g. ten times the collisions) and run.seed = N, for each N of
+                     ed_run.long.seeds (default 1, 2): does the drift end steady or in
+                     inelastic collapse, and what does a box that lasts say
 Lengths in the list are in sqrt(d/g) and become steps with the scene's dt (`bagnold check`,
 [resolved] dt): sample_every = round(sample/dt), steps = length/dt rounded to a multiple of
 4 sample_every (the 4 blocks), checkpoint_every = round(checkpoint/dt); `steps` instead of `length` gives the
@@ -118,8 +123,9 @@ chunks of relax.chain_chunk (default 12.5 sqrt(d/g)) and longer, with its verdic
 tolerance relax.drift_per_production per production: steady, slow drift, accelerating,
 decelerating or unknown; one window's flow_state overstates its significance, see
 tests/regression/table2/verdict_noise.csv)
-and one row of DIR/<family>.csv (produce) or DIR/ed_matched.csv (ed), replacing the row of the
-same series and stiffness (a later try's produce replaces the earlier one's row; its json stays).
+and one row of DIR/<family>.csv (produce), DIR/ed_matched.csv (ed) or DIR/ed_long.csv (one per
+seed), replacing the row of the same series and stiffness (a later try's produce replaces the
+earlier one's row; its json stays), in ed_long.csv the row of the same stage.
 Two failures are results too, with a json and a row: a segment that arrested (the <family>.csv row
 of its stiffness: flow_state arrested, time_at_stiffness, the bulk values with Q6) and an ED stage
 that failed numerically (ed_matched.csv: flow_state inelastic_collapse or overlap, failure); see
@@ -144,6 +150,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 CHECKOUT = os.path.dirname(HERE)
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path[:0] = [HERE, os.path.join(HERE, "slurm")]
+import box_row  # noqa: E402  (a shear box's columns)
 import chain_drift  # noqa: E402  (steadiness over a chain of windows)
 import collect  # noqa: E402  (flatten)
 import results_merge  # noqa: E402  (rows merged by series and stiffness)
@@ -185,7 +192,7 @@ CHUTE_SETTINGS = ("particles.count", "box.base_x", "box.base_z", "contact.law", 
                   "chute.initial_temperature", "run.dt_factor", "run.sample_every", "diagnostics.bin_width",
                   "diagnostics.bulk", "resolved.gamma_n")
 ED_SETTINGS = ("shear_box.phi", "shear_box.count", "shear_box.e_n", "shear_box.e_t", "shear_box.shear_rate",
-               "shear_box.collisions_per_particle", "shear_box.equilibrate_collisions_per_particle")
+               "shear_box.collisions_per_particle", "shear_box.equilibrate_collisions_per_particle", "run.seed")
 
 
 def setting_value(text):
@@ -257,6 +264,13 @@ def load_list(path):
         spec.setdefault("ed_run", {})
         spec["ed_run"]["scene"] = absolute(spec["ed_run"].get("scene", "input/shear_box.toml"))
         spec["ed_run"].setdefault("accept", ["steady", "slow drift"])
+        long = spec["ed_run"].get("long")
+        if long is not None:
+            long.setdefault("after", ["drifting"])
+            long.setdefault("seeds", [1, 2])
+            long.setdefault("set", [])
+            if not long["seeds"] or not all(isinstance(x, int) and not isinstance(x, bool) and x > 0 for x in long["seeds"]):
+                raise ValueError(f"{path}: ed_run.long.seeds is a list of whole numbers >= 1")
     relax = spec["relax"]
     relax.setdefault("accept", ["steady"])
     relax.setdefault("chain_chunk", 12.5)
@@ -316,6 +330,7 @@ class Stage:
         self.summary, self.note, self.relax, self.source = None, "", None, None
         self.initial = None  # the checkpoint a chute stage starts from (run.initial)
         self.chain, self.chain_verdict = None, None  # a produce's chain_drift stats and verdict
+        self.seed = None  # a longer shear box's run.seed (k<K>_ed_long_s<seed>)
 
     @property
     def key(self):
@@ -515,7 +530,8 @@ class Campaign:
                 stands = self.extension(series, k, rank, produce, judged + [produce])
                 stages.append(stands)
             if spec.get("ed") and stands.chain_verdict in spec["ed_run"]["accept"]:
-                stages.append(self.ed_stage(series, k, rank, stands))
+                ed = self.ed_stage(series, k, rank, stands)
+                stages += [ed] + self.long_boxes(series, k, rank, ed)
         return stages
 
     def judge(self, produce, chain):
@@ -572,6 +588,22 @@ class Campaign:
         stage.source = produce
         self.evaluate(stage)
         return stage
+
+    def long_boxes(self, series, k, rank, ed):
+        """k<K>_ed_long_s<seed>: after a shear box whose verdict is one of ed_run.long.after
+        (default "drifting"), the same box again with ed_run.long.set (longer), once per seed:
+        whether the drift ends steady or in inelastic collapse, and what a box that lasts says."""
+        long = series.spec["ed_run"].get("long")
+        if not long or ed.state != "done" or ed.summary.get("flow_state") not in long["after"]:
+            return []
+        boxes = []
+        for seed in long["seeds"]:
+            stage = Stage(series, f"{ed.name}_long_s{seed}", "ed", k, rank, ed.scene,
+                          ed.sets + list(long["set"]) + [f"run.seed={seed}"], f"{ed.out}_long_s{seed}")
+            stage.source, stage.seed = ed.source, seed
+            self.evaluate(stage)
+            boxes.append(stage)
+        return boxes
 
     # --- results ----------------------------------------------------------------------------
     def times(self, series, names):
@@ -673,12 +705,10 @@ class Campaign:
                         "drift_per_100_err"):
                 row[f"chain.{key}"] = c.get(key)
         else:
-            row.update({"phi": produce.summary["bulk"]["phi"]["mean"], "collisions": s.get("collisions"),
-                        "particles": s.get("particles"), "tc_elastic_fraction": s.get("tc_elastic_fraction"),
-                        "failure": s.get("failure")})
+            row.update({"phi": produce.summary["bulk"]["phi"]["mean"], **({"seed": stage.seed} if stage.seed else {})})
             for name in ("phi", "T_star", "nu_star", "coordination"):
                 collect.flatten(produce.summary["bulk"].get(name), f"chute.{name}", row)
-            row.update(box_drifts(s))
+            row.update({k: v for k, v in box_row.row(s).items() if k != "wall_s" and not k.startswith("bulk.")})
         row.update({"wall_s": p["wall_s"], "cpu_s": p["cpu_s"], "chain_cpu_s": p["chain"]["cpu_s"],
                     "series_cpu_s": p["series_so_far"]["cpu_s"],
                     "unmeasured": " ".join(p["series_so_far"]["unmeasured_launches"]),
@@ -687,8 +717,8 @@ class Campaign:
         collect.flatten(s.get("bulk"), "bulk", row)
         collect.flatten(s.get("energy_balance"), "energy_balance", row)
         collect.flatten(s.get("force_variants"), "force_variants", row)
-        table = "ed_matched.csv" if stage.kind == "ed" else f"{stage.series.family}.csv"
-        replace_row(os.path.join(self.results, table), row)
+        table = "ed_long.csv" if stage.seed else "ed_matched.csv" if stage.kind == "ed" else f"{stage.series.family}.csv"
+        replace_row(os.path.join(self.results, table), row, beside=bool(stage.seed))
 
     def ensure_results(self, stages):
         """Writes what is new: done produce and ED stages, a segment that arrested, and an ED stage
@@ -841,24 +871,15 @@ def running_elsewhere(out):
     return None
 
 
-def box_drifts(summary):
-    """The shear box's relative drifts over its production (src/ed/box_state.cpp: the change from
-    its start to its end, over the mean), as ed_matched.csv columns: a drifting box's means are
-    not a steady state, and postproc/claims.py judges DE against ED over that range."""
-    row = {}
-    for name in ("temperature", "pressure", "collision_rate"):
-        drift = (summary.get("drifts") or {}).get(name) or {}
-        row[f"drift.{name}.slope"], row[f"drift.{name}.err"] = drift.get("slope"), drift.get("err")
-    return row
-
-
-def replace_row(path, row):
+def replace_row(path, row, beside=False):
     """Put row into the CSV at path, replacing the row of the same series and stiffness (one row
-    per stiffness: a later try's produce replaces the earlier try's)."""
+    per stiffness: a later try's produce replaces the earlier try's); beside: only the row of the
+    same stage, the stiffness's others kept (the seeds of one longer shear box)."""
     header, rows, line_end = results_merge.read(path)
     text = {k: ("true" if v is True else "false" if v is False else repr(v) if isinstance(v, float) else v)
             for k, v in row.items()}
-    header, rows, _ = results_merge.merge_rows(header, rows, list(text), [text])
+    group = [r for r in rows if beside and results_merge.key(r) == results_merge.key(text) and r["stage"] != text["stage"]]
+    header, rows, _ = results_merge.merge_rows(header, rows, list(text), sorted(group + [text], key=lambda r: r["stage"]))
     write_atomic(path, results_merge.render(header, rows, line_end))
 
 

@@ -397,9 +397,9 @@ def hard_particle(de, ed, scan, matched, long_boxes=()):
         own = number(m, "de.T_star_own"), number(m, "de.T_star_own.err")
         text, verdict = against_box(chute, own, e, (number(m, "ed.T_star_own"), number(m, "ed.T_star_own.err")))
         out.append((name, "quantitative agreement (within 10 %)", text, verdict))
-        # A drifting box again, ten times longer (ed_long.sh): what a box that lasts says, seed by seed.
-        seeds = [b for b in long_boxes if e.get("flow_state") == "drifting" and
-                 math.isclose(float(b["e_n"]), float(e["e_n"])) and round(float(e["phi"]), 4) == float(b["phi"])]
+        # The box again, ten times longer (the campaign's k<K>_ed_long_s<seed> after a drifting
+        # box, or ed_long.sh's): what a box that lasts says, seed by seed.
+        seeds = [b for b in long_boxes if same_row(b, e)]
         if seeds:
             out.append((name + ", the box run ten times longer", "quantitative agreement (within 10 %)",
                         *over_seeds(chute, own, seeds)))

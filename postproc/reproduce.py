@@ -8,7 +8,7 @@
    by cluster/campaign.py; RESULTS/linear_friction.csv, the frictional rows, for Figs. 3, 6, 9
    and the contact claims; RESULTS/linear_frictionless_8000.csv, 22 and 21 deg at the paper's
    8000 spheres, for the claims and limits) and the shear boxes of the phi scans
-   (RESULTS/ed_mu_scan*.csv, written by RESULTS/ed_mu_scan_table.py) become one table in the collector's format, RESULTS/table.csv: the
+   (RESULTS/ed_mu_scan*.csv, written by RESULTS/ed_table.py) become one table in the collector's format, RESULTS/table.csv: the
    scene columns that postproc/figures.py selects on are filled in from each row's identity
    (k_n, e_n, angle, mu; the shear box's e_n and phi).
 2. The paper's figures from that table (postproc/figures.py): DE filled, ED open, into FIGURES.

@@ -4,7 +4,8 @@
 few ten thousand steps per stage, a 100-sphere shear box): one series run to completion (develop,
 relax capped and "not relaxed", produce, ED at the measured phi) and run again without work;
 a series relaxed and produced a second time after its first produce's chain (as if) not bounded;
-a series run at its first stiffness only (--stiffness), then on; a series on a base 2 x 2 larger
+a series run at its first stiffness only (--stiffness), then on; its box run again longer, once per seed, when its verdict is one of ed_run.long.after;
+a series on a base 2 x 2 larger
 that develops from the small series' develop (develop.from), waiting for it;
 a larger shear box then makes the ED stage stale, and a longer relax cap the produce; then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
 and interrupted, taken over by a background queue, stopped mid-produce with `campaign.py stop`
@@ -307,6 +308,44 @@ class Campaign(unittest.TestCase):
         self.assertEqual(read_json(records, "k2e5_ed.json")["chute"]["stage"], "k2e5_extend")
         with open(os.path.join(self.results, "linear_frictionless.csv")) as f:
             self.assertEqual([r["stage"] for r in csv.DictReader(f)], ["k2e5_extend", "k2e6_extend"])
+
+    def test_a_drifting_box_is_run_again_longer_once_per_seed(self):
+        # A box whose verdict is not among ed_run.long.after gets no longer box; named there (every
+        # verdict, so that the outcome does not hang on a 100-sphere box), it gets one per seed,
+        # with ed_run.long.set, beside the box that is not run again, each row in ed_long.csv.
+        lst = campaign_list(os.path.join(self.tmp.name, "list.json"), ed_run=dict(ED, long={"after": [], "seeds": [2, 1]}))
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        series = os.path.join(self.root, "table2", "linear_frictionless_e0.8_theta23")
+        self.assertNotIn("k2e5_ed_long_s1", os.listdir(series))
+        self.assertFalse(os.path.exists(os.path.join(self.results, "ed_long.csv")))
+        box = files_of(os.path.join(series, "k2e5_ed"))
+        every = ["steady", "drifting", "unknown"]
+        lst = campaign_list(lst, ed_run=dict(ED, long={"after": every, "seeds": [2, 1],
+                                                       "set": ["shear_box.collisions_per_particle=40"]}))
+        r = self.campaign("run", lst)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual(files_of(os.path.join(series, "k2e5_ed")), box)
+        self.assertEqual([e["stage"] for e in journal(series) if e["event"] == "start"][-2:],
+                         ["k2e5_ed_long_s2", "k2e5_ed_long_s1"])
+        ed = read_json(series, "k2e5_ed", "summary.json")
+        with open(os.path.join(self.results, "ed_long.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([(r["stage"], r["seed"]) for r in rows], [("k2e5_ed_long_s1", "1"), ("k2e5_ed_long_s2", "2")])
+        for r, seed in zip(rows, (1, 2)):
+            long = read_json(series, f"k2e5_ed_long_s{seed}", "summary.json")
+            self.assertEqual((long["scene"]["run"]["seed"], long["scene"]["shear_box"]["phi"]),
+                             (seed, ed["scene"]["shear_box"]["phi"]))
+            self.assertEqual(long["collisions"], 40 * 100)  # twice the box's 20 per particle
+            self.assertEqual((float(r["phi"]), float(r["k_n"]), float(r["production_strain"])),
+                             (ed["scene"]["shear_box"]["phi"], 2e5, long["sim_time"]))
+            self.assertEqual(float(r["bulk.B_yy.mean"]), long["bulk"]["B_yy"]["mean"])
+        with open(os.path.join(self.results, "ed_matched.csv")) as f:
+            self.assertEqual([r["stage"] for r in csv.DictReader(f)], ["k2e5_ed"])
+        self.assertEqual(read_json(self.results, "linear_frictionless_e0.8_theta23", "k2e5_ed_long_s1.json")
+                         ["chute"]["stage"], "k2e5_produce")
+        r = self.campaign("status", lst)
+        self.assertRegex(r.stdout, r"k2e5_ed_long_s2\s+done")
 
     def test_the_cheap_end_first_then_the_rest(self):
         # The frictional list's way (mu = 0.5, no shear box): --stiffness 2e5 runs every stage at

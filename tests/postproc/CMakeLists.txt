@@ -13,6 +13,6 @@ set_tests_properties(postproc_pair_correlation PROPERTIES LABELS postproc TIMEOU
 add_test(NAME postproc_table2_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_table2_tables.py)
 set_tests_properties(postproc_table2_tables PROPERTIES LABELS postproc TIMEOUT 300)
 # The small tabulating scripts of tests/regression/table2 (contact_flux, long_relax, low_angle,
-# finite_size/parted.py, ed_mu_scan_table.py), each on synthetic inputs with a known answer.
+# finite_size/parted.py, ed_table.py), each on synthetic inputs with a known answer.
 add_test(NAME postproc_table2_tabulate COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_table2_tabulate.py)
 set_tests_properties(postproc_table2_tabulate PROPERTIES LABELS postproc TIMEOUT 300)

@@ -176,15 +176,16 @@ class Reproduce(unittest.TestCase):
                "bulk.nu_star.mean": "490.0", "bulk.nu_star.err": "9.0", "drift.temperature.slope": "0.02",
                "drift.pressure.slope": "0.5", "drift.collision_rate.slope": "0.5"}
         lasting = {k: v for k, v in box.items() if k.startswith("bulk.")}
-        lasting.update({"e_n": "0.8", "phi": "0.5714", "seed": "1", "flow_state": "unknown", "production_strain": "40",
+        at = {"series": de[0]["series"], "k_n": "20000000.0"}  # the stage k2e7_ed_long_s<seed>
+        lasting.update({**at, "e_n": "0.8", "phi": "0.5714", "seed": "1", "flow_state": "unknown", "production_strain": "40",
                         "collapse_strain": "", "bulk.T_star_own.mean": "0.83", "bulk.T_star_own.err": "0.01"})
-        collapsed = {"e_n": "0.8", "phi": "0.5714", "seed": "2", "flow_state": "inelastic_collapse",
+        collapsed = {**at, "e_n": "0.8", "phi": "0.5714", "seed": "2", "flow_state": "inelastic_collapse",
                      "production_strain": "", "collapse_strain": "0.47"}
         claim = lambda seeds, b=box: [c for c in claims.table(de, [b], long_boxes=seeds)  # noqa: E731
                                       if c[0].startswith("DE = ED")]
         self.assertEqual(len(claim([])), 1)  # no longer box: the campaign's alone
-        self.assertEqual(len(claim([lasting], dict(box, flow_state="unknown"))), 1)  # only a drifting box's is run longer
-        self.assertEqual(len(claim([dict(lasting, phi="0.5715")])), 1)  # another phi
+        self.assertEqual(len(claim([dict(lasting, k_n="2000000.0")])), 1)  # another stiffness's
+        self.assertEqual(len(claim([dict(lasting, series=de[0]["series"] + "x")])), 1)  # another series'
         longer = claim([lasting, collapsed])[1]
         self.assertTrue(longer[0].endswith("φ = 0.5714), the box run ten times longer"))
         self.assertEqual(longer[3], "agrees")  # the lasting seed matches the chute within 10 %

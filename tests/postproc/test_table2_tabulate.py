@@ -19,10 +19,12 @@ answer worked out by hand, run as the campaign runs them (a subprocess, its stdo
   particle's x fluctuation (+1), negate its y one (-1), are independent in z, after each 1 d
   bin's mean is taken off; pairs with a frozen copy left out; the copy 2 d higher (rms 2.00), a
   random particle of the next tile as the seed-1 permutation puts it; ids not 0 .. N-1: exit 1.
-- ed_mu_scan_table.py: rows sorted by (e_n, phi) whatever the folder names, mu the per-block
+- ed_table.py: rows sorted by (e_n, phi) whatever the folder names, mu the per-block
   bulk.mu where there is one, else -B_xy/B_yy with the relative errors in quadrature; a failed
-  box (bulk null) a row with its failure and no values; --e-n keeps one e_n; a folder without
-  summary.json is no row; the provenance is $BAGNOLD's path and SHA-256.
+  box (bulk null) a row with its failure, the strain it failed at and no values; --e-n keeps one
+  e_n; a folder without summary.json is no row; the provenance is $BAGNOLD's path and SHA-256;
+  a box laid out as a campaign stage (ROOT/<series>/k<K>_ed_long_s<seed>) a row of that series
+  and k_n, its production strain its sim_time x shear rate.
 About 2 s.
 Usage: test_table2_tabulate.py"""
 import csv
@@ -397,15 +399,15 @@ class Parted(Case):
         self.assertEqual(r.stdout, "")
 
 
-# ---------------------------------------------------------------------- ed_mu_scan_table.py
-def box_summary(root, name, e_n, phi, bulk, failure=None, order="random"):
-    s = {"scene": {"shear_box": {"e_n": e_n, "phi": phi}, "run": {"seed": 1}}, "flow_state": "steady",
-         "collisions": 120000000, "particles": 2000, "wall_s": 241.5, "bulk": bulk,
-         "drifts": {"pressure": {"slope": 0.003, "err": 0.002}}}
+# ---------------------------------------------------------------------- ed_table.py
+def box_summary(root, name, e_n, phi, bulk, failure=None, order="random", seed=1, shear_rate=1.0):
+    s = {"scene": {"shear_box": {"e_n": e_n, "phi": phi, "shear_rate": shear_rate}, "run": {"seed": seed}},
+         "flow_state": "steady", "collisions": 120000000, "particles": 2000, "wall_s": 241.5, "sim_time": 40.0,
+         "bulk": bulk, "drifts": {"pressure": {"slope": 0.003, "err": 0.002}}}
     if order is not None:
         s["order"] = order
     if failure is not None:
-        s["failure"], s["flow_state"] = failure, "inelastic_collapse"
+        s["failure"], s["flow_state"], s["collisions"], s["sim_time"] = failure, "inelastic_collapse", 0, 0.0
     write_json(os.path.join(root, name, "summary.json"), s)
 
 
@@ -428,7 +430,7 @@ class EdMuScan(Case):
         os.makedirs(os.path.join(self.scan, "e0.8_phi0.575"))  # still running: no summary yet
 
     def table(self, *args):
-        return rows_of(run("ed_mu_scan_table.py", self.scan, *args, env={"BAGNOLD": self.binary}).stdout)
+        return rows_of(run("ed_table.py", self.scan, *args, env={"BAGNOLD": self.binary}).stdout)
 
     def test_mu_per_block_or_from_the_bagnold_coefficients(self):
         rows = self.table()
@@ -444,16 +446,35 @@ class EdMuScan(Case):
         self.assertAlmostEqual(float(b["mu.err"]), 0.4 * math.hypot(0.05, 0.04), delta=1e-12)
         self.assertEqual((b["series"], b["family"], b["seed"], b["order"], b["collisions"], b["particles"]),
                          ("ed_mu_scan_e0.8", "event_driven", "1", "", "120000000", "2000"))
-        self.assertEqual((a["bulk.B_yy.mean"], a["bulk.mu.err"], a["drifts.pressure.slope"], a["wall_s"]),
+        self.assertEqual((a["bulk.B_yy.mean"], a["bulk.mu.err"], a["drift.pressure.slope"], a["wall_s"]),
                          ("29.0", "0.0007", "0.003", "241.5"))
+        self.assertEqual((a["production_strain"], a["collapse_strain"]), ("40.0", ""))
         # the failed box: its failure, no values
         self.assertEqual((c["series"], c["flow_state"], c["failure"]),
                          ("ed_mu_scan_e0.6", "inelastic_collapse", "inelastic collapse at t = 12"))
-        for name in ("mu.mean", "mu.err", "bulk.B_yy.mean", "bulk.phi.mean", "drifts.pressure.slope"):
+        for name in ("mu.mean", "mu.err", "bulk.B_yy.mean", "bulk.phi.mean", "drift.pressure.slope",
+                     "production_strain", "collisions"):
             self.assertEqual(c[name], "", name)
+        self.assertEqual(float(c["collapse_strain"]), 12.0)
         self.assertEqual(a["failure"], "")
         for r in rows:
             self.assertEqual((r["host"], r["bagnold"], r["bagnold_sha256"]), (socket.gethostname(), self.binary, self.sha))
+
+    def test_a_box_laid_out_as_a_campaign_stage(self):
+        # ed_long.sh's layout; the engine's stalled-clock line, at shear rate 2: strain 2 t.
+        series = os.path.join(self.scan, SERIES)
+        box_summary(series, "k2e7_ed_long_s2", 0.6, 0.5713, {"B_xy": value(-230.0, 4.0), "B_yy": value(500.0, 9.0),
+                                                          "phi": value(0.5713, 0.0)},
+                    seed=2, shear_rate=2.0)
+        box_summary(series, "k2e7_ed_long_s1", 0.6, 0.5713, None, shear_rate=2.0,
+                    failure="inelastic collapse: the clock advanced 4.6e-09 per collision over collisions "
+                            "18660000-18670000 (t = 0.883005), below 0.001 of its 4.7e-06 per collision")
+        rows = [r for r in self.table("--e-n", "0.6") if r["series"] == SERIES]
+        self.assertEqual([(r["stage"], r["k_n"], r["seed"]) for r in rows],
+                         [("k2e7_ed_long_s1", "20000000.0", "1"), ("k2e7_ed_long_s2", "20000000.0", "2")])
+        self.assertEqual((float(rows[0]["collapse_strain"]), rows[0]["production_strain"]), (2 * 0.883005, ""))
+        self.assertEqual((rows[1]["production_strain"], rows[1]["collapse_strain"], rows[1]["bulk.B_yy.mean"]),
+                         ("80.0", "", "500.0"))
 
     def test_one_e_n(self):
         rows = self.table("--e-n", "0.8")
