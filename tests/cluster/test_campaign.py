@@ -4,8 +4,8 @@
 few ten thousand steps per stage, a 100-sphere shear box): one series run to completion (develop,
 relax capped and "not relaxed", produce, ED at the measured phi) and run again without work;
 a series relaxed and produced a second time after its first produce's chain (as if) not bounded;
-a series run at its first stiffness only (--stiffness), then on; its box run again longer, once per seed, when its verdict is one of ed_run.long.after;
-a series on a base 2 x 2 larger
+a series run at its first stiffness only (--stiffness), then on; its box run again longer, once
+per seed, when its verdict is one of ed_run.long.after; a series on a base 2 x 2 larger
 that develops from the small series' develop (develop.from), waiting for it;
 a larger shear box then makes the ED stage stale, and a longer relax cap the produce; then a series whose develop folder was made by hand (as /work/campaign/develop.sh makes them)
 and interrupted, taken over by a background queue, stopped mid-produce with `campaign.py stop`
