@@ -206,6 +206,12 @@ class Reproduce(unittest.TestCase):
                    "spin.excess": "-0.0013", "spin.excess_err": "0.0002"}
         self.assertIn("Ω_z + γ̇/2 beyond 3σ in 1 of 1 rows' profiles, -0.0013 to -0.0013 √(g/d), "
                       "at slopes on γ̇ within 2.0σ of −1/2", claim([profile])[2])
+        self.assertNotIn("in height", claim([profile])[2])  # a row made before the slope in height
+        # The excess -0.0013 more negative upward, by 3e-5 per d: its size grows toward the surface.
+        sloped = dict(profile, **{"spin.excess_per_d": "-3e-5", "spin.excess_per_d_err": "1e-5"})
+        self.assertTrue(claim([sloped])[2].endswith("; the excess's slope in height -3.0 ± 1.0 × 10⁻⁵ √(g/d) per d, "
+                                                    "pooled over 1 of them, growing toward the free surface in 1"))
+        self.assertTrue(claim([dict(sloped, **{"spin.excess_per_d": "3e-5"})])[2].endswith("free surface in 0"))
         # Within 3σ of none, or another run's profile: nothing beside the range.
         self.assertEqual(claim([dict(profile, **{"spin.excess_err": "0.0005"})])[2], "-0.517 – -0.517")
         self.assertEqual(claim([dict(profile, stage="k2e7_extend")])[2], "-0.517 – -0.517")

@@ -141,6 +141,14 @@ class Tables(unittest.TestCase):
         self.assertLess(float(r["spin.slope_err"]), 0.01)
         self.assertAlmostEqual(float(r["spin.excess"]), -0.001, delta=1e-12)  # 13 + and 13 − in the bulk
         self.assertAlmostEqual(float(r["spin.excess_err"]), 1e-4 * np.sqrt(26 / 25) / np.sqrt(26), delta=1e-12)
+        self.assertLess(abs(float(r["spin.excess_per_d"])), 2 * float(r["spin.excess_per_d_err"]))  # the same at every height
+        # An excess fed from the free surface: growing by 2e-5 per d toward it, on the same scatter.
+        profiles["spin"][:, 2] -= 2e-5 * (y - 18.0)
+        write_profiles(os.path.join(self.series, "k2e6_produce"), y, profiles)
+        r = self.run_table("profile_flatness.py")[0]
+        self.assertAlmostEqual(float(r["spin.excess_per_d"]), -2e-5, delta=2 * float(r["spin.excess_per_d_err"]))
+        self.assertLess(float(r["spin.excess_per_d_err"]), 5e-6)
+        self.assertAlmostEqual(float(r["spin.slope"]), -0.5 - 2e-5 / 0.004, delta=2 * float(r["spin.slope_err"]))
         # A ratio Omega_z/gammadot of -0.48 made by a slope, not an excess: none.
         profiles["spin"][:, 2] = -0.48 * gammadot
         write_profiles(os.path.join(self.series, "k2e6_produce"), y, profiles)

@@ -17,7 +17,9 @@ across the bulk (Fig. 16: Omega_z = -gammadot/2)? The slope a of Omega_z = a gam
 over the same bins, and the spin in excess of the material rotation, Omega_z + gammadot/2, its
 mean over the bins with the error of that mean (both lower bounds too): a ratio Omega_z/gammadot
 away from -1/2 with a = -1/2 is an excess the same at every shear rate, which shows most in the
-ratio where gammadot is smallest.
+ratio where gammadot is smallest. And the excess's slope in height (spin.excess_per_d, per d,
+least squares over the same bins): whether it comes from a boundary, the free surface above the
+bulk or the rough base below it, rather than from the sheared material itself.
 One CSV row per produce on stdout.
   profile_flatness.py [ROOT] [--bulk LO HI] > profile_flatness.csv      (ROOT: /work/campaign)"""
 import argparse
@@ -38,29 +40,33 @@ from verdict_noise import judged  # noqa: E402
 PROFILES = ("T", "D", "gammadot", "phi", "coordination", "collision_frequency")
 
 
+def fit_line(y, x):
+    """(mean of x, slope of the least-squares line x = mean + b (y - mean of y), b's standard
+    error from the scatter about the line); NaN slope and error where y is the same everywhere."""
+    dy = y - y.mean()
+    syy = dy @ dy
+    if not syy > 0:
+        return x.mean(), np.nan, np.nan
+    b = (dy @ (x - x.mean())) / syy
+    resid = x - x.mean() - b * dy
+    return x.mean(), b, np.sqrt(resid @ resid / (len(y) - 2) / syy)
+
+
 def line_change(y, x):
     """(change of the fitted line across y's range / mean of x, its standard error)."""
-    a = np.vstack([np.ones_like(y), y - y.mean()]).T
-    coef, *_ = np.linalg.lstsq(a, x, rcond=None)
-    resid = x - a @ coef
-    dof = len(y) - 2
-    slope_err = np.sqrt(resid @ resid / dof / ((y - y.mean()) @ (y - y.mean())))
+    mean, b, err = fit_line(y, x)
     span = y.max() - y.min()
-    return coef[1] * span / coef[0], slope_err * span / abs(coef[0])
+    return b * span / mean, err * span / abs(mean)
 
 
-def spin_follows(gammadot, spin):
+def spin_follows(y, gammadot, spin):
     """(a, its error) of spin = a gammadot + c by least squares (NaN where gammadot is the same
-    in every bin), and (mean, error of the mean) of spin + gammadot/2."""
-    g = gammadot - gammadot.mean()
-    sxx = g @ g
+    in every bin), (mean, error of the mean) of the excess spin + gammadot/2, and (slope, its
+    error) of the excess in height."""
     excess = spin + gammadot / 2
-    excess_of_mean = (excess.mean(), excess.std(ddof=1) / np.sqrt(len(excess)))
-    if not sxx > 0:
-        return np.nan, np.nan, *excess_of_mean
-    a = (g @ (spin - spin.mean())) / sxx
-    resid = spin - spin.mean() - a * g
-    return a, np.sqrt(resid @ resid / (len(spin) - 2) / sxx), *excess_of_mean
+    _, a, a_err = fit_line(gammadot, spin)
+    _, per_d, per_d_err = fit_line(y, excess)
+    return a, a_err, excess.mean(), excess.std(ddof=1) / np.sqrt(len(excess)), per_d, per_d_err
 
 
 def bulk_profiles(path, bulk):
@@ -98,7 +104,8 @@ def main():
                 "coordination.mean", "coordination.change", "coordination.change_err", "collision_frequency.change",
                 "collision_frequency.change_err", "contact_time.change", "contact_time.change_err",
                 "chain_windows", "T_star.change_scatter", "D_star.change_scatter",
-                "spin.slope", "spin.slope_err", "spin.excess", "spin.excess_err"])
+                "spin.slope", "spin.slope_err", "spin.excess", "spin.excess_err", "spin.excess_per_d",
+                "spin.excess_per_d_err"])
     for path in sorted(glob.glob(os.path.join(a.root, "table2", "*", "k*_*", "profiles.h5"))):
         if not re.search(r"_(produce([0-9][0-9])?|extend)$", os.path.dirname(path)):  # not a folder moved aside
             continue
@@ -113,7 +120,7 @@ def main():
                     *line_change(y, d_star), prof["phi"].mean(), *line_change(y, prof["phi"]), c.mean(), *line_change(y, c),
                     *line_change(y, nu), *line_change(y, c / nu), windows,
                     *("" if x is None else x for x in (t_scatter, d_scatter)),
-                    *spin_follows(prof["gammadot"], prof["spin_z"])])
+                    *spin_follows(y, prof["gammadot"], prof["spin_z"])])
 
 
 if __name__ == "__main__":
