@@ -347,6 +347,10 @@ class Stage:
     def checkpoint(self):
         return os.path.join(self.out, "checkpoint.h5")
 
+    def progress(self):
+        """A shear box counts collisions (its summary's, the production's), with no target."""
+        return f"{self.steps} collisions" if self.kind == "ed" else f"{self.steps}/{self.target} steps"
+
 
 class Campaign:
     def __init__(self, args, lists, writable):
@@ -772,8 +776,7 @@ class Campaign:
         self.log_event(stage.series, {"event": "start", "stage": stage.name, "time": now(), "host": HOST,
                                       "pid": pid, "bagnold": self.bagnold, "bagnold_sha256": self.binary_sha,
                                       "argv": argv, "steps": stage.steps, "target": stage.target})
-        print(f"{now()} start {stage.series.name} {stage.name} ({stage.state}, {stage.steps}/{stage.target} "
-              f"steps) pid {pid}", flush=True)
+        print(f"{now()} start {stage.series.name} {stage.name} ({stage.state}, {stage.progress()}) pid {pid}", flush=True)
 
     def reap(self, pid, status, usage, stopping):
         stage, t0, before = self.running.pop(pid)
@@ -787,7 +790,7 @@ class Campaign:
         if rc != 0 and not (stopping and stage.state in RUN_STATES):
             self.failed_here[stage.key] = rc
         print(f"{now()} end {stage.series.name} {stage.name} rc={rc} {stage.state} "
-              f"{stage.steps}/{stage.target} steps, {usage.ru_utime + usage.ru_stime:.1f} s CPU", flush=True)
+              f"{stage.progress()}, {usage.ru_utime + usage.ru_stime:.1f} s CPU", flush=True)
 
 
 def chain_tolerance(relax, produce):
@@ -1024,7 +1027,7 @@ def cmd_status(args, lists):
                 flow += f"; chain {s.chain_verdict}" + (f" {100 * c['drift_per_100']:+.1f} ± "
                                                         f"{100 * c['drift_per_100_err']:.1f} %/100" if c else "")
             cpu = f"{times[s.name]:.0f}" if s.name in times else "-"
-            steps = f"{s.steps} collisions" if s.kind == "ed" else f"{s.steps}/{s.target}"
+            steps = s.progress().removesuffix(" steps")
             print(f"{series.name:40s} {s.name:16s} {s.state:12s} {steps:>21s} {cpu:>9s}  "
                   f"{flow} {s.note}".rstrip())
         main = [s for s in stages if s.kind != "ed"][-1]
