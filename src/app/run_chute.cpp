@@ -116,13 +116,17 @@ void run_chute(const config::Scene& scene, const RunOptions& options) {
   const double stop_rel = scene.diagnostics.stop_at_rel_error;
   const std::int64_t block_steps = std::max<std::int64_t>(1, scene.run.steps / (stop_rel > 0 ? 16 : 4));
   if (!start.record.reals.empty()) {
-    bool widened = false;
+    std::size_t widened = 0;  // the older layout's sums per bin
     for (const char* key : {"statistics", "statistics_by_rank"}) {
       const auto sums = start.record.reals.find(key);
-      if (sums != start.record.reals.end()) widened |= diagnostics::widen_packed_statistics(sums->second, stats.bins().count);
+      if (sums != start.record.reals.end())
+        widened = std::max(widened, diagnostics::widen_packed_statistics(sums->second, stats.bins().count));
     }
-    if (widened)
-      spdlog::warn("{}: written before the own-mean temperature sums; T_own and T_star_own stay null for this run",
+    if (widened == diagnostics::field::own_mean)
+      spdlog::warn("{}: written before the own-mean temperature sums; T_own and T_star_own stay null for this run, "
+                   "and the spin_flux and torque profiles NaN", options.restart);
+    else if (widened)
+      spdlog::warn("{}: written before the spin balance sums; the spin_flux and torque profiles stay NaN for this run",
                    options.restart);
     std::vector<double> mine = restored_statistics(start.record, statistics_block, comm.rank(), comm.size());
     // A restart whose run.steps changed regroups the blocks closed so far (block_regroup.hpp).

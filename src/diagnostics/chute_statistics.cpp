@@ -138,7 +138,7 @@ void ChuteStatistics::end_sample(const dem::State& state) {
   double flowing = 0.0;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     if (p.frozen[i]) continue;
-    const Vec3 u = p.velocity[i], w = p.spin[i];
+    const Vec3 u = p.velocity[i], w = p.spin[i], tau = p.torque[i];
     const double y = p.position[i].y - bins_.y_base;
     flowing += 1.0;
     point.kinetic_energy += 0.5 * kMass * norm2(u) + 0.5 * kInertia * norm2(w);
@@ -166,6 +166,8 @@ void ChuteStatistics::end_sample(const dem::State& state) {
         open_.at(b, field::spin + k) += mw * w[k];
         open_.at(b, field::momentum_eta + k) += mw * u[k] * eta;
         open_.at(b, field::spin_eta + k) += mw * w[k] * eta;
+        open_.at(b, field::spin_flux + k) += mw * u.y * w[k];
+        open_.at(b, field::torque + k) += fraction * tau[k];
       }
       for (int k = 0; k < 6; ++k) {
         open_.at(b, field::velocity2 + k) += mw * uu[k];
@@ -252,12 +254,12 @@ std::vector<double> ChuteStatistics::pack() const {
   return out;
 }
 
-bool widen_packed_statistics(std::vector<double>& packed, std::size_t bins) {
-  const std::size_t old_fields = field::count - field::own_mean_fields;
-  const std::size_t old_block = bins * old_fields + bed::count + 1, block = BinSums(bins).values().size();
-  const std::optional<PackedCounts> counts = packed_counts(packed, old_block);
-  if (!counts) return false;
-  const std::size_t n_blocks = counts->blocks;
+namespace {
+
+// packed, of n_blocks closed blocks with old_fields sums per bin, laid out with field::count, NaN
+// in the sums it lacks.
+void widen(std::vector<double>& packed, std::size_t bins, std::size_t old_fields, std::size_t n_blocks) {
+  const std::size_t block = BinSums(bins).values().size();
   std::vector<double> out(packed.begin(), packed.begin() + static_cast<std::ptrdiff_t>(2 + n_blocks));
   auto it = packed.begin() + static_cast<std::ptrdiff_t>(2 + n_blocks);
   for (std::size_t k = 0; k <= n_blocks; ++k) {
@@ -270,7 +272,19 @@ bool widen_packed_statistics(std::vector<double>& packed, std::size_t bins) {
   }
   out.insert(out.end(), it, packed.end());
   packed = std::move(out);
-  return true;
+}
+
+}  // namespace
+
+std::size_t widen_packed_statistics(std::vector<double>& packed, std::size_t bins) {
+  if (packed_counts(packed, BinSums(bins).values().size())) return 0;
+  for (const std::size_t fields : {field::spin_flux, field::own_mean}) {  // each bin's sums cut there
+    if (const std::optional<PackedCounts> counts = packed_counts(packed, bins * fields + bed::count + 1)) {
+      widen(packed, bins, fields, counts->blocks);
+      return fields;
+    }
+  }
+  return 0;
 }
 
 bool ChuteStatistics::unpack(const std::vector<double>& in) {

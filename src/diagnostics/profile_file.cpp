@@ -40,6 +40,8 @@ io::ProfileFile profile_file(const Reduced& r, const std::string& scene_toml) {
   add("velocity", {n, 3}, flatten(p.velocity), "mean velocity, mass weighted");
   add("gammadot", {n}, p.gammadot, "dU/dy, central differences");
   add("spin", {n, 3}, flatten(p.spin), "mean angular velocity Omega");
+  add("spin_flux", {n, 3}, flatten(p.spin_flux), "I n <u'_y omega'_a>: spin carried up across y = const, per area and time");
+  add("torque", {n, 3}, flatten(p.torque), "contact torque per volume on the particles (steady: d spin_flux/dy)");
   add("T", {n}, p.temperature, "granular temperature of Eq. 5, translational + rotational");
   add("T_own", {n}, p.temperature_own,
       "T about each sample's own bin mean flow, not the production's mean profile (bins moving as a whole left out)");

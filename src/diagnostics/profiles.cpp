@@ -55,6 +55,8 @@ Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt) {
   p.velocity.resize(n);
   p.gammadot.resize(n);
   p.spin.resize(n);
+  p.spin_flux.resize(n);
+  p.torque.resize(n);
   p.temperature.resize(n);
   p.temperature_own.resize(n);
   p.anisotropy.resize(n);
@@ -106,6 +108,12 @@ Profiles compute_profiles(const BinSums& sums, const BinSpec& bins, double dt) {
       const double shear_w = slope_w[kA[k]] * slope_w[kB[k]] * eta_var;
       kin_u[k] = filled ? sums.at(b, field::velocity2 + k) - pu_a * pu_b / mass - shear_u : 0.0;
       kin_w[k] = filled ? (kInertia / kMass) * (sums.at(b, field::spin2 + k) - pw_a * pw_b / mass - shear_w) : 0.0;
+    }
+    for (int k = 0; k < 3; ++k) {  // sum m u'_y w'_a about the local means, as kin_w's
+      const double carried = sums.at(b, field::spin_flux + k) - sums.at(b, field::momentum + 1) * sums.at(b, field::spin + k) / mass -
+                             slope_u[1] * slope_w[k] * eta_var;
+      p.spin_flux[b][k] = filled ? (kInertia / kMass) * carried / volume : kNaN;
+      p.torque[b][k] = samples > 0.0 ? sums.at(b, field::torque + k) / volume : kNaN;
     }
     // Eq. 5: 6T = <m u'^2 + I w'^2> per particle.
     const double six_t = kin_u[xx] + kin_u[yy] + kin_u[zz] + kin_w[xx] + kin_w[yy] + kin_w[zz];

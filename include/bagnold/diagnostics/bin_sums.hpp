@@ -68,7 +68,13 @@ inline constexpr std::size_t wn = 86;       // their w_n histogram (kRawBins + 1
 // each sample's own mean (Profiles::temperature_own).
 inline constexpr std::size_t own_mean = wn + kRawBins + 1;
 inline constexpr std::size_t own_mean_fields = 20;
-inline constexpr std::size_t count = own_mean + own_mean_fields;
+// The spin balance (Fig. 16's Omega_z against the material rotation): sum w m u_y omega_a, what
+// the particles carry of spin across planes y = const (3), and sum w tau_a, the contacts' torque
+// on them (3). Equal spheres' contact torques are equal on both (pair_forces.hpp), so a contact
+// moves no spin from one to the other: in a steady flow d/dy of the carried flux is the torque.
+inline constexpr std::size_t spin_flux = own_mean + own_mean_fields;
+inline constexpr std::size_t torque = spin_flux + 3;
+inline constexpr std::size_t count = torque + 3;
 }  // namespace field
 
 // Whole-bed sums, after the bins.

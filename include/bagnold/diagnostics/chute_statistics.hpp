@@ -64,11 +64,13 @@ struct Reduced {
   BinSums total() const;  // all samples, closed blocks and open
 };
 
-// A pack() written before the sums of field::own_mean existed (bin_sums.hpp), laid out again for
-// `bins` bins with those sums NaN: the samples before it have no own-mean temperature, so a run
-// continued from it reports none (null), and nothing else changes. False, untouched, when
-// `packed` is not of that older layout.
-bool widen_packed_statistics(std::vector<double>& packed, std::size_t bins);
+// A pack() of an older layout, written before the sums from field::spin_flux on existed
+// (bin_sums.hpp: the spin balance) or before those from field::own_mean on, laid out again for
+// `bins` bins with the missing sums NaN: the samples before it have no spin balance (and no
+// own-mean temperature), so a run continued from it reports none (null, NaN profiles), and
+// nothing else changes. Returns the older layout's sums per bin (field::spin_flux or
+// field::own_mean); 0, untouched, when `packed` is of no older layout.
+std::size_t widen_packed_statistics(std::vector<double>& packed, std::size_t bins);
 
 class ChuteStatistics final : public dem::ContactSink {
  public:

@@ -28,6 +28,10 @@ struct Profiles {
   std::vector<std::array<double, 3>> velocity;  // mass-weighted mean; U = velocity[b][0]
   std::vector<double> gammadot;              // dU/dy, central differences
   std::vector<std::array<double, 3>> spin;   // mean angular velocity Omega
+  // The spin balance: I n <u'_y omega'_a>, the spin the particles carry up across y = const per
+  // area and time (fluctuations about the local mean flow, as T's), and the contacts' torque per
+  // volume on them. Steady: d spin_flux/dy = torque.
+  std::vector<std::array<double, 3>> spin_flux, torque;
   std::vector<double> temperature;           // T of Eq. 5 (translational + rotational)
   // T about each sample's own bin mean flow (its mean and the within-bin shear of that sample):
   // without the bin's motion as a whole from sample to sample, which T counts and which falls

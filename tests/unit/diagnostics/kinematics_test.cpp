@@ -116,6 +116,43 @@ TEST(Kinematics, TemperatureDoesNotDependOnTheBinWidth) {
   }
 }
 
+// The spin balance's two profiles: a flow whose spin fluctuation follows u'_y (omega'_z = s_w (a +
+// c b), u'_y = s_u b) carries I n c s_w s_u of spin up per area and time, whatever the mean
+// spin and shear (taken about the local means), and a torque tau on every particle is n tau per
+// volume; spin uncorrelated with u'_y carries none.
+TEST(Kinematics, SpinCarriedAcrossPlanesAndTheTorqueOnTheParticles) {
+  constexpr double kSpinCorrelation = 0.5, kTorque = -0.02;
+  config::Scene scene = test::linear_scene(2e5, 0.8);
+  dem::State s = test::state_with(std::vector<Vec3>(kCount), kLx, kLz);
+  ChuteStatistics stats(scene, BinSpec{0.0, 1.0, 40, kLx, kLz});
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  Particles& p = s.particles;
+  for (int k = 0; k < 200; ++k) {
+    fill_sample(s, rng);
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      const double b = p.velocity[i].y / kSpreadU;
+      p.spin[i].z = -0.5 * kGammadot + 0.1 * p.position[i].y + kSpreadW * (unit(rng) + kSpinCorrelation * b);
+      p.torque[i] = {0.0, 0.0, kTorque};
+    }
+    stats.begin_sample(s);
+    stats.end_sample(s);
+    stats.merge_sample([](std::vector<double>&) {});  // one rank
+  }
+  const Reduced r = stats.reduce([](std::vector<double>&) {});
+  const Profiles prof = compute_profiles(r.total(), r.bins, r.dt);
+  const double carried = kInertia * kSpinCorrelation * kSpreadW * kSpreadU;  // n = 1 per d^3
+  double flux_z = 0.0, flux_x = 0.0;
+  for (std::size_t b = 3; b < 37; ++b) {
+    flux_z += prof.spin_flux[b][2] / 34.0;
+    flux_x += prof.spin_flux[b][0] / 34.0;
+    EXPECT_NEAR(prof.torque[b][2], kTorque, 0.1 * std::abs(kTorque)) << "bin " << b;  // n: 1 +- 5 % a bin
+  }
+  // Over 34 x 200 samples of about 50 spheres: 0.3 % of the flux's spread; 2 % allows 6 of them.
+  EXPECT_NEAR(flux_z, carried, 0.02 * carried);
+  EXPECT_NEAR(flux_x, 0.0, 0.02 * carried);
+}
+
 }  // namespace
 }  // namespace bagnold::diagnostics
 
@@ -236,9 +273,10 @@ TEST(Kinematics, OwnMeanTemperatureLeavesOutTheBinsMotionAsAWhole) {
   }
 }
 
-// A checkpoint's statistics written before the own-mean sums existed continue: widened, they
-// unpack, every older sum kept and the own-mean sums NaN (so T_own reads null, not a wrong number).
-TEST(Kinematics, OlderPackedStatisticsWidenWithOwnMeanSumsNaN) {
+// A checkpoint's statistics written before the spin balance's sums, or before the own-mean sums
+// too, continue: widened, they unpack, every older sum kept and the missing sums NaN (so T_own
+// reads null and the spin flux NaN, not a wrong number); the layout of today is left as it is.
+TEST(Kinematics, OlderPackedStatisticsWidenWithTheMissingSumsNaN) {
   config::Scene scene = test::linear_scene(2e5, 0.8);
   const BinSpec bins{0.0, 1.0, 40, kLx, kLz};
   ChuteStatistics stats(scene, bins);
@@ -253,36 +291,42 @@ TEST(Kinematics, OlderPackedStatisticsWidenWithOwnMeanSumsNaN) {
   }
   const std::vector<double> now = stats.pack();
   std::vector<double> same = now;
-  EXPECT_FALSE(widen_packed_statistics(same, bins.count));
+  EXPECT_EQ(widen_packed_statistics(same, bins.count), 0u);
   EXPECT_EQ(same, now);
-  // The older layout: each bin's sums without the own-mean fields.
-  const std::size_t block = BinSums(bins.count).values().size(), blocks = 1;
-  std::vector<double> old(now.begin(), now.begin() + 2 + blocks);
-  for (std::size_t k = 0; k <= blocks; ++k) {
-    const auto at = now.begin() + static_cast<std::ptrdiff_t>(2 + blocks + k * block);
-    for (std::size_t b = 0; b < bins.count; ++b)
-      old.insert(old.end(), at + static_cast<std::ptrdiff_t>(b * field::count),
-                 at + static_cast<std::ptrdiff_t>(b * field::count + field::own_mean));
-    old.insert(old.end(), at + static_cast<std::ptrdiff_t>(bins.count * field::count), at + static_cast<std::ptrdiff_t>(block));
+  for (const std::size_t fields : {field::spin_flux, field::own_mean}) {
+    // The older layout: each bin's sums cut after `fields`.
+    const std::size_t block = BinSums(bins.count).values().size(), blocks = 1;
+    std::vector<double> old(now.begin(), now.begin() + 2 + blocks);
+    for (std::size_t k = 0; k <= blocks; ++k) {
+      const auto at = now.begin() + static_cast<std::ptrdiff_t>(2 + blocks + k * block);
+      for (std::size_t b = 0; b < bins.count; ++b)
+        old.insert(old.end(), at + static_cast<std::ptrdiff_t>(b * field::count),
+                   at + static_cast<std::ptrdiff_t>(b * field::count + fields));
+      old.insert(old.end(), at + static_cast<std::ptrdiff_t>(bins.count * field::count), at + static_cast<std::ptrdiff_t>(block));
+    }
+    old.insert(old.end(), now.begin() + static_cast<std::ptrdiff_t>(2 + blocks + (blocks + 1) * block), now.end());
+    ChuteStatistics restored(scene, bins);
+    EXPECT_FALSE(restored.unpack(old));
+    ASSERT_EQ(widen_packed_statistics(old, bins.count), fields);
+    ASSERT_TRUE(restored.unpack(old));
+    const std::vector<double> again = restored.pack();
+    ASSERT_EQ(again.size(), now.size());
+    std::size_t nan = 0;
+    for (std::size_t k = 0; k < now.size(); ++k) {
+      if (std::isnan(again[k])) ++nan;
+      else EXPECT_EQ(again[k], now[k]) << "entry " << k;
+    }
+    EXPECT_EQ(nan, (blocks + 1) * bins.count * (field::count - fields));
+    const Reduced r = restored.reduce([](std::vector<double>&) {});
+    const auto v = bulk_values(r.total(), r.bins, r.dt, r.bulk);
+    EXPECT_EQ(std::isnan(v[bulk_index("T_star_own")]), fields == field::own_mean);
+    EXPECT_EQ(std::isnan(v[bulk_index("D_star_own")]), fields == field::own_mean);
+    EXPECT_TRUE(std::isfinite(v[bulk_index("T_star")]));
+    const Profiles p = compute_profiles(r.total(), r.bins, r.dt);
+    EXPECT_TRUE(std::isnan(p.spin_flux[10][2]));
+    EXPECT_TRUE(std::isnan(p.torque[10][2]));
+    EXPECT_TRUE(std::isfinite(p.spin[10][2]));
   }
-  old.insert(old.end(), now.begin() + static_cast<std::ptrdiff_t>(2 + blocks + (blocks + 1) * block), now.end());
-  ChuteStatistics restored(scene, bins);
-  EXPECT_FALSE(restored.unpack(old));
-  ASSERT_TRUE(widen_packed_statistics(old, bins.count));
-  ASSERT_TRUE(restored.unpack(old));
-  const std::vector<double> again = restored.pack();
-  ASSERT_EQ(again.size(), now.size());
-  std::size_t nan = 0;
-  for (std::size_t k = 0; k < now.size(); ++k) {
-    if (std::isnan(again[k])) ++nan;
-    else EXPECT_EQ(again[k], now[k]) << "entry " << k;
-  }
-  EXPECT_EQ(nan, (blocks + 1) * bins.count * field::own_mean_fields);
-  const Reduced r = restored.reduce([](std::vector<double>&) {});
-  const auto v = bulk_values(r.total(), r.bins, r.dt, r.bulk);
-  EXPECT_TRUE(std::isnan(v[bulk_index("T_star_own")]));
-  EXPECT_TRUE(std::isnan(v[bulk_index("D_star_own")]));
-  EXPECT_TRUE(std::isfinite(v[bulk_index("T_star")]));
 }
 
 }  // namespace
