@@ -19,6 +19,7 @@ answer worked out by hand, run as the campaign runs them (a subprocess, its stdo
   particle's x fluctuation (+1), negate its y one (-1), are independent in z, after each 1 d
   bin's mean is taken off; pairs with a frozen copy left out; the copy 2 d higher (rms 2.00), a
   random particle of the next tile as the seed-1 permutation puts it; ids not 0 .. N-1: exit 1.
+- spin_balance/balance.py: the flux the torques imply, summed from the top of the bed, bin by bin.
 - ed_table.py: rows sorted by (e_n, phi) whatever the folder names, mu the per-block
   bulk.mu where there is one, else -B_xy/B_yy with the relative errors in quadrature; a failed
   box (bulk null) a row with its failure, the strain it failed at and no values; --e-n keeps one
@@ -482,6 +483,35 @@ class EdMuScan(Case):
         self.assertNotIn("failure", rows[0])  # the only failure was of the other e_n
         rows = self.table("--e-n", "0.6")
         self.assertEqual([r["stage"] for r in rows], ["d_e0.6_phi0.550", "c_e0.6_phi0.580"])
+
+
+# ---------------------------------------------------------------------- spin_balance/balance.py
+class SpinBalance(Case):
+    def test_the_flux_the_torques_imply_is_what_they_add_up_to_from_the_top(self):
+        # Ten filled bins of 1 d under two empty ones, each with the torque -0.02: the flux just
+        # above bin b is 0.02 (9 - b) (J = 0 above the bed, dJ/dy = tau), at its centre half a bin
+        # more; the measured flux, excess and phi are passed on as they are.
+        folder = os.path.join(self.root, SERIES, "k2e5_continued")
+        os.makedirs(folder)
+        y = np.arange(12) + 0.5
+        number = np.where(y < 10, 50.0, 0.0)
+        spin = np.zeros((12, 3))
+        spin[:, 2] = -0.05 - 0.001
+        with h5py.File(os.path.join(folder, "profiles.h5"), "w") as f:
+            for name, data in (("y", y), ("phi", np.where(y < 10, 0.58, np.nan)), ("number", number),
+                               ("gammadot", np.full(12, 0.1)), ("spin", spin),
+                               ("spin_flux", np.column_stack([np.zeros(12), np.zeros(12), 0.01 * y])),
+                               ("torque", np.column_stack([np.zeros(12), np.zeros(12), np.where(y < 10, -0.02, np.nan)]))):
+                f[name] = data
+        rows = rows_of(run("spin_balance/balance.py", folder).stdout)
+        self.assertEqual([float(r["y"]) for r in rows], list(y[:10]))
+        for r in rows:
+            b = float(r["y"]) - 0.5
+            self.assertEqual(r["series"], SERIES)
+            self.assertAlmostEqual(float(r["spin_flux_from_torque"]), 0.02 * (9 - b + 0.5), delta=1e-12)
+            self.assertAlmostEqual(float(r["excess"]), -0.001, delta=1e-12)
+            self.assertAlmostEqual(float(r["spin_flux"]), 0.01 * float(r["y"]), delta=1e-12)
+            self.assertEqual(float(r["torque"]), -0.02)
 
 
 if __name__ == "__main__":
