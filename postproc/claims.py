@@ -267,18 +267,19 @@ def structure(de, ed, flatness):
         # gammadot there; an excess the same at every shear rate shows most where gammadot is small.
         # And whether it grows toward a boundary: its slope in height, pooled over those rows
         # (weighted by the inverse variances; rows made before 2026-12-25 lack it).
-        spins = [[number(f, f"spin.{k}") for k in ("slope", "slope_err", "excess", "excess_err")] +
-                 [number(f, "spin.excess_per_d"), number(f, "spin.excess_per_d_err")] for f in flatness if profiled(de, f)]
-        spins = [x for x in spins if all(math.isfinite(v) for v in x[:4])]
-        resolved = [x for x in spins if abs(x[2]) > 3 * x[3]]
+        keys = ("slope", "slope_err", "excess", "excess_err", "excess_per_d", "excess_per_d_err")
+        spins = [{k: number(f, f"spin.{k}") for k in keys} for f in flatness if profiled(de, f)]
+        spins = [x for x in spins if all(math.isfinite(x[k]) for k in keys[:4])]
+        resolved = [x for x in spins if abs(x["excess"]) > 3 * x["excess_err"]]
         beside = (f"; Ω_z + γ̇/2 beyond 3σ in {len(resolved)} of {len(spins)} rows' profiles, "
-                  f"{min(x[2] for x in resolved):+.4f} to {max(x[2] for x in resolved):+.4f} √(g/d), at slopes on γ̇ "
-                  f"within {max(abs(x[0] + 0.5) / x[1] for x in resolved):.1f}σ of −1/2" if resolved else "")
-        trend = [(x[4], x[5], x[2]) for x in resolved if math.isfinite(x[4]) and x[5] > 0]
+                  f"{min(x['excess'] for x in resolved):+.4f} to {max(x['excess'] for x in resolved):+.4f} √(g/d), "
+                  f"at slopes on γ̇ within {max(abs(x['slope'] + 0.5) / x['slope_err'] for x in resolved):.1f}σ of −1/2"
+                  if resolved else "")
+        trend = [x for x in resolved if math.isfinite(x["excess_per_d"]) and x["excess_per_d_err"] > 0]
         if trend:
-            w = [1 / e**2 for _, e, _ in trend]
-            pooled = sum(wi * s for wi, (s, _, _) in zip(w, trend)) / sum(w)
-            upward = sum(s * excess > 0 for s, _, excess in trend)  # its size growing toward the free surface
+            w = [1 / x["excess_per_d_err"]**2 for x in trend]
+            pooled = sum(wi * x["excess_per_d"] for wi, x in zip(w, trend)) / sum(w)
+            upward = sum(x["excess_per_d"] * x["excess"] > 0 for x in trend)  # its size growing toward the free surface
             beside += (f"; the excess's slope in height {1e5 * pooled:+.1f} ± {1e5 / math.sqrt(sum(w)):.1f} × 10⁻⁵ √(g/d) "
                        f"per d, pooled over {len(trend)} of them, growing toward the free surface in {upward}")
         out.append(("Ω_z/γ̇ = −1/2", "−0.5", f"{min(m[0] for m in om):.3f} – {max(m[0] for m in om):.3f}" + beside,

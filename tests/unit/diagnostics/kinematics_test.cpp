@@ -146,7 +146,8 @@ TEST(Kinematics, SpinCarriedAcrossPlanesAndTheTorqueOnTheParticles) {
   for (std::size_t b = 3; b < 37; ++b) {
     flux_z += prof.spin_flux[b][2] / 34.0;
     flux_x += prof.spin_flux[b][0] / 34.0;
-    EXPECT_NEAR(prof.torque[b][2], kTorque, 0.1 * std::abs(kTorque)) << "bin " << b;  // n: 1 +- 5 % a bin
+    // n = 1 per d^3: about 50 spheres a bin, drawn anew in each of 200 samples, 1 % in the mean; 5 %: 5 sigma.
+    EXPECT_NEAR(prof.torque[b][2], kTorque, 0.05 * std::abs(kTorque)) << "bin " << b;
   }
   // Over 34 x 200 samples of about 50 spheres: 0.3 % of the flux's spread; 2 % allows 6 of them.
   EXPECT_NEAR(flux_z, carried, 0.02 * carried);

@@ -6,20 +6,11 @@
 # profile_flatness.py's spin columns for each. An excess made by the time step grows with it.
 #   tests/regression/table2/spin_dt/run.sh BAGNOLD ROOT WORK > tests/regression/table2/spin_dt/spin_dt.csv
 set -euo pipefail
-bagnold=$1; root=$2; work=$3; here=$(cd "$(dirname "$0")" && pwd); checkout=$(cd "$here/../../../.." && pwd)
+bagnold=$1; root=$2; work=$3; here=$(cd "$(dirname "$0")" && pwd)
 start=$root/table2/linear_frictionless_8000_e0.6_theta22/k2e5_produce/checkpoint.h5
-dt=0.00010065062703190572  # the produce's, at 0.02 t_c
 for factor in 0.08 0.04 0.02; do
-  out=$work/table2/linear_frictionless_8000_e0.6_theta22_dt$factor/k2e5_produce
-  [[ -f $out/summary.json ]] && continue
-  mkdir -p "$(dirname "$out")"
-  step=$(/usr/bin/python3 -c "print($dt * $factor / 0.02)")
-  sample=$(/usr/bin/python3 -c "print(round(0.01 / $step))")
-  steps=$(/usr/bin/python3 -c "s = round(0.01 / $step); print(round(100 / $step / (4 * s)) * 4 * s)")
-  "$bagnold" run "$checkout/input/table2/linear_frictionless/k2e5_e0.6_theta22.toml" --out "$out" \
-    $(/usr/bin/python3 "$checkout/cluster/campaign.py" sets "$checkout/cluster/campaign/table2_linear_frictionless_8000.toml" | paste -sd' ') \
-    --set run.dt_factor=$factor --set run.initial="$start" --set run.steps=$steps --set run.sample_every=$sample \
-    --set output.checkpoint_every=$((steps / 4)) > "$out.log" 2>&1
+  "$here/../continue_8000_22.sh" "$bagnold" "$root" 0.6 $factor \
+    "$work/table2/linear_frictionless_8000_e0.6_theta22_dt$factor/k2e5_produce"
 done
 echo "# $(basename "$bagnold") (sha256 $(sha256sum "$bagnold" | cut -c1-12)), $(date -u +%F), from $start; tests/regression/table2/spin_dt/run.sh"
 /usr/bin/python3 "$here/../profile_flatness.py" "$work"
